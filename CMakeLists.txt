@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.20)
+project(milstol VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MILSTOL_BUILD_TESTS "Build the test suite" ON)
+option(MILSTOL_BUILD_SERVER "Build the api library, the HTTP server and the CLI" OFF)
+option(MILSTOL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(MILSTOL_WARNINGS_AS_ERRORS)
+  add_compile_options(-Werror)
+endif()
+
+add_subdirectory(core)
+if(MILSTOL_BUILD_SERVER)
+  add_subdirectory(api)
+  add_subdirectory(cli)
+  add_subdirectory(server)
+endif()
+
+if(MILSTOL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,29 @@
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(milstol_core
+  src/aerodynamics.cpp
+  src/aircraft.cpp
+  src/atmosphere.cpp
+  src/conditions.cpp
+  src/equations_of_motion.cpp
+  src/executive.cpp
+  src/flight_state.cpp
+  src/integration.cpp
+  src/landing.cpp
+  src/matrix.cpp
+  src/propulsion.cpp
+  src/reference_case.cpp
+  src/results.cpp
+  src/run_log.cpp
+  src/stall_speed.cpp
+  src/tables.cpp
+  src/takeoff.cpp
+  src/trim.cpp
+)
+add_library(milstol::core ALIAS milstol_core)
+target_include_directories(milstol_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# Eigen stays private: the public headers do not need it (httplib.h and
+# Eigen clash over the macro _res).
+target_link_libraries(milstol_core PRIVATE Eigen3::Eigen)
+set_target_properties(milstol_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

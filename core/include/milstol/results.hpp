@@ -1,0 +1,93 @@
+#pragma once
+// What a run returns: summary figures, structured warnings, a status, and
+// (when asked) every printed condition and integration step.
+#include <string>
+#include <vector>
+
+namespace milstol {
+
+enum class Severity { info, warning, error };
+
+struct Warning {
+  std::string code;     // stable, e.g. "VLO_INCREASED"
+  Severity severity = Severity::info;
+  std::string message;  // the 1973 program's words where it printed any
+};
+
+// One row of Tables 4-8/4-9: a reported condition or an integration step.
+struct HistoryRow {
+  int segment = 0;          // the listing's ISEG
+  int iteration = 0;        // balancing iteration (takeoff), approach try (landing)
+  bool integration_step = false;
+  double altitude_ft = 0, flap_deg = 0, weight_lb = 0, airspeed_kt = 0;
+  double rate_of_climb_fpm = 0, theta_deg = 0, normal_accel_fps2 = 0, cl = 0;
+  double lift_lb = 0, thrust_lb = 0, time_s = 0, distance_ft = 0, height_ft = 0;
+  double gamma_deg = 0, alpha_deg = 0, theta_dot_dps = 0, tangential_accel_fps2 = 0;
+  double cd = 0, drag_lb = 0, thrust_alpha_deg = 0, throttle = 0;
+};
+
+enum class TakeoffStatus {
+  balanced,                   // continued and aborted within 2 ft
+  balanced_at_vmcg,           // aborted <= continued at V1 = VMCG: balanced by definition
+  not_balanced,               // 20 balancing iterations without closing to 2 ft
+  liftoff_attitude_negative,  // liftoff alpha below wing incidence: no solution
+  liftoff_speed_not_found,    // ground contact or VR >= V1 could not be met
+  trim_failed,                // a trim could not be solved (singular derivatives)
+  integration_limit,          // a segment did not reach its end within the step cap
+  deadline_exceeded,          // the caller's compute deadline passed
+};
+
+enum class LandingStatus {
+  ok,
+  nosewheel_first,           // THETA < 0 at touchdown: lands nosewheel first
+  gamma_not_negative,        // no descending approach satisfies the rules
+  approach_speed_not_found,  // alpha or attitude limits could not be met
+  trim_failed,
+  integration_limit,
+  deadline_exceeded,
+};
+
+struct TakeoffResult {
+  TakeoffStatus status = TakeoffStatus::balanced;
+  double v1_kt = 0, vr_kt = 0, vlof_kt = 0, vstall_kt = 0, vmcg_kt = 0, vmca_kt = 0;
+  double continued_distance_ft = 0, continued_time_s = 0;  // V=0 to liftoff, engine out at V1
+  double aborted_distance_ft = 0, aborted_time_s = 0;      // V=0 to V1, then to stop
+  double balanced_field_length_ft = 0;                     // the larger of the two
+  double ground_run_to_v1_ft = 0, ground_run_to_v1_s = 0;  // SEG1, TIME1
+  double v1_to_vr_ft = 0, v1_to_vr_s = 0;                  // SEG3, TIME3
+  double rotation_ft = 0, rotation_s = 0;                  // SEG2, TIME2 (VR to liftoff)
+  double stop_from_v1_ft = 0, stop_from_v1_s = 0;          // SEG5, TIME5
+  int balance_iterations = 0;                              // IBAL
+  double liftoff_alpha_deg = 0, liftoff_cl = 0, liftoff_cd = 0;
+  double liftoff_speed_factor = 0;         // VLOF / VMCA (or / VSTALL when the stall governs)
+  bool liftoff_speed_set_by_stall = false;  // ILOF
+  double climb_rate_at_liftoff_fpm = 0;    // R/C available, one engine out
+  int stall_iterations = 0;
+  std::vector<Warning> warnings;
+  std::vector<HistoryRow> history;
+};
+
+struct LandingResult {
+  LandingStatus status = LandingStatus::ok;
+  double approach_speed_kt = 0, stall_speed_kt = 0, approach_speed_factor = 0;  // VAPF, VSF, APV
+  double glide_slope_deg = 0;
+  double touchdown_alpha_deg = 0, touchdown_theta_deg = 0, touchdown_sink_rate_fpm = 0;
+  double touchdown_throttle = 0;
+  double obstacle_alpha_deg = 0;
+  double climb_rate_available_touchdown_fpm = 0, climb_rate_available_obstacle_fpm = 0;
+  double air_distance_ft = 0, air_time_s = 0;
+  double nosedown_distance_ft = 0, nosedown_time_s = 0;
+  double nosedown_speed_kt = 0;
+  double braking_distance_ft = 0, braking_time_s = 0;  // nosedown to stop
+  double ground_distance_ft = 0, ground_time_s = 0;
+  double total_distance_ft = 0, total_time_s = 0;
+  int stall_iterations = 0;
+  std::vector<Warning> warnings;
+  std::vector<HistoryRow> history;
+};
+
+const char* to_string(TakeoffStatus status);
+const char* to_string(LandingStatus status);
+const char* to_string(Severity severity);
+
+}  // namespace milstol

@@ -1,0 +1,57 @@
+#pragma once
+// The public entry points of the solver. Each call is self-contained: it
+// carries its own state, so concurrent calls never share anything and a result
+// never depends on what ran before.
+#include <chrono>
+#include <optional>
+#include <vector>
+
+#include "milstol/aircraft.hpp"
+#include "milstol/conditions.hpp"
+#include "milstol/results.hpp"
+
+namespace milstol {
+
+// Caps that end a run with a status instead of letting it wander. The 1973
+// program had only the 20-iteration balance cap, the 33-evaluation trim cap and
+// the 10/15-step stall iterations; the others are ours (docs/method.md).
+struct SolverLimits {
+  int max_steps_per_segment = 20000;
+  int max_liftoff_speed_raises = 200;
+  int max_rotation_speed_corrections = 100;
+  int max_approach_speed_raises = 200;
+};
+
+struct SolveOptions {
+  bool record_history = false;
+  SolverLimits limits;
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+};
+
+TakeoffResult solve_takeoff(const Aircraft& aircraft, const Conditions& conditions,
+                            const TakeoffRules& rules, const SolveOptions& options = {});
+
+LandingResult solve_landing(const Aircraft& aircraft, const Conditions& conditions,
+                            const LandingRules& rules, const SolveOptions& options = {});
+
+// The executive's matrix: every runway altitude x every weight (altitude
+// outer, as the listing's DO loops), each case an independent run.
+struct MatrixRequest {
+  std::vector<double> weights_lb;
+  std::vector<double> runway_altitudes_ft;
+  double headwind_kt = 0.0;
+  AtmosphereSpec atmosphere;
+};
+
+struct MatrixCase {
+  Conditions conditions;
+  std::optional<TakeoffResult> takeoff;
+  std::optional<LandingResult> landing;
+};
+
+std::vector<MatrixCase> solve_matrix(const Aircraft& aircraft, const MatrixRequest& request,
+                                     const TakeoffRules* takeoff_rules,
+                                     const LandingRules* landing_rules,
+                                     const SolveOptions& options = {});
+
+}  // namespace milstol

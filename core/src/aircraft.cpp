@@ -1,0 +1,98 @@
+#include "milstol/aircraft.hpp"
+
+#include <cmath>
+
+#include "milstol/errors.hpp"
+#include "validation.hpp"
+
+namespace milstol {
+namespace {
+
+void validate_limits(const AlphaLimits& limits, const std::string& field) {
+  check::within(limits.stall_alpha_deg, -90.0, 90.0, field + "/stall_alpha_deg");
+  check::within(limits.max_alpha_deg, -90.0, 90.0, field + "/max_alpha_deg");
+  check::within(limits.ground_contact_alpha_deg, 0.0, 90.0, field + "/ground_contact_alpha_deg");
+}
+
+void validate_increment(const CoefficientIncrement& inc, const std::string& field) {
+  check::finite(inc.delta_cl, field + "/delta_cl");
+  check::finite(inc.delta_cd, field + "/delta_cd");
+}
+
+void validate_aero_tables(const AeroTableData& t) {
+  check_breakpoints(t.alpha_deg, 4, "aero_tables/alpha_deg");
+  check_breakpoints(t.thrust_coefficient, 4, "aero_tables/thrust_coefficient");
+  check_breakpoints(t.flap_deg, 4, "aero_tables/flap_deg");
+  const size_t cells = t.alpha_deg.size() * t.thrust_coefficient.size() * t.flap_deg.size();
+  check_values(t.lift_coefficient, cells, "aero_tables/lift_coefficient");
+  check_values(t.drag_coefficient, cells, "aero_tables/drag_coefficient");
+}
+
+void validate_optional_table(const std::vector<double>& values, size_t size, const std::string& field) {
+  if (!values.empty()) check_values(values, size, field);
+}
+
+void validate_propulsion(const PropulsionData& p) {
+  check::within(p.engine_count, 2.0, 16.0, "propulsion/engine_count");
+  if (p.engine_count != std::floor(p.engine_count))
+    throw InvalidInput("propulsion/engine_count", "must be a whole number");
+  check::positive(p.scale, "propulsion/scale");
+  check::within(p.thrust_incidence_deg, -90.0, 90.0, "propulsion/thrust_incidence_deg");
+  check_breakpoints(p.airspeed_kt, 2, "propulsion/airspeed_kt");
+  const size_t n = p.airspeed_kt.size();
+  check_values(p.max_gross_thrust_lb, n, "propulsion/max_gross_thrust_lb");
+  for (size_t i = 0; i < n; ++i) {
+    if (!(p.max_gross_thrust_lb[i] > 0.0))
+      throw InvalidInput("propulsion/max_gross_thrust_lb/" + std::to_string(i),
+                         "must be > 0 (throttle settings are ratios of it)");
+  }
+  check_values(p.ram_drag_lb, n, "propulsion/ram_drag_lb");
+  check_values(p.idle_gross_thrust_lb, n, "propulsion/idle_gross_thrust_lb");
+  validate_optional_table(p.slot_thrust_lb, n, "propulsion/slot_thrust_lb");
+  validate_optional_table(p.reverse_thrust_lb, n, "propulsion/reverse_thrust_lb");
+  validate_optional_table(p.windmill_drag_lb, n, "propulsion/windmill_drag_lb");
+}
+
+Table1D table_or_zero(const std::vector<double>& x, const std::vector<double>& y, const char* name) {
+  return Table1D(x, y.empty() ? std::vector<double>(x.size(), 0.0) : y, name);
+}
+
+}  // namespace
+
+void validate(const AircraftDefinition& d) {
+  if (d.configuration != Configuration::mechanical_flap_vectored_thrust &&
+      d.configuration != Configuration::externally_blown_flap &&
+      d.configuration != Configuration::internally_blown_flap)
+    throw InvalidInput("configuration", "must be one of the three powered-lift configurations");
+  check::positive(d.wing_area_ft2, "wing_area_ft2");
+  check::non_negative(d.wing_span_ft, "wing_span_ft");
+  check::non_negative(d.quarter_chord_height_ft, "quarter_chord_height_ft");
+  check::within(d.wing_incidence_deg, -30.0, 30.0, "wing_incidence_deg");
+  check::non_negative(d.flat_plate_drag_area_ft2, "flat_plate_drag_area_ft2");
+  validate_increment(d.lift_dumpers, "lift_dumpers");
+  validate_increment(d.engine_out_controls, "engine_out_controls");
+  validate_limits(d.takeoff_limits, "takeoff_limits");
+  validate_limits(d.landing_limits, "landing_limits");
+  validate_aero_tables(d.aero_tables);
+  validate_propulsion(d.propulsion);
+}
+
+std::shared_ptr<const Aircraft> Aircraft::build(AircraftDefinition definition) {
+  validate(definition);
+  return std::shared_ptr<const Aircraft>(new Aircraft(std::move(definition)));
+}
+
+Aircraft::Aircraft(AircraftDefinition d) : definition_(std::move(d)) {
+  const AeroTableData& t = definition_.aero_tables;
+  aero_ = AeroTable(t.alpha_deg, t.thrust_coefficient, t.flap_deg, t.lift_coefficient, t.drag_coefficient);
+  const PropulsionData& p = definition_.propulsion;
+  const auto& v = p.airspeed_kt;
+  propulsion_.max_gross_thrust_lb = Table1D(v, p.max_gross_thrust_lb, "propulsion/max_gross_thrust_lb");
+  propulsion_.ram_drag_lb = Table1D(v, p.ram_drag_lb, "propulsion/ram_drag_lb");
+  propulsion_.idle_gross_thrust_lb = Table1D(v, p.idle_gross_thrust_lb, "propulsion/idle_gross_thrust_lb");
+  propulsion_.slot_thrust_lb = table_or_zero(v, p.slot_thrust_lb, "propulsion/slot_thrust_lb");
+  propulsion_.reverse_thrust_lb = table_or_zero(v, p.reverse_thrust_lb, "propulsion/reverse_thrust_lb");
+  propulsion_.windmill_drag_lb = table_or_zero(v, p.windmill_drag_lb, "propulsion/windmill_drag_lb");
+}
+
+}  // namespace milstol

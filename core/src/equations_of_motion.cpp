@@ -1,0 +1,100 @@
+#include "equations_of_motion.hpp"
+
+#include <cmath>
+
+#include "aerodynamics.hpp"
+#include "milstol/constants.hpp"
+#include "propulsion.hpp"
+#include "trim.hpp"
+
+namespace milstol::detail {
+namespace {
+
+// AEQFM's DATA: tolerances on the normal and tangential load-factor errors,
+// and the perturbations of alpha (0.2 deg) and throttle.
+constexpr double normal_tolerance_g = 0.0002;
+constexpr double tangential_tolerance_g = 0.0002;
+constexpr double alpha_perturbation_rad = 0.0034906584;
+constexpr double throttle_perturbation = -0.02;
+constexpr int max_trim_evaluations = 33;
+
+struct Residuals {
+  double normal_g;      // ACN
+  double tangential_g;  // ACT
+};
+
+// Labels 120-180: forces and accelerations at the current state.
+Residuals evaluate(const Model& m, FlightState& s, EomMode mode, double target_gt, double target_gn) {
+  const double g_per_weight = constants::gravity_fps2 / s.weight_lb;  // RECPM
+  s.thrust_alpha_rad = s.alpha_rad - m.wing_incidence_rad + m.thrust_incidence_rad;
+  const double sin_th = std::sin(s.thrust_alpha_rad);
+  const double cos_th = std::cos(s.thrust_alpha_rad);
+  evaluate_thrust(m, s);
+  evaluate_lift_drag(m, s);
+  const double along_path = s.gross_thrust_lb * cos_th - s.drag_lb - s.ram_drag_lb;  // TMIND
+  double sin_gamma;
+  if (mode == EomMode::solve_alpha_gamma) {
+    sin_gamma = along_path / s.weight_lb - target_gt;
+    s.gamma_rad = std::asin(sin_gamma);
+  } else {
+    sin_gamma = std::sin(s.gamma_rad);
+  }
+  const double cos_gamma = std::cos(s.gamma_rad);
+  s.excess_lift_lb = s.lift_lb + s.gross_thrust_lb * sin_th - s.weight_lb * cos_gamma;
+  s.an_fps2 = s.excess_lift_lb * g_per_weight;
+  const double friction =
+      (mode == EomMode::ground && s.excess_lift_lb < 0.0) ? s.friction * s.excess_lift_lb : 0.0;
+  s.at_fps2 = (along_path + friction - s.weight_lb * sin_gamma) * g_per_weight;
+  s.ax_fps2 = s.at_fps2 * cos_gamma - s.an_fps2 * sin_gamma;
+  s.az_fps2 = s.an_fps2 * cos_gamma + s.at_fps2 * sin_gamma;
+  return {s.an_fps2 / constants::gravity_fps2 - target_gn, s.at_fps2 / constants::gravity_fps2 - target_gt};
+}
+
+}  // namespace
+
+void equations_of_motion(const Model& m, FlightState& s, EomMode mode) {
+  // Labels 70-100: the load factors aimed at (AGT, AGN).
+  double target_gt = 0.0, target_gn = 0.0;
+  switch (mode) {
+    case EomMode::ground:
+    case EomMode::given_alpha_gamma: break;
+    case EomMode::solve_alpha_gamma:
+    case EomMode::solve_alpha_throttle: target_gt = s.gt; target_gn = s.gn - 1.0; break;
+    case EomMode::solve_alpha_normal: target_gt = s.gt; break;
+    case EomMode::solve_alpha_tangential: target_gn = s.gn - 1.0; break;
+  }
+  if (mode == EomMode::ground || mode == EomMode::given_alpha_gamma) {
+    evaluate(m, s, mode, target_gt, target_gn);
+    return;
+  }
+
+  const bool two_unknowns = mode == EomMode::solve_alpha_throttle;
+  const int n = two_unknowns ? 2 : 1;
+  const double perturbation[2] = {alpha_perturbation_rad, throttle_perturbation};
+  double tolerance[2] = {normal_tolerance_g, tangential_tolerance_g};
+  if (mode == EomMode::solve_alpha_normal) tolerance[0] = tangential_tolerance_g;
+  Trim trim;
+  for (int evaluations = 0;; ++evaluations) {
+    const Residuals r = evaluate(m, s, mode, target_gt, target_gn);
+    const double a[2] = {mode == EomMode::solve_alpha_normal ? r.tangential_g : r.normal_g, r.tangential_g};
+    double v[2] = {s.alpha_rad, s.throttle};
+    if (!std::isfinite(a[0]) || !std::isfinite(a[1])) {
+      s.trim_singular = true;
+      return;
+    }
+    const Trim::Step step = trim.step(n, a, v, perturbation, tolerance);
+    if (step == Trim::Step::converged) return;
+    if (step == Trim::Step::singular) {
+      s.trim_singular = true;
+      return;
+    }
+    if (evaluations + 1 > max_trim_evaluations) {
+      ++s.trim_failures;  // IERR = 3: the state is left at the last point evaluated
+      return;
+    }
+    s.alpha_rad = v[0];
+    if (two_unknowns) s.throttle = v[1];
+  }
+}
+
+}  // namespace milstol::detail

@@ -1,0 +1,20 @@
+#include "executive.hpp"
+
+#include <cmath>
+
+#include "milstol/constants.hpp"
+
+namespace milstol::detail {
+
+FlightState start_run(const Model& m, const Conditions& c) {
+  FlightState s;
+  set_altitude(m, s, c.runway_altitude_ft);
+  s.headwind_fps = c.headwind_kt * constants::fps_per_knot / std::sqrt(s.air.density_ratio);
+  s.weight_lb = c.weight_lb;
+  const PropulsionData& p = m.aircraft.definition().propulsion;
+  s.engines_operating = p.engine_count;
+  s.engine_mode = static_cast<int>(p.reverse_mode);
+  return s;
+}
+
+}  // namespace milstol::detail

@@ -1,0 +1,34 @@
+#include "flight_state.hpp"
+
+#include "milstol/constants.hpp"
+
+namespace milstol::detail {
+
+Model::Model(const Aircraft& a, const AlphaLimits& limits, double flap, const AtmosphereSpec& atm)
+    : aircraft(a),
+      configuration(a.definition().configuration),
+      wing_area_ft2(a.definition().wing_area_ft2),
+      wing_incidence_rad(a.definition().wing_incidence_deg * constants::radians_per_degree),
+      thrust_incidence_rad(a.definition().propulsion.thrust_incidence_deg * constants::radians_per_degree),
+      stall_alpha_deg(limits.stall_alpha_deg),
+      stall_alpha_rad(limits.stall_alpha_deg * constants::radians_per_degree),
+      max_alpha_rad(limits.max_alpha_deg * constants::radians_per_degree),
+      ground_contact_alpha_rad(limits.ground_contact_alpha_deg * constants::radians_per_degree),
+      flat_plate_cd(a.definition().flat_plate_drag_area_ft2 / a.definition().wing_area_ft2),
+      quarter_chord_height_ft(a.definition().quarter_chord_height_ft),
+      flap_deg(flap),
+      flap_stencil(a.aero_table().flap_stencil(flap)),
+      atmosphere(atm) {}
+
+void set_altitude(const Model& m, FlightState& s, double altitude_ft) {
+  s.altitude_ft = altitude_ft;
+  if (altitude_ft == s.air_altitude_ft) return;
+  s.air = atmosphere(altitude_ft, m.atmosphere);
+  s.air_altitude_ft = altitude_ft;
+}
+
+double half_rho_s(const Model& m, const FlightState& s) {
+  return constants::half_sea_level_density * s.air.density_ratio * m.wing_area_ft2;
+}
+
+}  // namespace milstol::detail

@@ -1,0 +1,415 @@
+// LANDING: the no-flare landing of section 2.2.2, steps 1-6, following the
+// listing's labels (given in the comments) and its step sizes.
+#include <cmath>
+
+#include "equations_of_motion.hpp"
+#include "executive.hpp"
+#include "integration.hpp"
+#include "milstol/constants.hpp"
+#include "milstol/solver.hpp"
+#include "run_log.hpp"
+#include "stall_speed.hpp"
+
+namespace milstol {
+namespace {
+
+using namespace detail;
+using constants::degrees_per_radian;
+using constants::fps_per_knot;
+using constants::knots_per_fps;
+using constants::radians_per_degree;
+
+constexpr double rollout_step_s = 0.2;   // touchdown to nosedown, nosedown to stop
+constexpr double stall_height_ft = 50.0;  // LANDING computes the stall speed 50 ft up
+constexpr int max_glide_slope_resets = 20;
+
+enum class Next { go_on, retry, stop };
+
+class LandingRun {
+ public:
+  LandingRun(const Aircraft& aircraft, const Conditions& c, const LandingRules& r, const SolveOptions& o)
+      : rules_(r),
+        model_(aircraft, aircraft.definition().landing_limits, r.flap_deg, c.atmosphere),
+        s_(start_run(model_, c)),
+        log_(o, out_.warnings, out_.history) {
+    runway_ft_ = c.runway_altitude_ft;
+    if (c.headwind_kt < 0.0)
+      log_.warn("TAILWIND", Severity::warning,
+                "a tailwind makes the airspeed negative at the end of the roll; the 1973 equations treat "
+                "it as positive there");
+  }
+
+  LandingResult run();
+
+ private:
+  void fail(LandingStatus status, const char* code, std::string message) {
+    out_.status = log_.deadline_hit() ? LandingStatus::deadline_exceeded : status;
+    log_.warn(log_.deadline_hit() ? "DEADLINE_EXCEEDED" : code, Severity::error,
+              log_.deadline_hit() ? "the compute deadline passed before the run finished" : std::move(message));
+  }
+  bool step(int segment) {
+    if (!log_.count_step()) return false;
+    integration_step(model_, s_, EomMode::ground);
+    log_.row(model_, s_, segment, true);
+    return true;
+  }
+  void at_height(double height_ft) {
+    set_altitude(model_, s_, runway_ft_ + model_.quarter_chord_height_ft + height_ft);
+    s_.qs_lb = half_rho_s(model_, s_) * s_.airspeed_fps * s_.airspeed_fps;
+  }
+  // A steady glide at the current speed and gamma: alpha and throttle.
+  void trim_glide() {
+    s_.gn = 1.0;
+    s_.gt = 0.0;
+    s_.friction = 0.0;
+    equations_of_motion(model_, s_, EomMode::solve_alpha_throttle);
+  }
+  // R/C available at full thrust with the critical engine out (125, 175).
+  double climb_available(int segment);
+  void report_throttle(int segment);
+  bool check_trim(const char* where);
+
+  void approach_speed();
+  Next touchdown();
+  Next obstacle();
+  Next air_distance();
+  Next touchdown_to_nosedown();
+  Next nosedown_to_stop();
+  void summarize();
+  void raise_approach_speed();
+
+  const LandingRules& rules_;
+  Model model_;
+  FlightState s_;
+  LandingResult out_;
+  RunLog log_;
+  double runway_ft_ = 0;
+  double approach_fps_ = 0;     // VAPF
+  double approach_factor_ = 0;  // APV
+  int raises_ = 0;              // IAPV
+  int gamma_resets_ = 0;        // IGAM
+  double touchdown_gamma_rad_ = 0;  // GAMTR
+  double air_time_s_ = 0, air_distance_ft_ = 0;            // TIME1, DIST1
+  double nosedown_time_s_ = 0, nosedown_distance_ft_ = 0;  // TIME2, DIST2
+  bool dumpers_reported_ = false, brakes_reported_ = false, reverse_reported_ = false;
+};
+
+bool LandingRun::check_trim(const char* where) {
+  if (s_.trim_singular) {
+    fail(LandingStatus::trim_failed, "TRIM_SINGULAR",
+         std::string("the trim at ") + where + " has no solution (its derivatives vanish)");
+    return false;
+  }
+  if (s_.trim_failures > 0) {
+    log_.warn("TRIM_NOT_CONVERGED", Severity::warning,
+              std::string("the trim at ") + where + " did not converge in 33 evaluations");
+    s_.trim_failures = 0;
+  }
+  return true;
+}
+
+// The output block's throttle checks. The listing's test is always true-skipped
+// (ISEG.NE.1 .OR. ISEG.NE.3 ...), so the 1973 program never printed these.
+void LandingRun::report_throttle(int segment) {
+  if (s_.throttle > 1.0)
+    log_.warn("THROTTLE_ABOVE_MAX", Severity::warning,
+              "THROTTLE GREATER THAN MAXIMUM POWER (segment " + std::to_string(segment) + ", throttle " +
+                  format_fixed(s_.throttle, 3) + ")");
+  else if (s_.throttle < 0.0)
+    log_.warn("THROTTLE_BELOW_IDLE", Severity::warning,
+              "THROTTLE LESS THAN IDLE POWER (segment " + std::to_string(segment) + ", throttle " +
+                  format_fixed(s_.throttle, 3) + ")");
+}
+
+// 50-65 and the margins: VAP = max(APR*VMCA, APR*VMCG, APR*VS,
+// VS*sqrt(1+DGTH), VS*sqrt(1+DGTD)), VS the engine-out power-on stall speed.
+void LandingRun::approach_speed() {
+  set_altitude(model_, s_, runway_ft_ + model_.quarter_chord_height_ft + stall_height_ft);
+  s_.throttle = 1.0;
+  const StallSpeed stall = engine_out_stall_speed(model_, s_, {false, 15});
+  out_.stall_iterations = stall.iterations;
+  if (!stall.converged)
+    log_.warn("STALL_SPEED_NOT_CONVERGED", Severity::warning,
+              "the power-on stall speed iteration stopped after 15 steps");
+  s_.engines_operating += 1.0;
+  s_.engine_mode = 0;
+  const double vsf = s_.stall_speed_fps;
+  const double apr = rules_.approach_speed_ratio;
+  double vap = rules_.vmca_kt * fps_per_knot * apr;
+  vap = std::max(vap, rules_.vmcg_kt * fps_per_knot * apr);
+  vap = std::max(vap, vsf * apr);
+  vap = std::max(vap, vsf * std::sqrt(1.0 + rules_.obstacle_load_factor_increment));
+  vap = std::max(vap, vsf * std::sqrt(1.0 + rules_.touchdown_load_factor_increment));
+  approach_fps_ = vap;
+  approach_factor_ = vap / vsf;
+}
+
+// 105: one percent of the stall speed more.
+void LandingRun::raise_approach_speed() {
+  ++raises_;
+  const double factor = approach_factor_ + raises_ / 100.0;
+  approach_fps_ = s_.stall_speed_fps * factor;
+  log_.warn("VAP_INCREASED", Severity::info, "VAP INCREASED TO " + format_fixed(factor, 3) + " TIMES VSTALL");
+}
+
+double LandingRun::climb_available(int segment) {
+  s_.throttle = 1.0;
+  s_.engines_operating -= 1.0;
+  s_.engine_mode = 2;
+  equations_of_motion(model_, s_, EomMode::solve_alpha_gamma);
+  s_.engines_operating += 1.0;
+  s_.engine_mode = 0;
+  s_.theta_rad = s_.alpha_rad - model_.wing_incidence_rad + s_.gamma_rad;
+  log_.row(model_, s_, segment);
+  return 60.0 * s_.airspeed_fps * std::sin(s_.gamma_rad);
+}
+
+// 100-120: trim at touchdown; raise VAP for the alpha and tail limits, reduce
+// the glide slope for the sink-rate limit, check for nosewheel first.
+Next LandingRun::touchdown() {
+  for (;;) {
+    if (log_.past_deadline()) {
+      fail(LandingStatus::deadline_exceeded, "DEADLINE_EXCEEDED", "the compute deadline passed");
+      return Next::stop;
+    }
+    s_.airspeed_fps = approach_fps_;
+    s_.time_s = s_.xe_ft = s_.ze_ft = 0.0;
+    s_.pitch_rate_rps = 0.0;
+    const double glide_slope_rad = rules_.glide_slope_deg * radians_per_degree;
+    if (gamma_resets_ == 0 || s_.gamma_rad < glide_slope_rad) s_.gamma_rad = glide_slope_rad;
+    at_height(0.0);
+    trim_glide();
+    if (!check_trim("touchdown")) return Next::stop;
+    s_.theta_rad = s_.alpha_rad + s_.gamma_rad - model_.wing_incidence_rad;
+    const bool raise = s_.alpha_rad > model_.max_alpha_rad;
+    if (!raise && s_.airspeed_fps * std::sin(s_.gamma_rad) < -(rules_.max_sink_rate_fps * 1.01)) {
+      s_.gamma_rad = std::asin(-rules_.max_sink_rate_fps / s_.airspeed_fps);
+      if (++gamma_resets_ > max_glide_slope_resets) break;
+      log_.warn("GAMMA_RESET", Severity::info,
+                "MAXIMUM RATE-OF-SINK EXCEEDED. GAMMA RESET TO " +
+                    format_fixed(s_.gamma_rad * degrees_per_radian, 3) + " DEG");
+      continue;
+    }
+    if (raise || s_.theta_rad > model_.ground_contact_alpha_rad - model_.wing_incidence_rad) {
+      if (raises_ >= log_.limits().max_approach_speed_raises) {
+        fail(LandingStatus::approach_speed_not_found, "APPROACH_SPEED_NOT_FOUND",
+             "the touchdown alpha or attitude stays above its limit after " +
+                 std::to_string(raises_) + " raises of VAP");
+        return Next::stop;
+      }
+      raise_approach_speed();
+      continue;
+    }
+    if (s_.theta_rad >= -0.001) {
+      touchdown_gamma_rad_ = s_.gamma_rad;
+      log_.row(model_, s_, 1);
+      report_throttle(1);
+      out_.touchdown_alpha_deg = s_.alpha_rad * degrees_per_radian;
+      out_.touchdown_theta_deg = s_.theta_rad * degrees_per_radian;
+      out_.touchdown_sink_rate_fpm = 60.0 * s_.airspeed_fps * std::sin(s_.gamma_rad);
+      out_.touchdown_throttle = s_.throttle;
+      return Next::go_on;
+    }
+    // Nose low: steepen the path until the attitude is zero.
+    s_.gamma_rad = model_.wing_incidence_rad - s_.alpha_rad;
+    if (++gamma_resets_ > max_glide_slope_resets) break;
+    if (s_.gamma_rad < 0.0 && s_.airspeed_fps * std::sin(s_.gamma_rad) >= -rules_.max_sink_rate_fps) continue;
+    fail(LandingStatus::gamma_not_negative, "GAMMA_NOT_NEGATIVE", "GAMMA IS GT. OR EQ. TO ZERO - RETURN");
+    return Next::stop;
+  }
+  fail(LandingStatus::nosewheel_first, "NOSEWHEEL_FIRST",
+       "THETA IS LT. ZERO - CONFIGURATION LANDS NOSEWHEEL FIRST - RETURN (ALPHA = " +
+           format_fixed(s_.alpha_rad * degrees_per_radian, 3) +
+           " DEG, GAMMA = " + format_fixed(s_.gamma_rad * degrees_per_radian, 3) +
+           " DEG, THETA = " + format_fixed(s_.theta_rad * degrees_per_radian, 3) + " DEG)");
+  return Next::stop;
+}
+
+// 150-175: the same approach speed and glide slope at the obstacle height.
+Next LandingRun::obstacle() {
+  s_.ze_ft = rules_.obstacle_height_ft;
+  s_.gamma_rad = touchdown_gamma_rad_;
+  at_height(rules_.obstacle_height_ft);
+  trim_glide();
+  if (!check_trim("the obstacle")) return Next::stop;
+  s_.theta_rad = s_.alpha_rad + s_.gamma_rad - model_.wing_incidence_rad;
+  if (s_.alpha_rad > model_.max_alpha_rad) {
+    if (raises_ >= log_.limits().max_approach_speed_raises) {
+      fail(LandingStatus::approach_speed_not_found, "APPROACH_SPEED_NOT_FOUND",
+           "the obstacle alpha stays above its limit");
+      return Next::stop;
+    }
+    raise_approach_speed();
+    return Next::retry;
+  }
+  log_.row(model_, s_, 3);
+  report_throttle(3);
+  out_.obstacle_alpha_deg = s_.alpha_rad * degrees_per_radian;
+  out_.climb_rate_available_obstacle_fpm = climb_available(4);
+  return check_trim("the obstacle climb") ? Next::go_on : Next::stop;
+}
+
+// 200: obstacle to touchdown in one step along the straight glide path.
+Next LandingRun::air_distance() {
+  s_.gamma_rad = touchdown_gamma_rad_;
+  if (s_.gamma_rad >= 0.0) {
+    fail(LandingStatus::gamma_not_negative, "GAMMA_NOT_NEGATIVE", "GAMMA IS GT. OR EQ. TO ZERO - RETURN");
+    return Next::stop;
+  }
+  if (s_.theta_rad < -0.001) {
+    fail(LandingStatus::nosewheel_first, "NOSEWHEEL_FIRST",
+         "THETA IS LT. ZERO - CONFIGURATION LANDS NOSEWHEEL FIRST - RETURN");
+    return Next::stop;
+  }
+  air_time_s_ = rules_.obstacle_height_ft / (approach_fps_ * std::sin(std::abs(s_.gamma_rad)));
+  air_distance_ft_ = air_time_s_ * approach_fps_ * std::cos(s_.gamma_rad);
+  s_.time_s = air_time_s_;
+  s_.xe_ft = air_distance_ft_;
+  s_.ze_ft = 0.0;
+  at_height(0.0);
+  trim_glide();
+  if (!check_trim("touchdown after the air distance")) return Next::stop;
+  s_.theta_rad = s_.alpha_rad - model_.wing_incidence_rad + s_.gamma_rad;
+  log_.row(model_, s_, 5);
+  report_throttle(5);
+  return Next::go_on;
+}
+
+// 250-270: main wheels down, idle, rolling friction; the nose comes down at
+// the rotation rate.
+Next LandingRun::touchdown_to_nosedown() {
+  s_.time_s = 0.0;
+  s_.throttle = 0.0;
+  s_.xe_ft = s_.ze_ft = 0.0;
+  s_.xe_dot = approach_fps_ * std::cos(s_.gamma_rad);
+  s_.ze_dot = 0.0;
+  s_.gamma_rad = 0.0;
+  s_.alpha_rad = s_.theta_rad + model_.wing_incidence_rad;
+  s_.integrate = Integrate::with_attitude;
+  s_.pitch_rate_rps = -rules_.rotation_rate_dps * radians_per_degree;
+  s_.friction = rules_.rolling_friction;
+  s_.step_s = rollout_step_s;
+  s_.gill_pass = 1;
+  s_.airspeed_fps = s_.xe_dot;
+  log_.start_segment();
+  double previous_fps;
+  do {
+    previous_fps = s_.airspeed_fps;
+    if (!step(6)) {
+      fail(LandingStatus::integration_limit, "INTEGRATION_LIMIT", "the nose never came down");
+      return Next::stop;
+    }
+  } while (s_.alpha_rad - model_.wing_incidence_rad > 0.0);
+  if (s_.alpha_rad - model_.wing_incidence_rad < 0.0) {
+    const double dt = (model_.wing_incidence_rad - s_.alpha_rad) / s_.pitch_rate_rps;  // < 0
+    s_.alpha_rad = model_.wing_incidence_rad;
+    // As listed: the speed is extrapolated with the sign of DT reversed.
+    const double nosedown_fps = s_.airspeed_fps - (s_.airspeed_fps - previous_fps) / s_.step_s * dt;
+    s_.xe_ft += (0.5 * (s_.airspeed_fps + nosedown_fps) - s_.headwind_fps) * dt;
+    s_.airspeed_fps = nosedown_fps;
+    s_.time_s += dt;
+  }
+  nosedown_time_s_ = s_.time_s;
+  nosedown_distance_ft_ = s_.xe_ft;
+  out_.nosedown_speed_kt = s_.airspeed_fps * knots_per_fps;
+  s_.qs_lb = half_rho_s(model_, s_) * s_.airspeed_fps * s_.airspeed_fps;
+  equations_of_motion(model_, s_, EomMode::ground);
+  s_.theta_rad = 0.0;
+  log_.row(model_, s_, 7);
+  return Next::go_on;
+}
+
+// 300-340: dumpers, brakes and reverse thrust after their delays from
+// touchdown, to a stop.
+Next LandingRun::nosedown_to_stop() {
+  s_.integrate = Integrate::speed_distance;
+  s_.step_s = rollout_step_s;
+  s_.time_s = s_.xe_ft = s_.ze_ft = 0.0;
+  s_.theta_rad = 0.0;
+  s_.ze_dot = 0.0;
+  s_.pitch_rate_rps = 0.0;
+  s_.xe_dot = s_.airspeed_fps;
+  s_.gill_pass = 1;
+  log_.start_segment();
+  double previous_fps;
+  do {
+    previous_fps = s_.airspeed_fps;
+    const double since_touchdown_s = s_.time_s + nosedown_time_s_;
+    if (since_touchdown_s >= rules_.dumper_delay_s) s_.dumpers_on = true;
+    if (since_touchdown_s >= rules_.brake_delay_s) s_.friction = rules_.braking_friction;
+    if (since_touchdown_s >= rules_.reverse_delay_s) s_.reverse_on = true;
+    if (s_.dumpers_on && !dumpers_reported_) {
+      dumpers_reported_ = true;
+      log_.warn("LIFT_DUMPERS_DEPLOYED", Severity::info, "LIFT DUMPERS DEPLOYED");
+    }
+    if (s_.friction == rules_.braking_friction && !brakes_reported_) {
+      brakes_reported_ = true;
+      log_.warn("BRAKES_ON", Severity::info, "BRAKES ON");
+    }
+    if (s_.reverse_on && !reverse_reported_) {
+      reverse_reported_ = true;
+      s_.engine_mode = 1;
+      log_.warn("REVERSE_THRUST_ON", Severity::info, "REVERSE THRUST ON");
+    }
+    if (!step(8)) {
+      fail(LandingStatus::integration_limit, "INTEGRATION_LIMIT", "the landing roll never stopped");
+      return Next::stop;
+    }
+  } while (s_.xe_dot - s_.headwind_fps > 0.0);
+  if (s_.xe_dot - s_.headwind_fps < 0.0) {
+    const double dt = (s_.headwind_fps - s_.xe_dot) / (previous_fps - s_.xe_dot) * s_.step_s;
+    s_.xe_ft += (0.5 * (s_.headwind_fps + s_.xe_dot) - s_.headwind_fps) * dt;
+    s_.time_s -= dt;
+  }
+  s_.airspeed_fps = s_.headwind_fps;
+  s_.qs_lb = half_rho_s(model_, s_) * s_.airspeed_fps * s_.airspeed_fps;
+  equations_of_motion(model_, s_, EomMode::ground);
+  log_.row(model_, s_, 9);
+  return Next::go_on;
+}
+
+// 350: the summary.
+void LandingRun::summarize() {
+  out_.approach_speed_kt = approach_fps_ * knots_per_fps;
+  out_.stall_speed_kt = s_.stall_speed_fps * knots_per_fps;
+  out_.approach_speed_factor = approach_fps_ / s_.stall_speed_fps;
+  out_.glide_slope_deg = touchdown_gamma_rad_ * degrees_per_radian;
+  out_.air_distance_ft = air_distance_ft_;
+  out_.air_time_s = air_time_s_;
+  out_.nosedown_distance_ft = nosedown_distance_ft_;
+  out_.nosedown_time_s = nosedown_time_s_;
+  out_.braking_distance_ft = s_.xe_ft;
+  out_.braking_time_s = s_.time_s;
+  out_.ground_distance_ft = nosedown_distance_ft_ + s_.xe_ft;
+  out_.ground_time_s = nosedown_time_s_ + s_.time_s;
+  out_.total_distance_ft = out_.ground_distance_ft + air_distance_ft_;
+  out_.total_time_s = out_.ground_time_s + air_time_s_;
+}
+
+LandingResult LandingRun::run() {
+  approach_speed();
+  for (;;) {
+    if (touchdown() == Next::stop) return out_;
+    out_.climb_rate_available_touchdown_fpm = climb_available(2);
+    if (!check_trim("the touchdown climb")) return out_;
+    const Next next = obstacle();
+    if (next == Next::stop) return out_;
+    if (next == Next::go_on) break;
+  }
+  if (air_distance() == Next::stop) return out_;
+  if (touchdown_to_nosedown() == Next::stop) return out_;
+  if (nosedown_to_stop() == Next::stop) return out_;
+  summarize();
+  return out_;
+}
+
+}  // namespace
+
+LandingResult solve_landing(const Aircraft& aircraft, const Conditions& conditions, const LandingRules& rules,
+                            const SolveOptions& options) {
+  validate(conditions);
+  validate(rules);
+  return LandingRun(aircraft, conditions, rules, options).run();
+}
+
+}  // namespace milstol

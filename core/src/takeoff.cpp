@@ -1,0 +1,481 @@
+// TAKEOFF: the balanced-field takeoff of section 2.2.1, steps 1-7, following
+// the listing's labels (given in the comments) and its step sizes.
+#include <cmath>
+
+#include "equations_of_motion.hpp"
+#include "executive.hpp"
+#include "integration.hpp"
+#include "milstol/constants.hpp"
+#include "milstol/solver.hpp"
+#include "run_log.hpp"
+#include "stall_speed.hpp"
+
+namespace milstol {
+namespace {
+
+using namespace detail;
+using constants::degrees_per_radian;
+using constants::fps_per_knot;
+using constants::knots_per_fps;
+using constants::radians_per_degree;
+
+constexpr double rotation_step_s = -0.2;      // VLO to VR, backwards
+constexpr double acceleration_step_s = -0.2;  // VR to V1, backwards
+constexpr double abort_step_s = 0.5;          // V1 to stop
+constexpr double ground_run_step_s = 1.0;     // V = 0 to V1
+constexpr double balance_tolerance_ft = 2.0;
+constexpr int max_balance_iterations = 20;
+
+enum class Next { go_on, retry, stop };
+
+class TakeoffRun {
+ public:
+  TakeoffRun(const Aircraft& aircraft, const Conditions& c, const TakeoffRules& r, const SolveOptions& o)
+      : rules_(r),
+        model_(aircraft, aircraft.definition().takeoff_limits, r.flap_deg, c.atmosphere),
+        s_(start_run(model_, c)),
+        log_(o, out_.warnings, out_.history) {
+    runway_ft_ = c.runway_altitude_ft;
+    if (c.headwind_kt < 0.0)
+      log_.warn("TAILWIND", Severity::warning,
+                "a tailwind makes the airspeed negative at the start of the run; the 1973 equations "
+                "treat it as positive there");
+  }
+
+  TakeoffResult run();
+
+ private:
+  void fail(TakeoffStatus status, const char* code, std::string message) {
+    out_.status = log_.deadline_hit() ? TakeoffStatus::deadline_exceeded : status;
+    log_.warn(log_.deadline_hit() ? "DEADLINE_EXCEEDED" : code, Severity::error,
+              log_.deadline_hit() ? "the compute deadline passed before the run finished" : std::move(message));
+  }
+  bool step(EomMode mode, int segment) {
+    if (!log_.count_step()) return false;
+    integration_step(model_, s_, mode);
+    log_.row(model_, s_, segment, true);
+    return true;
+  }
+  void condition_row(int segment) {
+    s_.qs_lb = half_rho_s(model_, s_) * s_.airspeed_fps * s_.airspeed_fps;
+    equations_of_motion(model_, s_, EomMode::ground);
+    log_.row(model_, s_, segment);
+  }
+  void at_runway() { set_altitude(model_, s_, runway_ft_ + model_.quarter_chord_height_ft); }
+
+  void set_liftoff_speed();
+  Next liftoff_alpha();
+  void climb_at_liftoff();
+  Next rotation_to_vr();
+  Next acceleration_vr_to_v1();
+  Next abort_to_stop();
+  Next balance();
+  Next ground_run_to_v1();
+  void summarize();
+  bool check_trim(const char* where);
+
+  const TakeoffRules& rules_;
+  Model model_;
+  FlightState s_;
+  TakeoffResult out_;
+  RunLog log_;
+  double runway_ft_ = 0;
+  double vmca_fps_ = 0, vmcg_fps_ = 0, v1_fps_ = 0, vlof_fps_ = 0, vr_fps_ = 0;
+  double liftoff_alpha_rad_ = 0;  // ALFLO
+  int raises_ = 0;                // IVSC
+  bool stall_governs_ = false;    // ILOF
+  int vr_corrections_ = 0;
+  // Segment distances and times (SEG1 TIME1 ... SEG5 TIME5).
+  double seg1_ = 0, time1_ = 0, seg2_ = 0, time2_ = 0, seg3_ = 0, time3_ = 0, seg5_ = 0, time5_ = 0;
+  // The balancing iteration's memory (IBAL VOLD VNEW D1..D4).
+  int ibal_ = 0;
+  double v_old_ = 0, d1_ = 0, d2_ = 0;
+};
+
+// 160-25: engine-out power-on stall speed, then VLOF = VSC * VMCA, or the
+// stall speed times sqrt(1 + DGLO) when that is higher.
+void TakeoffRun::set_liftoff_speed() {
+  const StallSpeed stall = engine_out_stall_speed(model_, s_, {true, 10});
+  out_.stall_iterations = stall.iterations;
+  if (!stall.converged)
+    log_.warn("STALL_SPEED_NOT_CONVERGED", Severity::warning,
+              "the power-on stall speed iteration stopped after 10 steps");
+  const double vsf = s_.stall_speed_fps;
+  vlof_fps_ = rules_.liftoff_speed_ratio * vmca_fps_;
+  const double stall_floor = vsf * std::sqrt(1.0 + rules_.liftoff_load_factor_increment);
+  if (vlof_fps_ < stall_floor) {
+    stall_governs_ = true;
+    vlof_fps_ = stall_floor;
+  }
+}
+
+bool TakeoffRun::check_trim(const char* where) {
+  if (s_.trim_singular) {
+    fail(TakeoffStatus::trim_failed, "TRIM_SINGULAR",
+         std::string("the trim at ") + where + " has no solution (its derivatives vanish)");
+    return false;
+  }
+  if (s_.trim_failures > 0) {
+    log_.warn("TRIM_NOT_CONVERGED", Severity::warning,
+              std::string("the trim at ") + where + " did not converge in 33 evaluations");
+    s_.trim_failures = 0;
+  }
+  return true;
+}
+
+// 190-211: liftoff alpha with an engine out; raise VLO by 1% until the alpha
+// is within the ground-contact angle.
+Next TakeoffRun::liftoff_alpha() {
+  for (;;) {
+    s_.airspeed_fps = vlof_fps_;
+    s_.throttle = 1.0;
+    s_.dumpers_on = false;
+    s_.reverse_on = false;
+    s_.friction = rules_.rolling_friction;
+    s_.time_s = s_.xe_ft = s_.ze_ft = 0.0;
+    s_.pitch_rate_rps = 0.0;
+    at_runway();
+    s_.gamma_rad = 0.0;
+    s_.alpha_rad = model_.wing_incidence_rad;
+    s_.qs_lb = half_rho_s(model_, s_) * s_.airspeed_fps * s_.airspeed_fps;
+    s_.gn = 1.0;
+    s_.gt = 0.0;
+    equations_of_motion(model_, s_, EomMode::solve_alpha_tangential);
+    if (!check_trim("liftoff")) return Next::stop;
+    liftoff_alpha_rad_ = s_.alpha_rad;
+    s_.theta_rad = s_.alpha_rad - model_.wing_incidence_rad;
+    const double alpha_deg = s_.alpha_rad * degrees_per_radian;
+    if (liftoff_alpha_rad_ < model_.wing_incidence_rad) {
+      fail(TakeoffStatus::liftoff_attitude_negative, "LIFTOFF_ATTITUDE_NEGATIVE",
+           "AIRPLANE LIFTS OFF AT ALPHA = " + format_fixed(alpha_deg, 3) +
+               " DEG (below the wing incidence: the attitude at liftoff would be negative)");
+      return Next::stop;
+    }
+    if (s_.alpha_rad <= model_.ground_contact_alpha_rad) {
+      log_.row(model_, s_, 1);
+      out_.liftoff_cl = s_.cl;
+      out_.liftoff_cd = s_.cd;
+      return Next::go_on;
+    }
+    log_.row(model_, s_, 2);
+    if (++raises_ > log_.limits().max_liftoff_speed_raises) {
+      fail(TakeoffStatus::liftoff_speed_not_found, "LIFTOFF_SPEED_NOT_FOUND",
+           "the liftoff alpha stays above the ground-contact angle after " +
+               std::to_string(log_.limits().max_liftoff_speed_raises) + " raises of VLO");
+      return Next::stop;
+    }
+    double factor;
+    std::string reference;
+    if (stall_governs_) {
+      vlof_fps_ = s_.stall_speed_fps *
+                  (std::sqrt(1.0 + rules_.liftoff_load_factor_increment) + raises_ / 100.0);
+      factor = vlof_fps_ / s_.stall_speed_fps;
+      reference = "VSTALL";
+    } else {
+      factor = rules_.liftoff_speed_ratio + raises_ / 100.0;
+      vlof_fps_ = vmca_fps_ * factor;
+      reference = "VMCAIR";
+    }
+    log_.warn("VLO_INCREASED", Severity::info,
+              "AIRPLANE LIFTS OFF AT ALPHA = " + format_fixed(alpha_deg, 3) + " DEG  VLO INCREASED TO " +
+                  format_fixed(factor, 3) + " TIMES " + reference);
+  }
+}
+
+// 250: rate of climb available at liftoff with an engine out.
+void TakeoffRun::climb_at_liftoff() {
+  s_.alpha_rad = model_.wing_incidence_rad;
+  s_.qs_lb = half_rho_s(model_, s_) * s_.airspeed_fps * s_.airspeed_fps;
+  equations_of_motion(model_, s_, EomMode::solve_alpha_gamma);
+  s_.theta_rad = s_.alpha_rad - model_.wing_incidence_rad + s_.gamma_rad;
+  out_.climb_rate_at_liftoff_fpm = 60.0 * s_.airspeed_fps * std::sin(s_.gamma_rad);
+  log_.row(model_, s_, 3);
+  check_trim("liftoff climb");
+}
+
+// 590-660: integrate backwards from liftoff while the nose comes down at the
+// rotation rate, to the rotation speed VR where the attitude is zero.
+Next TakeoffRun::rotation_to_vr() {
+  at_runway();
+  s_.time_s = s_.xe_ft = s_.ze_ft = 0.0;
+  s_.theta_rad = liftoff_alpha_rad_ - model_.wing_incidence_rad;
+  s_.xe_dot = vlof_fps_;
+  s_.ze_dot = 0.0;
+  s_.integrate = Integrate::with_attitude;
+  s_.pitch_rate_rps = rules_.rotation_rate_dps * radians_per_degree;
+  s_.step_s = rotation_step_s;
+  s_.gill_pass = 1;
+  log_.start_segment();
+  double previous_fps;
+  for (;;) {
+    previous_fps = s_.airspeed_fps;
+    if (!step(EomMode::ground, 4)) {
+      fail(TakeoffStatus::integration_limit, "INTEGRATION_LIMIT", "the rotation segment did not end");
+      return Next::stop;
+    }
+    if (s_.alpha_rad - model_.wing_incidence_rad > 0.0) continue;
+    break;
+  }
+  const double overshoot = s_.alpha_rad - model_.wing_incidence_rad;
+  if (overshoot < 0.0) {
+    const double dt = -overshoot / s_.pitch_rate_rps;
+    s_.alpha_rad = model_.wing_incidence_rad;
+    s_.theta_rad = 0.0;
+    vr_fps_ = s_.airspeed_fps + dt * (s_.airspeed_fps - previous_fps) / s_.step_s;
+    if (vr_fps_ < v1_fps_ && v1_fps_ - vr_fps_ > 0.1) {
+      // 630: empirical factor to improve the estimate of the speed needed.
+      if (++vr_corrections_ > log_.limits().max_rotation_speed_corrections) {
+        fail(TakeoffStatus::liftoff_speed_not_found, "ROTATION_SPEED_NOT_FOUND",
+             "VR stays below V1 after raising the liftoff speed " +
+                 std::to_string(log_.limits().max_rotation_speed_corrections) + " times");
+        return Next::stop;
+      }
+      vlof_fps_ += 0.75 * (v1_fps_ - vr_fps_);
+      log_.warn("VLO_INCREASED_FOR_VR", Severity::info,
+                "VR " + format_fixed(vr_fps_ * knots_per_fps, 2) + " KTS below V1: liftoff speed raised to " +
+                    format_fixed(vlof_fps_ * knots_per_fps, 2) + " KTS");
+      return Next::retry;
+    }
+    s_.xe_ft += (0.5 * (s_.airspeed_fps + vr_fps_) - s_.headwind_fps) * dt;
+    s_.airspeed_fps = vr_fps_;
+    s_.time_s += dt;
+  } else {
+    vr_fps_ = s_.airspeed_fps;  // landed exactly on zero attitude
+  }
+  seg2_ = -s_.xe_ft;
+  time2_ = -s_.time_s;
+  condition_row(std::abs(s_.airspeed_fps - v1_fps_) <= 1.0 ? 7 : 5);
+  return Next::go_on;
+}
+
+// 670-690: from VR backwards to the engine failure speed V1, engine out.
+Next TakeoffRun::acceleration_vr_to_v1() {
+  if (std::abs(vr_fps_ - v1_fps_) <= 1.0) {
+    seg3_ = time3_ = 0.0;  // the listing skips the segment (docs/method.md)
+    return Next::go_on;
+  }
+  s_.time_s = 0.0;
+  s_.integrate = Integrate::speed_distance;
+  s_.step_s = acceleration_step_s;
+  s_.xe_ft = s_.ze_ft = 0.0;
+  s_.theta_rad = 0.0;
+  s_.xe_dot = vr_fps_;
+  s_.ze_dot = 0.0;
+  s_.gill_pass = 1;
+  s_.airspeed_fps = vr_fps_;
+  log_.start_segment();
+  double previous_fps;
+  do {
+    previous_fps = s_.airspeed_fps;
+    if (!step(EomMode::ground, 6)) {
+      fail(TakeoffStatus::integration_limit, "INTEGRATION_LIMIT",
+           "integrating back from VR never reached V1 (the engine-out aircraft does not accelerate)");
+      return Next::stop;
+    }
+  } while (s_.airspeed_fps > v1_fps_);
+  if (s_.airspeed_fps < v1_fps_) {
+    const double dt = s_.step_s * ((s_.airspeed_fps - v1_fps_) / (s_.airspeed_fps - previous_fps));
+    s_.time_s -= dt;
+    s_.xe_ft -= ((s_.airspeed_fps + v1_fps_) * 0.5 - s_.headwind_fps) * dt;
+    s_.airspeed_fps = v1_fps_;
+  }
+  seg3_ = -s_.xe_ft;
+  time3_ = -s_.time_s;
+  condition_row(7);
+  return Next::go_on;
+}
+
+// 700-740: from V1 to stop: engine-out thrust for the reaction time, then
+// idle; brakes, reverse thrust and lift dumpers after the braking delay.
+Next TakeoffRun::abort_to_stop() {
+  s_.time_s = 0.0;
+  s_.integrate = Integrate::speed_distance;
+  s_.step_s = abort_step_s;
+  s_.xe_ft = s_.ze_ft = 0.0;
+  s_.theta_rad = 0.0;
+  s_.ze_dot = 0.0;
+  s_.pitch_rate_rps = 0.0;
+  s_.xe_dot = v1_fps_;
+  s_.gill_pass = 1;
+  s_.airspeed_fps = v1_fps_;
+  log_.start_segment();
+  double previous_fps;
+  do {
+    previous_fps = s_.airspeed_fps;
+    if (s_.time_s + 0.1 * s_.step_s >= rules_.reaction_time_s) s_.throttle = 0.0;
+    if (s_.time_s + 0.1 * s_.step_s >= rules_.reaction_time_s + rules_.braking_delay_s) {
+      s_.friction = rules_.braking_friction;
+      s_.reverse_on = true;
+      s_.engine_mode = 2;
+      s_.dumpers_on = true;
+    }
+    if (!step(EomMode::ground, 8)) {
+      fail(TakeoffStatus::integration_limit, "INTEGRATION_LIMIT", "the aborted takeoff never stopped");
+      return Next::stop;
+    }
+  } while (s_.xe_dot - s_.headwind_fps > 0.0);
+  if (s_.xe_dot - s_.headwind_fps < 0.0) {
+    const double dt = (s_.headwind_fps - s_.xe_dot) / (previous_fps - s_.xe_dot) * s_.step_s;
+    s_.xe_ft += (0.5 * (s_.headwind_fps + s_.xe_dot) - s_.headwind_fps) * dt;
+    s_.time_s -= dt;
+  }
+  s_.airspeed_fps = s_.headwind_fps;
+  seg5_ = s_.xe_ft;
+  time5_ = s_.time_s;
+  condition_row(9);
+  return Next::go_on;
+}
+
+// 750-795: balance the continued (VLO to V1) and aborted (V1 to stop)
+// distances by moving V1 along the secant of their difference.
+Next TakeoffRun::balance() {
+  const double continued = seg2_ + seg3_;
+  if (continued <= seg5_ && ibal_ == 0) {
+    out_.status = TakeoffStatus::balanced_at_vmcg;
+  } else if (std::abs(continued - seg5_) <= balance_tolerance_ft) {
+    out_.status = TakeoffStatus::balanced;
+  } else if (ibal_ > max_balance_iterations) {
+    out_.status = TakeoffStatus::not_balanced;
+    log_.warn("FIELD_NOT_BALANCED", Severity::error,
+              "FIELD NOT BALANCED after " + std::to_string(ibal_) + " iterations: continued and aborted differ by " +
+                  format_fixed(continued - seg5_, 2) + " FT");
+    return Next::go_on;
+  } else {
+    double v_new, d3, d4;
+    if (ibal_ == 0) {
+      v_old_ = v1_fps_;
+      d1_ = continued;
+      d2_ = seg5_;
+      v_new = v1_fps_ + 10.0;
+      d3 = d1_ * (vlof_fps_ - v_new) / (vlof_fps_ - v_old_);
+      d4 = d2_ * v_new / v_old_;
+    } else {
+      d3 = continued;
+      d4 = seg5_;
+      v_new = v1_fps_;
+    }
+    ++ibal_;
+    v1_fps_ = v_old_ + ((d2_ - d1_) * (v_new - v_old_) / (d3 + d2_ - d1_ - d4));
+    if (ibal_ != 1) {
+      v_old_ = v_new;
+      d1_ = d3;
+      d2_ = d4;
+    }
+    if (!std::isfinite(v1_fps_) || v1_fps_ <= 0.0) {
+      fail(TakeoffStatus::not_balanced, "BALANCE_DIVERGED",
+           "the balancing iteration produced no usable engine failure speed");
+      return Next::stop;
+    }
+    log_.warn("FIELD_NOT_BALANCED", Severity::info,
+              "FIELD NOT BALANCED     NEW V1 SPEED = " + format_fixed(v1_fps_ * knots_per_fps, 2) + " KTS");
+    log_.set_iteration(ibal_);
+    return Next::retry;
+  }
+  log_.warn("FIELD_BALANCED", Severity::info, "FIELD BALANCED IN " + std::to_string(ibal_) + " ITERATIONS");
+  return Next::go_on;
+}
+
+// 800-840: all engines from V = 0 to V1.
+Next TakeoffRun::ground_run_to_v1() {
+  s_.step_s = ground_run_step_s;
+  at_runway();
+  s_.time_s = s_.xe_ft = s_.ze_ft = 0.0;
+  s_.theta_rad = 0.0;
+  s_.throttle = 1.0;
+  s_.engines_operating += 1.0;
+  s_.engine_mode = 0;
+  s_.friction = rules_.rolling_friction;
+  s_.dumpers_on = false;
+  s_.reverse_on = false;
+  s_.xe_dot = s_.headwind_fps;
+  s_.ze_dot = 0.0;
+  s_.pitch_rate_rps = 0.0;
+  s_.gill_pass = 1;
+  log_.start_segment();
+  double previous_fps;
+  do {
+    previous_fps = s_.airspeed_fps;
+    if (!step(EomMode::ground, 10)) {
+      fail(TakeoffStatus::integration_limit, "INTEGRATION_LIMIT", "the ground run never reached V1");
+      return Next::stop;
+    }
+  } while (s_.airspeed_fps < v1_fps_);
+  if (s_.airspeed_fps > v1_fps_) {
+    const double dt = -s_.step_s * (s_.airspeed_fps - v1_fps_) / (s_.airspeed_fps - previous_fps);
+    s_.xe_ft += ((s_.airspeed_fps + v1_fps_) * 0.5 - s_.headwind_fps) * dt;
+    s_.time_s += dt;
+    s_.airspeed_fps = v1_fps_;
+  }
+  seg1_ = s_.xe_ft;
+  time1_ = s_.time_s;
+  condition_row(11);
+  return Next::go_on;
+}
+
+// 950: the summary.
+void TakeoffRun::summarize() {
+  out_.v1_kt = v1_fps_ * knots_per_fps;
+  out_.vr_kt = vr_fps_ * knots_per_fps;
+  out_.vlof_kt = vlof_fps_ * knots_per_fps;
+  out_.vstall_kt = s_.stall_speed_fps * knots_per_fps;
+  out_.vmcg_kt = rules_.vmcg_kt;
+  out_.vmca_kt = rules_.vmca_kt;
+  out_.continued_distance_ft = seg1_ + seg2_ + seg3_;
+  out_.continued_time_s = time1_ + time2_ + time3_;
+  out_.aborted_distance_ft = seg1_ + seg5_;
+  out_.aborted_time_s = time1_ + time5_;
+  out_.balanced_field_length_ft = std::max(out_.continued_distance_ft, out_.aborted_distance_ft);
+  out_.ground_run_to_v1_ft = seg1_;
+  out_.ground_run_to_v1_s = time1_;
+  out_.rotation_ft = seg2_;
+  out_.rotation_s = time2_;
+  out_.v1_to_vr_ft = seg3_;
+  out_.v1_to_vr_s = time3_;
+  out_.stop_from_v1_ft = seg5_;
+  out_.stop_from_v1_s = time5_;
+  out_.balance_iterations = ibal_;
+  out_.liftoff_alpha_deg = liftoff_alpha_rad_ * degrees_per_radian;
+  out_.liftoff_speed_set_by_stall = stall_governs_;
+  out_.liftoff_speed_factor = stall_governs_ ? vlof_fps_ / s_.stall_speed_fps : vlof_fps_ / vmca_fps_;
+  if (v1_fps_ < vmcg_fps_)
+    log_.warn("V1_BELOW_VMCG", Severity::warning, "the balanced V1 is below the ground minimum control speed");
+}
+
+TakeoffResult TakeoffRun::run() {
+  at_runway();
+  vmca_fps_ = rules_.vmca_kt * fps_per_knot;
+  vmcg_fps_ = rules_.vmcg_kt * fps_per_knot;
+  v1_fps_ = vmcg_fps_;
+  set_liftoff_speed();
+  for (;;) {
+    if (log_.past_deadline()) {
+      out_.status = TakeoffStatus::deadline_exceeded;
+      log_.warn("DEADLINE_EXCEEDED", Severity::error, "the compute deadline passed before the run finished");
+      return out_;
+    }
+    if (liftoff_alpha() == Next::stop) return out_;
+    climb_at_liftoff();
+    const Next rotation = rotation_to_vr();
+    if (rotation == Next::stop) return out_;
+    if (rotation == Next::retry) continue;
+    if (acceleration_vr_to_v1() == Next::stop) return out_;
+    if (abort_to_stop() == Next::stop) return out_;
+    const Next balanced = balance();
+    if (balanced == Next::stop) return out_;
+    if (balanced == Next::go_on) break;
+  }
+  if (ground_run_to_v1() == Next::stop) return out_;
+  summarize();
+  return out_;
+}
+
+}  // namespace
+
+TakeoffResult solve_takeoff(const Aircraft& aircraft, const Conditions& conditions, const TakeoffRules& rules,
+                            const SolveOptions& options) {
+  validate(conditions);
+  validate(rules);
+  return TakeoffRun(aircraft, conditions, rules, options).run();
+}
+
+}  // namespace milstol
