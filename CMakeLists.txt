@@ -11,10 +11,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(MILSTOL_BUILD_TESTS "Build the test suite" ON)
-option(MILSTOL_BUILD_SERVER "Build the api library, the HTTP server and the CLI" OFF)
+option(MILSTOL_BUILD_SERVER "Build the api library, the HTTP server and the CLI" ON)
 option(MILSTOL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
+  # GCC 12 reports false array-bounds errors inside nlohmann::json's std::map.
+  add_compile_options(-Wno-array-bounds -Wno-stringop-overflow)
+endif()
 if(MILSTOL_WARNINGS_AS_ERRORS)
   add_compile_options(-Werror)
 endif()

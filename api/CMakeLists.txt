@@ -1,0 +1,17 @@
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(OpenSSL REQUIRED)
+
+add_library(milstol_api
+  src/deck.cpp
+  src/hashing.cpp
+  src/json_reader.cpp
+  src/request_body.cpp
+  src/service.cpp
+  src/wire.cpp
+)
+add_library(milstol::api ALIAS milstol_api)
+target_include_directories(milstol_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(milstol_api PUBLIC milstol::core nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto Threads::Threads)
+target_compile_definitions(milstol_api PUBLIC JSON_DIAGNOSTICS=1)
+find_package(Threads REQUIRED)

@@ -1,0 +1,73 @@
+#pragma once
+// The service behind the HTTP routes, free of HTTP: each call takes a request
+// body and returns the status, content type and body to send. Bad input is
+// thrown as Problem; the caller turns it into problem+json.
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "milstol/aircraft.hpp"
+#include "milstol/api/lru_cache.hpp"
+#include "milstol/api/problem.hpp"
+
+namespace milstol::api {
+
+struct ServiceConfig {
+  size_t aircraft_cache_bytes = 64u << 20;
+  size_t result_cache_bytes = 64u << 20;
+  size_t max_grid_cases = 2000;
+  size_t max_json_depth = 32;
+  std::chrono::milliseconds compute_deadline{5000};
+  unsigned matrix_threads = 0;  // 0: one per core
+};
+
+struct Response {
+  int status = 200;
+  std::string content_type = "application/json";
+  std::string body;
+  std::vector<std::pair<std::string, std::string>> headers;
+};
+
+struct StoredAircraft {
+  std::string id;
+  std::string canonical;  // the canonical JSON, also what GET returns
+  std::shared_ptr<const Aircraft> aircraft;
+  bool builtin = false;
+};
+
+struct ServiceStats {
+  LruCache<StoredAircraft>::Stats aircraft_cache;
+  LruCache<std::string>::Stats result_cache;
+  unsigned long long solves_takeoff, solves_landing, balance_iterations, stall_iterations, not_converged;
+};
+
+class Service {
+ public:
+  explicit Service(ServiceConfig config = {});
+
+  Response post_aircraft(std::string_view body);
+  Response get_aircraft(const std::string& id, std::string_view if_none_match);
+  Response list_aircraft() const;
+  Response takeoff(std::string_view body, const std::string& path_aircraft_id = {});
+  Response landing(std::string_view body, const std::string& path_aircraft_id = {});
+  Response matrix(std::string_view body, const std::string& path_aircraft_id = {});
+  Response deck(std::string_view body);
+
+  ServiceStats stats() const;
+  const ServiceConfig& config() const { return config_; }
+
+  static constexpr const char* sample_aircraft_id = "milstol-1973-sample";
+  struct Impl;
+
+ private:
+  ServiceConfig config_;
+  std::shared_ptr<Impl> impl_;
+};
+
+Response problem_response(const Problem& p);
+
+}  // namespace milstol::api

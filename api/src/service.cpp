@@ -1,0 +1,488 @@
+#include "milstol/api/service.hpp"
+
+#include <algorithm>
+#include <thread>
+#include <unordered_map>
+
+#include "json_reader.hpp"
+#include "milstol/api/deck.hpp"
+#include "milstol/api/hashing.hpp"
+#include "milstol/api/wire.hpp"
+#include "milstol/errors.hpp"
+#include "milstol/reference_case.hpp"
+#include "milstol/solver.hpp"
+#include "request_body.hpp"
+
+namespace milstol::api {
+
+namespace {
+
+Response json_response(int status, const json& body) {
+  Response r;
+  r.status = status;
+  r.body = body.dump();
+  return r;
+}
+
+Problem unknown_aircraft(const std::string& id) {
+  return Problem(404, "unknown-aircraft", "Unknown aircraft id",
+                 "/aircraft_id: aircraft " + id +
+                     " is not stored here (never sent, or evicted from the cache, or this replica restarted): "
+                     "POST its definition to /v1/aircraft again, or send it inline as \"aircraft\"",
+                 "/aircraft_id");
+}
+
+std::string result_key(const char* phase, const std::string& aircraft, const json& conditions, const json& rules,
+                       const json& history) {
+  return sha256_hex(std::string(phase) + "\n" + aircraft + "\n" + conditions.dump() + "\n" + rules.dump() + "\n" +
+                    history.dump());
+}
+
+}  // namespace
+
+struct Service::Impl {
+  explicit Impl(const ServiceConfig& c) : config(c), aircraft(c.aircraft_cache_bytes), results(c.result_cache_bytes) {}
+
+  ServiceConfig config;
+  LruCache<StoredAircraft> aircraft;
+  std::unordered_map<std::string, std::shared_ptr<const StoredAircraft>> builtins;
+  LruCache<std::string> results;
+  std::atomic<unsigned long long> solves_takeoff{0}, solves_landing{0}, balance_iterations{0}, stall_iterations{0},
+      not_converged{0};
+
+  SolveOptions solve_options(bool history) const {
+    SolveOptions o;
+    o.record_history = history;
+    o.deadline = std::chrono::steady_clock::now() + config.compute_deadline;
+    return o;
+  }
+
+  // Validates, builds and stores a definition; `created` says whether it was new.
+  std::shared_ptr<const StoredAircraft> store(AircraftDefinition definition, const std::string& pointer,
+                                              bool* created = nullptr) {
+    const std::string id = aircraft_id(definition);
+    if (auto b = find_builtin(id)) {
+      if (created) *created = false;
+      return b;
+    }
+    if (auto found = aircraft.find(id)) {
+      if (created) *created = false;
+      return found;
+    }
+    auto stored = std::make_shared<StoredAircraft>();
+    stored->id = id;
+    stored->canonical = canonical_json(definition);
+    try {
+      stored->aircraft = Aircraft::build(std::move(definition));
+    } catch (const InvalidInput& e) {
+      throw invalid_field(pointer + "/" + e.field(), e.rule());
+    }
+    const size_t bytes = stored->canonical.size() * 3 + 1024;  // JSON plus the built tables
+    const bool inserted = aircraft.insert(id, stored, bytes);
+    if (created) *created = inserted;
+    return stored;
+  }
+
+  std::shared_ptr<const StoredAircraft> find_builtin(const std::string& id) const {
+    const auto it = builtins.find(id);
+    return it == builtins.end() ? nullptr : it->second;
+  }
+
+  std::shared_ptr<const StoredAircraft> find(const std::string& id) {
+    if (auto b = find_builtin(id)) return b;
+    return aircraft.find(id);
+  }
+
+  // "aircraft" inline, "aircraft_id", or the id in the path: exactly one source.
+  std::shared_ptr<const StoredAircraft> resolve(ObjectReader& r, const std::string& path_id) {
+    const bool inline_definition = r.has("aircraft");
+    const bool by_id = r.has("aircraft_id");
+    if (!path_id.empty()) {
+      if (inline_definition)
+        throw invalid_field(r.pointer_of("aircraft"), "must not be given when the path names the aircraft");
+      if (by_id && r.string("aircraft_id", "", 100) != path_id)
+        throw invalid_field(r.pointer_of("aircraft_id"), "differs from the aircraft id in the path");
+      auto found = find(path_id);
+      if (!found) throw unknown_aircraft(path_id);
+      return found;
+    }
+    if (inline_definition && by_id)
+      throw invalid_field("/aircraft_id", "give either \"aircraft\" or \"aircraft_id\", not both");
+    if (inline_definition) return store(parse_aircraft(r.raw("aircraft"), r.pointer_of("aircraft")), "/aircraft");
+    if (!by_id) throw invalid_field("/aircraft", "is required (or \"aircraft_id\")");
+    const std::string id = r.string("aircraft_id", "", 100);
+    auto found = find(id);
+    if (!found) throw unknown_aircraft(id);
+    return found;
+  }
+
+  void count(const TakeoffResult& t) {
+    ++solves_takeoff;
+    balance_iterations += static_cast<unsigned long long>(t.balance_iterations);
+    stall_iterations += static_cast<unsigned long long>(t.stall_iterations);
+    if (t.status != TakeoffStatus::balanced && t.status != TakeoffStatus::balanced_at_vmcg) ++not_converged;
+  }
+  void count(const LandingResult& l) {
+    ++solves_landing;
+    stall_iterations += static_cast<unsigned long long>(l.stall_iterations);
+    if (l.status != LandingStatus::ok) ++not_converged;
+  }
+
+  // The result JSON for one case, from the cache or solved now.
+  std::shared_ptr<const std::string> takeoff_result(const StoredAircraft& a, const Conditions& c,
+                                                    const TakeoffRules& rules, const HistoryOptions& h,
+                                                    bool* hit) {
+    const std::string key = result_key("takeoff", a.id, to_json(c), to_json(rules), to_json(h));
+    if (auto cached = results.find(key)) {
+      *hit = true;
+      return cached;
+    }
+    *hit = false;
+    const TakeoffResult r = solve_takeoff(*a.aircraft, c, rules, solve_options(h.detail != HistoryDetail::none));
+    count(r);
+    auto body = std::make_shared<const std::string>(to_json(r, h).dump());
+    results.insert(key, body, body->size() + key.size() + 64);
+    return body;
+  }
+
+  std::shared_ptr<const std::string> landing_result(const StoredAircraft& a, const Conditions& c,
+                                                    const LandingRules& rules, const HistoryOptions& h,
+                                                    bool* hit) {
+    const std::string key = result_key("landing", a.id, to_json(c), to_json(rules), to_json(h));
+    if (auto cached = results.find(key)) {
+      *hit = true;
+      return cached;
+    }
+    *hit = false;
+    const LandingResult r = solve_landing(*a.aircraft, c, rules, solve_options(h.detail != HistoryDetail::none));
+    count(r);
+    auto body = std::make_shared<const std::string>(to_json(r, h).dump());
+    results.insert(key, body, body->size() + key.size() + 64);
+    return body;
+  }
+};
+
+Service::Service(ServiceConfig config) : config_(config), impl_(std::make_shared<Impl>(config)) {
+  AircraftDefinition sample = reference::sample_aircraft();
+  auto stored = std::make_shared<StoredAircraft>();
+  stored->id = sample_aircraft_id;
+  stored->canonical = canonical_json(sample);
+  stored->aircraft = Aircraft::build(std::move(sample));
+  stored->builtin = true;
+  impl_->builtins[stored->id] = stored;
+}
+
+Response problem_response(const Problem& p) {
+  json body{{"type", "urn:milstol:problem:" + p.type},
+            {"title", p.title},
+            {"status", p.status},
+            {"detail", p.detail}};
+  if (!p.pointer.empty()) body["pointer"] = p.pointer;
+  if (p.line > 0) body["line"] = p.line;
+  Response r;
+  r.status = p.status;
+  r.content_type = "application/problem+json";
+  r.body = body.dump();
+  return r;
+}
+
+Response Service::post_aircraft(std::string_view body) {
+  const json j = parse_request_body(body, config_.max_json_depth);
+  bool created = false;
+  const auto stored = impl_->store(parse_aircraft(j, ""), "", &created);
+  Response r = json_response(created ? 201 : 200, json{{"id", stored->id},
+                                                       {"created", created},
+                                                       {"href", "/v1/aircraft/" + stored->id}});
+  r.headers.emplace_back("Location", "/v1/aircraft/" + stored->id);
+  r.headers.emplace_back("ETag", "\"" + stored->id + "\"");
+  return r;
+}
+
+Response Service::get_aircraft(const std::string& id, std::string_view if_none_match) {
+  const auto stored = impl_->find(id);
+  if (!stored) throw unknown_aircraft(id);
+  const std::string etag = "\"" + stored->id + "\"";
+  Response r;
+  r.headers.emplace_back("ETag", etag);
+  r.headers.emplace_back("Cache-Control", "public, max-age=31536000, immutable");
+  if (if_none_match == etag || if_none_match == "*" || if_none_match == stored->id) {
+    r.status = 304;
+    r.content_type.clear();
+    return r;
+  }
+  r.body = stored->canonical;
+  return r;
+}
+
+Response Service::list_aircraft() const {
+  json builtins = json::array();
+  for (const auto& [id, a] : impl_->builtins)
+    builtins.push_back({{"id", id}, {"name", a->aircraft->definition().name}, {"href", "/v1/aircraft/" + id}});
+  json stored = json::array();
+  for (const std::string& id : impl_->aircraft.keys()) stored.push_back(id);
+  return json_response(200, json{{"builtin", builtins}, {"stored", stored}});
+}
+
+namespace {
+
+struct PhaseRequest {
+  std::shared_ptr<const StoredAircraft> aircraft;
+  Conditions conditions;
+  HistoryOptions history;
+};
+
+PhaseRequest read_common(Service::Impl& impl, ObjectReader& r, const std::string& path_id) {
+  PhaseRequest p;
+  p.aircraft = impl.resolve(r, path_id);
+  if (!r.has("conditions")) throw invalid_field("/conditions", "is required");
+  p.conditions = parse_conditions(r.raw("conditions"), "/conditions");
+  if (r.has("options")) p.history = parse_history_options(r.raw("options"), "/options");
+  return p;
+}
+
+Response phase_response(const PhaseRequest& p, const json& rules, const std::string& result, bool hit) {
+  std::string body = json{{"aircraft_id", p.aircraft->id}, {"conditions", to_json(p.conditions)}, {"rules", rules}}
+                         .dump();
+  body.pop_back();  // splice the cached result in without parsing it again
+  body += ",\"result\":" + result + "}";
+  Response r;
+  r.body = std::move(body);
+  r.headers.emplace_back("X-Cache", hit ? "hit" : "miss");
+  return r;
+}
+
+}  // namespace
+
+Response Service::takeoff(std::string_view body, const std::string& path_id) {
+  const json j = parse_request_body(body, config_.max_json_depth);
+  ObjectReader r(j, "");
+  PhaseRequest p = read_common(*impl_, r, path_id);
+  if (!r.has("rules")) throw invalid_field("/rules", "is required (at least \"vmcg_kt\")");
+  const TakeoffRules rules = parse_takeoff_rules(r.raw("rules"), "/rules");
+  r.finish();
+  bool hit = false;
+  const auto result = impl_->takeoff_result(*p.aircraft, p.conditions, rules, p.history, &hit);
+  return phase_response(p, to_json(rules), *result, hit);
+}
+
+Response Service::landing(std::string_view body, const std::string& path_id) {
+  const json j = parse_request_body(body, config_.max_json_depth);
+  ObjectReader r(j, "");
+  PhaseRequest p = read_common(*impl_, r, path_id);
+  const LandingRules rules = r.has("rules") ? parse_landing_rules(r.raw("rules"), "/rules") : LandingRules{};
+  r.finish();
+  bool hit = false;
+  const auto result = impl_->landing_result(*p.aircraft, p.conditions, rules, p.history, &hit);
+  return phase_response(p, to_json(rules), *result, hit);
+}
+
+namespace {
+
+struct Grid {
+  std::vector<double> weights_lb, altitudes_ft, headwinds_kt;
+  std::vector<AtmosphereSpec> atmospheres;
+  std::optional<TakeoffRules> takeoff;
+  std::optional<LandingRules> landing;
+  size_t size() const { return weights_lb.size() * altitudes_ft.size() * headwinds_kt.size() * atmospheres.size(); }
+};
+
+// Checks every value of the grid axes with the core's rules, naming the
+// element that breaks one.
+void validate_axis(const std::vector<double>& values, const std::string& pointer,
+                   const std::function<Conditions(double)>& make) {
+  for (size_t i = 0; i < values.size(); ++i) {
+    try {
+      validate(make(values[i]));
+    } catch (const InvalidInput& e) {
+      throw invalid_field(pointer + "/" + std::to_string(i), e.rule());
+    }
+  }
+}
+
+Grid read_grid(ObjectReader& r, size_t max_cases) {
+  Grid g;
+  constexpr size_t max_axis = 1000;
+  g.weights_lb = r.numbers("weights_lb", true, max_axis);
+  g.altitudes_ft = r.has("runway_altitudes_ft") ? r.numbers("runway_altitudes_ft", true, max_axis)
+                                                : std::vector<double>{0.0};
+  g.headwinds_kt = r.has("headwinds_kt") ? r.numbers("headwinds_kt", true, max_axis) : std::vector<double>{0.0};
+  if (r.has("atmospheres")) {
+    const json& list = r.raw("atmospheres");
+    if (!list.is_array() || list.size() > 20)
+      throw invalid_field("/atmospheres", "must be an array of at most 20 atmospheres");
+    for (size_t i = 0; i < list.size(); ++i)
+      g.atmospheres.push_back(parse_atmosphere(list[i], "/atmospheres/" + std::to_string(i)));
+  } else {
+    g.atmospheres.push_back({});
+  }
+  for (const char* axis : {"weights_lb", "runway_altitudes_ft", "headwinds_kt", "atmospheres"}) {
+    const bool empty = (std::string(axis) == "weights_lb" && g.weights_lb.empty()) ||
+                       (std::string(axis) == "runway_altitudes_ft" && g.altitudes_ft.empty()) ||
+                       (std::string(axis) == "headwinds_kt" && g.headwinds_kt.empty()) ||
+                       (std::string(axis) == "atmospheres" && g.atmospheres.empty());
+    if (empty) throw invalid_field("/" + std::string(axis), "must not be empty");
+  }
+  if (r.has("takeoff_rules")) g.takeoff = parse_takeoff_rules(r.raw("takeoff_rules"), "/takeoff_rules");
+  if (r.has("landing_rules")) g.landing = parse_landing_rules(r.raw("landing_rules"), "/landing_rules");
+  if (!g.takeoff && !g.landing)
+    throw invalid_field("/takeoff_rules", "give \"takeoff_rules\", \"landing_rules\" or both");
+  if (g.size() > max_cases)
+    throw Problem(422, "grid-too-large", "The grid has more cases than this service solves in one request",
+                  "/weights_lb: the grid has " + std::to_string(g.size()) + " cases; at most " + std::to_string(max_cases) +
+                      " (split it into several requests)",
+                  "/weights_lb");
+  validate_axis(g.weights_lb, "/weights_lb", [](double w) { return Conditions{w, 0, 0, {}}; });
+  validate_axis(g.headwinds_kt, "/headwinds_kt", [](double v) { return Conditions{1000, 0, v, {}}; });
+  for (const AtmosphereSpec& atm : g.atmospheres)
+    validate_axis(g.altitudes_ft, "/runway_altitudes_ft", [&](double h) { return Conditions{1000, h, 0, atm}; });
+  return g;
+}
+
+// Runs `work(i)` for i in [0, n) on up to `threads` threads.
+void parallel_for(size_t n, unsigned threads, const std::function<void(size_t)>& work) {
+  threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(n)));
+  if (threads == 1) {
+    for (size_t i = 0; i < n; ++i) work(i);
+    return;
+  }
+  std::atomic<size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto worker = [&] {
+    for (size_t i = next++; i < n; i = next++) {
+      try {
+        work(i);
+      } catch (...) {
+        std::lock_guard lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace
+
+namespace {
+
+json solve_grid(Service::Impl& impl, const StoredAircraft& a, const Grid& g, unsigned threads, size_t* hits) {
+  struct Case {
+    Conditions conditions;
+    std::shared_ptr<const std::string> takeoff, landing;
+  };
+  std::vector<Case> cases;
+  cases.reserve(g.size());
+  for (const AtmosphereSpec& atm : g.atmospheres)
+    for (double wind : g.headwinds_kt)
+      for (double h : g.altitudes_ft)
+        for (double w : g.weights_lb) cases.push_back({Conditions{w, h, wind, atm}, nullptr, nullptr});
+  std::atomic<size_t> hit_count{0};
+  parallel_for(cases.size(), threads, [&](size_t i) {
+    bool hit = false;
+    if (g.takeoff) {
+      cases[i].takeoff = impl.takeoff_result(a, cases[i].conditions, *g.takeoff, {}, &hit);
+      hit_count += hit;
+    }
+    if (g.landing) {
+      cases[i].landing = impl.landing_result(a, cases[i].conditions, *g.landing, {}, &hit);
+      hit_count += hit;
+    }
+  });
+  *hits += hit_count;
+  json out = json::array();
+  for (const Case& c : cases) {
+    json item = to_json(c.conditions);
+    if (c.takeoff) item["takeoff"] = json::parse(*c.takeoff);
+    if (c.landing) item["landing"] = json::parse(*c.landing);
+    out.push_back(std::move(item));
+  }
+  return out;
+}
+
+}  // namespace
+
+Response Service::matrix(std::string_view body, const std::string& path_id) {
+  const json j = parse_request_body(body, config_.max_json_depth);
+  ObjectReader r(j, "");
+  const auto aircraft = impl_->resolve(r, path_id);
+  const Grid g = read_grid(r, config_.max_grid_cases);
+  r.finish();
+  const unsigned threads = config_.matrix_threads ? config_.matrix_threads : std::thread::hardware_concurrency();
+  size_t hits = 0;
+  json out{{"aircraft_id", aircraft->id}, {"count", g.size()}};
+  if (g.takeoff) out["takeoff_rules"] = to_json(*g.takeoff);
+  if (g.landing) out["landing_rules"] = to_json(*g.landing);
+  out["cases"] = solve_grid(*impl_, *aircraft, g, threads, &hits);
+  Response resp = json_response(200, out);
+  resp.headers.emplace_back("X-Cache-Hits", std::to_string(hits));
+  return resp;
+}
+
+Response Service::deck(std::string_view body) {
+  Deck d;
+  try {
+    d = read_deck(body);
+  } catch (const DeckError& e) {
+    Problem p(422, "deck-syntax", "The input deck could not be read", e.what());
+    p.line = e.line();
+    throw p;
+  }
+  size_t total = 0;
+  for (const DeckRun& run : d.runs) total += run.weights_lb.size() * run.runway_altitudes_ft.size();
+  if (total > config_.max_grid_cases)
+    throw Problem(422, "grid-too-large", "The deck asks for more cases than this service solves in one request",
+                  "the deck has " + std::to_string(total) + " cases; at most " + std::to_string(config_.max_grid_cases));
+  json runs = json::array();
+  size_t hits = 0;
+  for (size_t i = 0; i < d.runs.size(); ++i) {
+    const DeckRun& run = d.runs[i];
+    const std::string where = "/runs/" + std::to_string(i);
+    std::shared_ptr<const StoredAircraft> stored;
+    try {
+      stored = impl_->store(run.aircraft, where + "/aircraft");
+    } catch (Problem& p) {
+      p.detail = "deck line " + std::to_string(run.line) + ": " + p.detail;
+      p.line = run.line;
+      throw;
+    }
+    Grid g;
+    g.weights_lb = run.weights_lb;
+    g.altitudes_ft = run.runway_altitudes_ft;
+    g.headwinds_kt = {run.headwind_kt};
+    g.atmospheres = {run.atmosphere};
+    const bool is_takeoff = run.kind == DeckRun::Kind::takeoff;
+    if (is_takeoff) g.takeoff = run.takeoff_rules;
+    else g.landing = run.landing_rules;
+    try {
+      if (g.takeoff) validate(*g.takeoff);
+      if (g.landing) validate(*g.landing);
+      for (double h : g.altitudes_ft)
+        for (double w : g.weights_lb) validate(Conditions{w, h, run.headwind_kt, run.atmosphere});
+    } catch (const InvalidInput& e) {
+      Problem p = invalid_field(where + "/" + e.field(), e.rule());
+      p.detail = "deck line " + std::to_string(run.line) + ": " + p.detail;
+      p.line = run.line;
+      throw p;
+    }
+    json item{{"kind", is_takeoff ? "takeoff" : "landing"}, {"line", run.line}, {"aircraft_id", stored->id}};
+    item[is_takeoff ? "takeoff_rules" : "landing_rules"] =
+        is_takeoff ? to_json(run.takeoff_rules) : to_json(run.landing_rules);
+    item["cases"] = solve_grid(*impl_, *stored, g, 1, &hits);
+    runs.push_back(std::move(item));
+  }
+  return json_response(200, json{{"engine_id", d.engine_id},
+                                 {"titles", {d.title1, d.title2}},
+                                 {"runs", runs}});
+}
+
+ServiceStats Service::stats() const {
+  return {impl_->aircraft.stats(),         impl_->results.stats(),        impl_->solves_takeoff.load(),
+          impl_->solves_landing.load(),    impl_->balance_iterations.load(), impl_->stall_iterations.load(),
+          impl_->not_converged.load()};
+}
+
+}  // namespace milstol::api

@@ -1,0 +1,33 @@
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(spdlog REQUIRED)
+find_package(Threads REQUIRED)
+
+# Files the binary carries, "served-path=source" joined by "|".
+file(GLOB MILSTOL_WEB_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/*)
+set(MILSTOL_EMBEDDED "/openapi.yaml=${PROJECT_SOURCE_DIR}/openapi.yaml")
+set(MILSTOL_EMBED_SOURCES ${PROJECT_SOURCE_DIR}/openapi.yaml)
+foreach(f IN LISTS MILSTOL_WEB_FILES)
+  get_filename_component(name ${f} NAME)
+  string(APPEND MILSTOL_EMBEDDED "|/${name}=${f}")
+  list(APPEND MILSTOL_EMBED_SOURCES ${f})
+endforeach()
+set(embedded_cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_files.cpp)
+add_custom_command(
+  OUTPUT ${embedded_cpp}
+  COMMAND ${CMAKE_COMMAND} "-DFILES=${MILSTOL_EMBEDDED}" -DOUTPUT=${embedded_cpp} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+  VERBATIM
+  DEPENDS ${MILSTOL_EMBED_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+  COMMENT "Embedding openapi.yaml and the web page")
+
+add_executable(milstol-server
+  src/main.cpp
+  src/config.cpp
+  src/http_server.cpp
+  src/metrics.cpp
+  src/request_log.cpp
+  ${embedded_cpp}
+)
+target_include_directories(milstol-server PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(milstol-server PRIVATE milstol::api PkgConfig::HTTPLIB spdlog::spdlog Threads::Threads)
+install(TARGETS milstol-server RUNTIME DESTINATION bin)

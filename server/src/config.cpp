@@ -1,0 +1,123 @@
+#include "config.hpp"
+
+#include <cstdlib>
+#include <stdexcept>
+#include <string_view>
+
+namespace milstol::server {
+namespace {
+
+long long parse_integer(const std::string& name, const std::string& text, long long lo, long long hi) {
+  size_t used = 0;
+  long long v = 0;
+  try {
+    v = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || v < lo || v > hi)
+    throw std::invalid_argument(name + " must be a whole number from " + std::to_string(lo) + " to " +
+                                std::to_string(hi) + " (got \"" + text + "\")");
+  return v;
+}
+
+struct Setting {
+  const char* flag;
+  const char* env;
+  const char* help;
+  void (*apply)(ServerConfig&, const std::string& name, const std::string& value);
+};
+
+const Setting settings[] = {
+    {"--host", "MILSTOL_HOST", "address to listen on (0.0.0.0)",
+     [](ServerConfig& c, const std::string&, const std::string& v) { c.host = v; }},
+    {"--port", "MILSTOL_PORT", "TCP port (8080)",
+     [](ServerConfig& c, const std::string& n, const std::string& v) {
+       c.port = static_cast<int>(parse_integer(n, v, 0, 65535));
+     }},
+    {"--threads", "MILSTOL_THREADS", "connection worker threads (64)",
+     [](ServerConfig& c, const std::string& n, const std::string& v) {
+       c.threads = static_cast<int>(parse_integer(n, v, 1, 4096));
+     }},
+    {"--compute-slots", "MILSTOL_COMPUTE_SLOTS", "solves at once, 0 = one per core (0)",
+     [](ServerConfig& c, const std::string& n, const std::string& v) {
+       c.compute_slots = static_cast<int>(parse_integer(n, v, 0, 1024));
+     }},
+    {"--max-body-bytes", "MILSTOL_MAX_BODY_BYTES", "largest request body (8388608)",
+     [](ServerConfig& c, const std::string& n, const std::string& v) {
+       c.max_body_bytes = static_cast<size_t>(parse_integer(n, v, 1024, 1LL << 30));
+     }},
+    {"--max-in-flight", "MILSTOL_MAX_IN_FLIGHT", "requests in progress before 503 (512)",
+     [](ServerConfig& c, const std::string& n, const std::string& v) {
+       c.max_in_flight = static_cast<size_t>(parse_integer(n, v, 1, 1000000));
+     }},
+    {"--aircraft-cache-bytes", "MILSTOL_AIRCRAFT_CACHE_BYTES", "aircraft store size (67108864)",
+     [](ServerConfig& c, const std::string& n, const std::string& v) {
+       c.service.aircraft_cache_bytes = static_cast<size_t>(parse_integer(n, v, 0, 1LL << 40));
+     }},
+    {"--result-cache-bytes", "MILSTOL_RESULT_CACHE_BYTES", "result cache size (67108864)",
+     [](ServerConfig& c, const std::string& n, const std::string& v) {
+       c.service.result_cache_bytes = static_cast<size_t>(parse_integer(n, v, 0, 1LL << 40));
+     }},
+    {"--max-grid-cases", "MILSTOL_MAX_GRID_CASES", "largest matrix or deck (2000)",
+     [](ServerConfig& c, const std::string& n, const std::string& v) {
+       c.service.max_grid_cases = static_cast<size_t>(parse_integer(n, v, 1, 1000000));
+     }},
+    {"--compute-deadline-ms", "MILSTOL_COMPUTE_DEADLINE_MS", "compute time per request (5000)",
+     [](ServerConfig& c, const std::string& n, const std::string& v) {
+       c.service.compute_deadline = std::chrono::milliseconds(parse_integer(n, v, 1, 600000));
+     }},
+    {"--keep-alive-timeout-s", "MILSTOL_KEEP_ALIVE_TIMEOUT_S", "idle keep-alive connection lifetime (5)",
+     [](ServerConfig& c, const std::string& n, const std::string& v) {
+       c.keep_alive_timeout = std::chrono::seconds(parse_integer(n, v, 1, 3600));
+     }},
+    {"--log-level", "MILSTOL_LOG_LEVEL", "trace, debug, info, warn, error, off (info)",
+     [](ServerConfig& c, const std::string& n, const std::string& v) {
+       static const std::string_view levels[] = {"trace", "debug", "info", "warn", "error", "off"};
+       for (auto l : levels)
+         if (v == l) {
+           c.log_level = v;
+           return;
+         }
+       throw std::invalid_argument(n + " must be trace, debug, info, warn, error or off");
+     }},
+    {"--static-dir", "MILSTOL_STATIC_DIR", "serve the web page from this folder (embedded copy)",
+     [](ServerConfig& c, const std::string&, const std::string& v) { c.static_dir = v; }},
+};
+
+}  // namespace
+
+std::string usage() {
+  std::string text = "usage: milstol-server [options]\n";
+  for (const Setting& s : settings)
+    text += "  " + std::string(s.flag) + " VALUE   (" + s.env + ") " + s.help + "\n";
+  return text;
+}
+
+ServerConfig load_config(int argc, char** argv) {
+  ServerConfig c;
+  for (const Setting& s : settings)
+    if (const char* v = std::getenv(s.env)) s.apply(c, s.env, v);
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const Setting* match = nullptr;
+    std::string value;
+    for (const Setting& s : settings) {
+      const std::string flag = s.flag;
+      if (arg == flag) {
+        if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
+        value = argv[++i];
+        match = &s;
+      } else if (arg.rfind(flag + "=", 0) == 0) {
+        value = arg.substr(flag.size() + 1);
+        match = &s;
+      }
+      if (match) break;
+    }
+    if (!match) throw std::invalid_argument("unknown option " + arg + "\n" + usage());
+    match->apply(c, match->flag, value);
+  }
+  return c;
+}
+
+}  // namespace milstol::server

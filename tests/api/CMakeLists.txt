@@ -1,0 +1,8 @@
+set(api_test_sources wire_test.cpp service_test.cpp)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/deck_test.cpp)
+  list(APPEND api_test_sources deck_test.cpp)
+endif()
+add_executable(api_tests ${api_test_sources})
+target_link_libraries(api_tests PRIVATE milstol::api milstol_test_support GTest::gtest_main)
+target_compile_definitions(api_tests PRIVATE MILSTOL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+gtest_discover_tests(api_tests DISCOVERY_TIMEOUT 60)
