@@ -424,7 +424,8 @@ class GroupParser {
     if (variable == nullptr) fail(name.line, "unknown variable " + name.text);
     const std::size_t first = read_subscript(*variable, name);
     const Token equals = lexer_.take();
-    if (equals.kind != TokenKind::equals) fail(equals.line, "expected = after " + name.text + ", found " + describe(equals));
+    if (equals.kind != TokenKind::equals)
+      fail(equals.line, "expected = after " + name.text + ", found " + describe(equals));
     const std::vector<double> values = read_values(*variable, first, name);
     store_.set(storage_key(group_, *variable), first, values);
   }
@@ -779,7 +780,8 @@ class DeckReader {
     const int line = number_of(next_line_);
     const std::optional<GroupStart> start = group_start(lines_[next_line_]);
     const std::string expected = "expected namelist " + std::string(group.name);
-    if (!start) throw DeckError(line, expected + ", found '" + std::string(trim(lines_[next_line_]).substr(0, 20)) + "'");
+    if (!start)
+      throw DeckError(line, expected + ", found '" + std::string(trim(lines_[next_line_]).substr(0, 20)) + "'");
     if (find_group(start->name) == nullptr) throw DeckError(line, "unknown namelist " + start->name);
     if (start->name != group.name) throw DeckError(line, expected + ", found namelist " + start->name);
 

@@ -234,8 +234,8 @@ TEST(DeckValues, IatmSelectsTheDay) {
   // No IATM: the standard day; IATM 5 without TEMP: 0 deg F, as the listing.
   EXPECT_EQ(read_deck("$MAIN NWT=1, WTL=1., NHF=1, HFL=0., INSEQ=7, EXSEQ=5 $").runs[0].atmosphere.day,
             DayType::standard);
-  EXPECT_EQ(read_deck("$MAIN NWT=1, WTL=1., NHF=1, HFL=0., IATM=5, INSEQ=7, EXSEQ=5 $").runs[0].atmosphere.temperature_F,
-            0.0);
+  const Deck user = read_deck("$MAIN NWT=1, WTL=1., NHF=1, HFL=0., IATM=5, INSEQ=7, EXSEQ=5 $");
+  EXPECT_EQ(user.runs[0].atmosphere.temperature_F, 0.0);
 }
 
 TEST(DeckValues, DefaultsAreTheListingsDataStatements) {
@@ -424,7 +424,8 @@ TEST(DeckErrors, UnknownOrUnexpectedGroup) {
 TEST(DeckErrors, BadNumber) {
   expect_error("$MAIN NWT=1, WTL=1.2.3, NHF=1, HFL=0., INSEQ=7, EXSEQ=5 $\n", 1,
                "bad number 1.2.3 for WTL in namelist MAIN");
-  expect_error("$MAIN NWT=1,\n WTL=12A, NHF=1, HFL=0., INSEQ=7, EXSEQ=5 $\n", 2, "bad number 12A for WTL in namelist MAIN");
+  expect_error("$MAIN NWT=1,\n WTL=12A, NHF=1, HFL=0., INSEQ=7, EXSEQ=5 $\n", 2,
+               "bad number 12A for WTL in namelist MAIN");
   expect_error("$MAIN NWT=1, WTL=1.E, NHF=1 $\n", 1, "bad number 1.E for WTL in namelist MAIN");
   expect_error("$MAIN NWT=1, WTL=1E400, NHF=1 $\n", 1, "bad number 1E400 for WTL in namelist MAIN");
   expect_error("$MAIN NWT=1, WTL='A', NHF=1 $\n", 1, "unexpected character ''' in namelist MAIN");
@@ -453,7 +454,8 @@ TEST(DeckErrors, InseqAndExseqEntries) {
                "error in namelist MAIN, INSEQ or EXSEQ: EXSEQ(2) = 4");
   expect_error("$MAIN NWT=1, WTL=1., NHF=1, HFL=0., EXSEQ=5 $\n", 1,
                "error in namelist MAIN, INSEQ or EXSEQ: INSEQ has no 7 to end the input");
-  expect_error("$MAIN NWT=1, WTL=1., NHF=1, HFL=0., INSEQ=2.5 $\n", 1, "INSEQ must be an integer, found 2.5 in namelist MAIN");
+  expect_error("$MAIN NWT=1, WTL=1., NHF=1, HFL=0., INSEQ=2.5 $\n", 1,
+               "INSEQ must be an integer, found 2.5 in namelist MAIN");
   expect_error("$MAIN NWT=1, WTL=1., NHF=1, HFL=0., INSEQ=9*7 $\n", 1, "INSEQ has more than 8 values in namelist MAIN");
 }
 
@@ -471,7 +473,8 @@ TEST(DeckErrors, TooFewTableValues) {
       "$MAIN NWT=1, WTL=1., NHF=1, HFL=0., INSEQ=4,7, EXSEQ=5 $\n"
       "$THT1 N=2, VKS=0.,1., THST=2*0., RDRG=2*0., TIDL=2*0., DWME=1. $\n",
       2, "namelist THT1: DWME has 1 values, N needs 2");
-  expect_error("$MAIN NWT=2, WTL=1., NHF=1, HFL=0., INSEQ=7, EXSEQ=5 $\n", 1, "namelist MAIN: WTL has 1 values, NWT needs 2");
+  expect_error("$MAIN NWT=2, WTL=1., NHF=1, HFL=0., INSEQ=7, EXSEQ=5 $\n", 1,
+               "namelist MAIN: WTL has 1 values, NWT needs 2");
   expect_error("$MAIN WTL=1., NHF=1, HFL=0., INSEQ=7, EXSEQ=5 $\n", 1,
                "namelist MAIN: NWT is not given (the number of weights)");
 }
@@ -499,7 +502,8 @@ TEST(DeckErrors, RepeatCount) {
 TEST(DeckErrors, SubscriptedAssignment) {
   expect_error("$MAIN NWT=1, WTL(0)=1. $\n", 1, "subscript 0 of WTL is not an integer from 1 to 10 in namelist MAIN");
   expect_error("$MAIN NWT=1, WTL(11)=1. $\n", 1, "subscript 11 of WTL is not an integer from 1 to 10 in namelist MAIN");
-  expect_error("$MAIN NWT=1, WTL(1.5)=1. $\n", 1, "subscript 1.5 of WTL is not an integer from 1 to 10 in namelist MAIN");
+  expect_error("$MAIN NWT=1, WTL(1.5)=1. $\n", 1,
+               "subscript 1.5 of WTL is not an integer from 1 to 10 in namelist MAIN");
   expect_error("$MAIN NWT=1, WTL(10)=1.,2. $\n", 1, "WTL has more than 10 values in namelist MAIN");
   expect_error("$MAIN NWT(1)=1 $\n", 1, "NWT is not an array in namelist MAIN");
   expect_error("$MAIN WTL(2=1. $\n", 1, "expected ) after the subscript of WTL in namelist MAIN");
