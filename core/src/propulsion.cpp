@@ -11,7 +11,7 @@ void evaluate_thrust(const Model& m, FlightState& s) {
   const double scale = m.aircraft.definition().propulsion.scale;
   const double speed_kt = s.airspeed_fps * constants::knots_per_fps;
   // All tables share the airspeed breakpoints: one search serves them all.
-  const Stencil at = find_stencil(t.max_gross_thrust_lb.x(), speed_kt);
+  const Stencil at = t.max_gross_thrust_lb.axis().find(speed_kt);
   double ram_drag = at.apply(t.ram_drag_lb.y().data());
   double thrust = at.apply(t.max_gross_thrust_lb.y().data());
   const double windmill = at.apply(t.windmill_drag_lb.y().data());

@@ -21,6 +21,18 @@ class RunLog {
   }
   void row(const Model& m, const FlightState& s, int segment, bool integration_step = false);
   void set_iteration(int iteration) { iteration_ = iteration; }
+  size_t row_count() const { return history_.size(); }
+  std::vector<HistoryRow> rows_since(size_t first) const {
+    return first < history_.size() ? std::vector<HistoryRow>(history_.begin() + static_cast<long>(first), history_.end())
+                                   : std::vector<HistoryRow>{};
+  }
+  // Appends rows computed earlier, as the current iteration's.
+  void replay(const std::vector<HistoryRow>& rows) {
+    for (HistoryRow r : rows) {
+      r.iteration = iteration_;
+      history_.push_back(r);
+    }
+  }
 
   // Counts one integration step of the current segment; false once the
   // segment's step cap or the deadline is passed.

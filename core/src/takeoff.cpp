@@ -66,7 +66,9 @@ class TakeoffRun {
   void set_liftoff_speed();
   Next liftoff_alpha();
   void climb_at_liftoff();
-  Next rotation_to_vr();
+  Next integrate_rotation();
+  Next liftoff_to_rotation();
+  Next finish_rotation();
   Next acceleration_vr_to_v1();
   Next abort_to_stop();
   Next balance();
@@ -90,6 +92,13 @@ class TakeoffRun {
   // The balancing iteration's memory (IBAL VOLD VNEW D1..D4).
   int ibal_ = 0;
   double v_old_ = 0, d1_ = 0, d2_ = 0;
+  double rotation_back_s_ = 0;  // DT: from the last rotation step back to zero attitude
+  struct RotationMemo {
+    bool valid = false;
+    double vlof_fps = 0, liftoff_alpha_rad = 0, vr_fps = 0, rotation_back_s = 0;
+    FlightState state;
+    std::vector<HistoryRow> rows;
+  } memo_;
 };
 
 // 160-25: engine-out power-on stall speed, then VLOF = VSC * VMCA, or the
@@ -193,9 +202,9 @@ void TakeoffRun::climb_at_liftoff() {
   check_trim("liftoff climb");
 }
 
-// 590-660: integrate backwards from liftoff while the nose comes down at the
+// 590-620: integrate backwards from liftoff while the nose comes down at the
 // rotation rate, to the rotation speed VR where the attitude is zero.
-Next TakeoffRun::rotation_to_vr() {
+Next TakeoffRun::integrate_rotation() {
   at_runway();
   s_.time_s = s_.xe_ft = s_.ze_ft = 0.0;
   s_.theta_rad = liftoff_alpha_rad_ - model_.wing_incidence_rad;
@@ -217,30 +226,63 @@ Next TakeoffRun::rotation_to_vr() {
     break;
   }
   const double overshoot = s_.alpha_rad - model_.wing_incidence_rad;
+  rotation_back_s_ = 0.0;
+  vr_fps_ = s_.airspeed_fps;  // when the step lands exactly on zero attitude
   if (overshoot < 0.0) {
-    const double dt = -overshoot / s_.pitch_rate_rps;
+    rotation_back_s_ = -overshoot / s_.pitch_rate_rps;
     s_.alpha_rad = model_.wing_incidence_rad;
     s_.theta_rad = 0.0;
-    vr_fps_ = s_.airspeed_fps + dt * (s_.airspeed_fps - previous_fps) / s_.step_s;
-    if (vr_fps_ < v1_fps_ && v1_fps_ - vr_fps_ > 0.1) {
-      // 630: empirical factor to improve the estimate of the speed needed.
-      if (++vr_corrections_ > log_.limits().max_rotation_speed_corrections) {
-        fail(TakeoffStatus::liftoff_speed_not_found, "ROTATION_SPEED_NOT_FOUND",
-             "VR stays below V1 after raising the liftoff speed " +
-                 std::to_string(log_.limits().max_rotation_speed_corrections) + " times");
-        return Next::stop;
-      }
-      vlof_fps_ += 0.75 * (v1_fps_ - vr_fps_);
-      log_.warn("VLO_INCREASED_FOR_VR", Severity::info,
-                "VR " + format_fixed(vr_fps_ * knots_per_fps, 2) + " KTS below V1: liftoff speed raised to " +
-                    format_fixed(vlof_fps_ * knots_per_fps, 2) + " KTS");
-      return Next::retry;
+    vr_fps_ = s_.airspeed_fps + rotation_back_s_ * (s_.airspeed_fps - previous_fps) / s_.step_s;
+  }
+  return Next::go_on;
+}
+
+// 190-620 for the current VLO. Nothing in them depends on V1, so when the
+// balancing iteration comes back with the same VLO the stored outcome serves
+// (bit for bit what computing it again gives).
+Next TakeoffRun::liftoff_to_rotation() {
+  if (memo_.valid && memo_.vlof_fps == vlof_fps_) {
+    s_ = memo_.state;
+    liftoff_alpha_rad_ = memo_.liftoff_alpha_rad;
+    vr_fps_ = memo_.vr_fps;
+    rotation_back_s_ = memo_.rotation_back_s;
+    log_.replay(memo_.rows);
+    return Next::go_on;
+  }
+  if (liftoff_alpha() == Next::stop) return Next::stop;
+  const size_t first_row = log_.row_count() == 0 ? 0 : log_.row_count() - 1;  // the segment 1 row
+  climb_at_liftoff();
+  if (integrate_rotation() == Next::stop) return Next::stop;
+  memo_.valid = true;
+  memo_.vlof_fps = vlof_fps_;
+  memo_.state = s_;
+  memo_.liftoff_alpha_rad = liftoff_alpha_rad_;
+  memo_.vr_fps = vr_fps_;
+  memo_.rotation_back_s = rotation_back_s_;
+  memo_.rows = log_.rows_since(first_row);
+  return Next::go_on;
+}
+
+// 620-660: VR must not be below V1; then the rotation segment's distance.
+Next TakeoffRun::finish_rotation() {
+  if (vr_fps_ < v1_fps_ && v1_fps_ - vr_fps_ > 0.1) {
+    // 630: empirical factor to improve the estimate of the speed needed.
+    if (++vr_corrections_ > log_.limits().max_rotation_speed_corrections) {
+      fail(TakeoffStatus::liftoff_speed_not_found, "ROTATION_SPEED_NOT_FOUND",
+           "VR stays below V1 after raising the liftoff speed " +
+               std::to_string(log_.limits().max_rotation_speed_corrections) + " times");
+      return Next::stop;
     }
-    s_.xe_ft += (0.5 * (s_.airspeed_fps + vr_fps_) - s_.headwind_fps) * dt;
+    vlof_fps_ += 0.75 * (v1_fps_ - vr_fps_);
+    log_.warn("VLO_INCREASED_FOR_VR", Severity::info,
+              "VR " + format_fixed(vr_fps_ * knots_per_fps, 2) + " KTS below V1: liftoff speed raised to " +
+                  format_fixed(vlof_fps_ * knots_per_fps, 2) + " KTS");
+    return Next::retry;
+  }
+  if (rotation_back_s_ > 0.0) {
+    s_.xe_ft += (0.5 * (s_.airspeed_fps + vr_fps_) - s_.headwind_fps) * rotation_back_s_;
     s_.airspeed_fps = vr_fps_;
-    s_.time_s += dt;
-  } else {
-    vr_fps_ = s_.airspeed_fps;  // landed exactly on zero attitude
+    s_.time_s += rotation_back_s_;
   }
   seg2_ = -s_.xe_ft;
   time2_ = -s_.time_s;
@@ -453,9 +495,8 @@ TakeoffResult TakeoffRun::run() {
       log_.warn("DEADLINE_EXCEEDED", Severity::error, "the compute deadline passed before the run finished");
       return out_;
     }
-    if (liftoff_alpha() == Next::stop) return out_;
-    climb_at_liftoff();
-    const Next rotation = rotation_to_vr();
+    if (liftoff_to_rotation() == Next::stop) return out_;
+    const Next rotation = finish_rotation();
     if (rotation == Next::stop) return out_;
     if (rotation == Next::retry) continue;
     if (acceleration_vr_to_v1() == Next::stop) return out_;

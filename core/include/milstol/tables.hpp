@@ -12,22 +12,24 @@
 
 namespace milstol {
 
+// Up to four points and their weights. Stencils over axes of four or more
+// points always hold four (unused ones weigh zero), so applying one is a
+// fixed four-term sum.
 struct Stencil {
-  int first = 0;   // index of the first point used
-  int count = 0;   // 1 (exact breakpoint), 2 (linear) or 4 (cubic)
+  int first = 0;   // index of the first point
+  int count = 0;   // 4, or 1 or 2 on an axis of fewer than four points
   std::array<double, 4> weight{};
 
   double apply(const double* values) const {
+    if (count == 4) {
+      const double* v = values + first;
+      return weight[0] * v[0] + weight[1] * v[1] + weight[2] * v[2] + weight[3] * v[3];
+    }
     double sum = 0.0;
     for (int i = 0; i < count; ++i) sum += weight[static_cast<size_t>(i)] * values[first + i];
     return sum;
   }
 };
-
-// FIND's selection of points for argument x over strictly increasing xs.
-Stencil find_stencil(const std::vector<double>& xs, double x);
-// LOOK's selection of points for one axis.
-Stencil look_stencil(const std::vector<double>& xs, double x);
 
 // Throws InvalidInput unless xs has at least `min_points` finite, strictly
 // increasing values. `field` names the array ("aero_tables/alpha_deg").
@@ -35,17 +37,36 @@ void check_breakpoints(const std::vector<double>& xs, size_t min_points, const s
 // Throws InvalidInput unless every value is finite and there are `size` of them.
 void check_values(const std::vector<double>& values, size_t size, const std::string& field);
 
+// Breakpoints of one axis, with the Lagrange denominators of every window of
+// four points computed once.
+class Axis {
+ public:
+  Axis() = default;
+  Axis(std::vector<double> x, size_t min_points, const std::string& field);
+
+  Stencil find(double x) const;  // FIND's choice of points
+  Stencil look(double x) const;  // LOOK's choice of points
+  const std::vector<double>& values() const { return x_; }
+
+ private:
+  Stencil exact(int index) const;
+  Stencil linear(int first, double x) const;
+  Stencil cubic(int first, double x) const;
+  std::vector<double> x_;
+  std::vector<std::array<double, 4>> inverse_denominator_;  // by window start
+};
+
 // A 1-D table y(x) interpolated with FIND.
 class Table1D {
  public:
   Table1D() = default;
   Table1D(std::vector<double> x, std::vector<double> y, const std::string& name);
-  double operator()(double x) const { return find_stencil(x_, x).apply(y_.data()); }
-  const std::vector<double>& x() const { return x_; }
+  double operator()(double x) const { return x_.find(x).apply(y_.data()); }
+  const Axis& axis() const { return x_; }
   const std::vector<double>& y() const { return y_; }
 
  private:
-  std::vector<double> x_;
+  Axis x_;
   std::vector<double> y_;
 };
 
@@ -63,18 +84,15 @@ class AeroTable {
             std::vector<double> flap_deg, std::vector<double> cl, std::vector<double> cd);
 
   LiftDrag lookup(double alpha_deg, double thrust_coefficient, double flap_deg) const {
-    return lookup(alpha_deg, thrust_coefficient, look_stencil(flap_, flap_deg));
+    return lookup(alpha_deg, thrust_coefficient, flap_.look(flap_deg));
   }
   // With the flap axis stencil computed once per run.
   LiftDrag lookup(double alpha_deg, double thrust_coefficient, const Stencil& flap) const;
-  Stencil flap_stencil(double flap_deg) const { return look_stencil(flap_, flap_deg); }
-
-  const std::vector<double>& alpha_deg() const { return alpha_; }
-  const std::vector<double>& thrust_coefficient() const { return ct_; }
-  const std::vector<double>& flap_deg() const { return flap_; }
+  Stencil flap_stencil(double flap_deg) const { return flap_.look(flap_deg); }
 
  private:
-  std::vector<double> alpha_, ct_, flap_, cl_, cd_;
+  Axis alpha_, ct_, flap_;
+  std::vector<LiftDrag> cells_;  // CL and CD side by side, alpha fastest
 };
 
 }  // namespace milstol
