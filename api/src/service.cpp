@@ -32,10 +32,11 @@ Problem unknown_aircraft(const std::string& id) {
                  "/aircraft_id");
 }
 
-std::string result_key(const char* phase, const std::string& aircraft, const json& conditions, const json& rules,
-                       const json& history) {
-  return sha256_hex(std::string(phase) + "\n" + aircraft + "\n" + conditions.dump() + "\n" + rules.dump() + "\n" +
-                    history.dump());
+// What a result depends on: the phase, the aircraft, the canonical
+// conditions, rules and options.
+std::string result_key(const char* phase, const std::string& aircraft, const std::string& conditions,
+                       const std::string& rules, const std::string& options) {
+  return sha256_hex(std::string(phase) + "\n" + aircraft + "\n" + conditions + "\n" + rules + "\n" + options);
 }
 
 }  // namespace
@@ -128,37 +129,40 @@ struct Service::Impl {
     if (l.status != LandingStatus::ok) ++not_converged;
   }
 
-  // The result JSON for one case, from the cache or solved now.
-  std::shared_ptr<const std::string> takeoff_result(const StoredAircraft& a, const Conditions& c,
-                                                    const TakeoffRules& rules, const HistoryOptions& h,
-                                                    bool* hit) {
-    const std::string key = result_key("takeoff", a.id, to_json(c), to_json(rules), to_json(h));
-    if (auto cached = results.find(key)) {
+  // The result JSON for one case, from the cache or solved now by `solve`.
+  template <typename Solve>
+  std::shared_ptr<const std::string> cached(const char* phase, const StoredAircraft& a, const Conditions& c,
+                                            const std::string& rules_json, const HistoryOptions& h, bool* hit,
+                                            Solve&& solve) {
+    const std::string key = result_key(phase, a.id, to_json(c).dump(), rules_json, to_json(h).dump());
+    if (auto found = results.find(key)) {
       *hit = true;
-      return cached;
+      return found;
     }
     *hit = false;
-    const TakeoffResult r = solve_takeoff(*a.aircraft, c, rules, solve_options(h.detail != HistoryDetail::none));
-    count(r);
-    auto body = std::make_shared<const std::string>(to_json(r, h).dump());
+    auto body = std::make_shared<const std::string>(solve());
     results.insert(key, body, body->size() + key.size() + 64);
     return body;
   }
 
+  std::shared_ptr<const std::string> takeoff_result(const StoredAircraft& a, const Conditions& c,
+                                                    const TakeoffRules& rules, const std::string& rules_json,
+                                                    const HistoryOptions& h, bool* hit) {
+    return cached("takeoff", a, c, rules_json, h, hit, [&] {
+      const TakeoffResult r = solve_takeoff(*a.aircraft, c, rules, solve_options(h.detail != HistoryDetail::none));
+      count(r);
+      return to_json(r, h).dump();
+    });
+  }
+
   std::shared_ptr<const std::string> landing_result(const StoredAircraft& a, const Conditions& c,
-                                                    const LandingRules& rules, const HistoryOptions& h,
-                                                    bool* hit) {
-    const std::string key = result_key("landing", a.id, to_json(c), to_json(rules), to_json(h));
-    if (auto cached = results.find(key)) {
-      *hit = true;
-      return cached;
-    }
-    *hit = false;
-    const LandingResult r = solve_landing(*a.aircraft, c, rules, solve_options(h.detail != HistoryDetail::none));
-    count(r);
-    auto body = std::make_shared<const std::string>(to_json(r, h).dump());
-    results.insert(key, body, body->size() + key.size() + 64);
-    return body;
+                                                    const LandingRules& rules, const std::string& rules_json,
+                                                    const HistoryOptions& h, bool* hit) {
+    return cached("landing", a, c, rules_json, h, hit, [&] {
+      const LandingResult r = solve_landing(*a.aircraft, c, rules, solve_options(h.detail != HistoryDetail::none));
+      count(r);
+      return to_json(r, h).dump();
+    });
   }
 };
 
@@ -261,8 +265,9 @@ Response Service::takeoff(std::string_view body, const std::string& path_id) {
   const TakeoffRules rules = parse_takeoff_rules(r.raw("rules"), "/rules");
   r.finish();
   bool hit = false;
-  const auto result = impl_->takeoff_result(*p.aircraft, p.conditions, rules, p.history, &hit);
-  return phase_response(p, to_json(rules), *result, hit);
+  const json rules_json = to_json(rules);
+  const auto result = impl_->takeoff_result(*p.aircraft, p.conditions, rules, rules_json.dump(), p.history, &hit);
+  return phase_response(p, rules_json, *result, hit);
 }
 
 Response Service::landing(std::string_view body, const std::string& path_id) {
@@ -272,8 +277,9 @@ Response Service::landing(std::string_view body, const std::string& path_id) {
   const LandingRules rules = r.has("rules") ? parse_landing_rules(r.raw("rules"), "/rules") : LandingRules{};
   r.finish();
   bool hit = false;
-  const auto result = impl_->landing_result(*p.aircraft, p.conditions, rules, p.history, &hit);
-  return phase_response(p, to_json(rules), *result, hit);
+  const json rules_json = to_json(rules);
+  const auto result = impl_->landing_result(*p.aircraft, p.conditions, rules, rules_json.dump(), p.history, &hit);
+  return phase_response(p, rules_json, *result, hit);
 }
 
 namespace {
@@ -369,7 +375,9 @@ void parallel_for(size_t n, unsigned threads, const std::function<void(size_t)>&
 
 namespace {
 
-json solve_grid(Service::Impl& impl, const StoredAircraft& a, const Grid& g, unsigned threads, size_t* hits) {
+// Solves every case of the grid (or finds it cached) and writes the cases
+// array, splicing each cached result in as it is.
+std::string solve_grid(Service::Impl& impl, const StoredAircraft& a, const Grid& g, unsigned threads, size_t* hits) {
   struct Case {
     Conditions conditions;
     std::shared_ptr<const std::string> takeoff, landing;
@@ -380,27 +388,31 @@ json solve_grid(Service::Impl& impl, const StoredAircraft& a, const Grid& g, uns
     for (double wind : g.headwinds_kt)
       for (double h : g.altitudes_ft)
         for (double w : g.weights_lb) cases.push_back({Conditions{w, h, wind, atm}, nullptr, nullptr});
+  const std::string takeoff_rules = g.takeoff ? to_json(*g.takeoff).dump() : "";
+  const std::string landing_rules = g.landing ? to_json(*g.landing).dump() : "";
   std::atomic<size_t> hit_count{0};
   parallel_for(cases.size(), threads, [&](size_t i) {
     bool hit = false;
     if (g.takeoff) {
-      cases[i].takeoff = impl.takeoff_result(a, cases[i].conditions, *g.takeoff, {}, &hit);
+      cases[i].takeoff = impl.takeoff_result(a, cases[i].conditions, *g.takeoff, takeoff_rules, {}, &hit);
       hit_count += hit;
     }
     if (g.landing) {
-      cases[i].landing = impl.landing_result(a, cases[i].conditions, *g.landing, {}, &hit);
+      cases[i].landing = impl.landing_result(a, cases[i].conditions, *g.landing, landing_rules, {}, &hit);
       hit_count += hit;
     }
   });
   *hits += hit_count;
-  json out = json::array();
+  std::string out = "[";
   for (const Case& c : cases) {
-    json item = to_json(c.conditions);
-    if (c.takeoff) item["takeoff"] = json::parse(*c.takeoff);
-    if (c.landing) item["landing"] = json::parse(*c.landing);
-    out.push_back(std::move(item));
+    if (out.size() > 1) out += ',';
+    std::string item = to_json(c.conditions).dump();
+    item.pop_back();
+    if (c.takeoff) item += ",\"takeoff\":" + *c.takeoff;
+    if (c.landing) item += ",\"landing\":" + *c.landing;
+    out += item + '}';
   }
-  return out;
+  return out + "]";
 }
 
 }  // namespace
@@ -413,11 +425,13 @@ Response Service::matrix(std::string_view body, const std::string& path_id) {
   r.finish();
   const unsigned threads = config_.matrix_threads ? config_.matrix_threads : std::thread::hardware_concurrency();
   size_t hits = 0;
-  json out{{"aircraft_id", aircraft->id}, {"count", g.size()}};
-  if (g.takeoff) out["takeoff_rules"] = to_json(*g.takeoff);
-  if (g.landing) out["landing_rules"] = to_json(*g.landing);
-  out["cases"] = solve_grid(*impl_, *aircraft, g, threads, &hits);
-  Response resp = json_response(200, out);
+  json head{{"aircraft_id", aircraft->id}, {"count", g.size()}};
+  if (g.takeoff) head["takeoff_rules"] = to_json(*g.takeoff);
+  if (g.landing) head["landing_rules"] = to_json(*g.landing);
+  Response resp;
+  resp.body = head.dump();
+  resp.body.pop_back();
+  resp.body += ",\"cases\":" + solve_grid(*impl_, *aircraft, g, threads, &hits) + "}";
   resp.headers.emplace_back("X-Cache-Hits", std::to_string(hits));
   return resp;
 }
@@ -471,7 +485,7 @@ Response Service::deck(std::string_view body) {
     json item{{"kind", is_takeoff ? "takeoff" : "landing"}, {"line", run.line}, {"aircraft_id", stored->id}};
     item[is_takeoff ? "takeoff_rules" : "landing_rules"] =
         is_takeoff ? to_json(run.takeoff_rules) : to_json(run.landing_rules);
-    item["cases"] = solve_grid(*impl_, *stored, g, 1, &hits);
+    item["cases"] = json::parse(solve_grid(*impl_, *stored, g, 1, &hits));
     runs.push_back(std::move(item));
   }
   return json_response(200, json{{"engine_id", d.engine_id},

@@ -1,0 +1,46 @@
+// A 100-point weight x altitude matrix through the service (JSON in and out,
+// both phases), on one thread and on every core; the result cache is fresh
+// each time so every case is solved.
+#include <benchmark/benchmark.h>
+
+#include <nlohmann/json.hpp>
+
+#include "milstol/api/service.hpp"
+
+namespace {
+
+std::string matrix_request() {
+  nlohmann::json weights = nlohmann::json::array(), altitudes = nlohmann::json::array();
+  for (int i = 0; i < 10; ++i) weights.push_back(110000 + 4000 * i);
+  for (int i = 0; i < 10; ++i) altitudes.push_back(800 * i);
+  return nlohmann::json{{"aircraft_id", milstol::api::Service::sample_aircraft_id},
+                        {"weights_lb", weights},
+                        {"runway_altitudes_ft", altitudes},
+                        {"atmospheres", {{{"day", "hot"}}}},
+                        {"takeoff_rules", {{"vmcg_kt", 65}, {"vmca_kt", 85}}},
+                        {"landing_rules", {{"flap_deg", 50}, {"max_sink_rate_fps", 12}}}}
+      .dump();
+}
+
+void Matrix100(benchmark::State& state) {
+  const std::string body = matrix_request();
+  milstol::api::ServiceConfig config;
+  config.matrix_threads = static_cast<unsigned>(state.range(0));
+  for (auto _ : state) {
+    milstol::api::Service service(config);
+    benchmark::DoNotOptimize(service.matrix(body).body.size());
+  }
+}
+BENCHMARK(Matrix100)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void CachedTakeoffThroughTheService(benchmark::State& state) {
+  milstol::api::Service service;
+  const std::string body =
+      R"({"aircraft_id":"milstol-1973-sample","conditions":{"weight_lb":135000,"runway_altitude_ft":2500,)"
+      R"("atmosphere":{"day":"hot"}},"rules":{"vmcg_kt":65,"vmca_kt":85}})";
+  service.takeoff(body);
+  for (auto _ : state) benchmark::DoNotOptimize(service.takeoff(body).body.size());
+}
+BENCHMARK(CachedTakeoffThroughTheService)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
