@@ -39,10 +39,6 @@ const Setting settings[] = {
      [](ServerConfig& c, const std::string& n, const std::string& v) {
        c.threads = static_cast<int>(parse_integer(n, v, 1, 4096));
      }},
-    {"--compute-slots", "MILSTOL_COMPUTE_SLOTS", "solves at once, 0 = one per core (0)",
-     [](ServerConfig& c, const std::string& n, const std::string& v) {
-       c.compute_slots = static_cast<int>(parse_integer(n, v, 0, 1024));
-     }},
     {"--max-body-bytes", "MILSTOL_MAX_BODY_BYTES", "largest request body (8388608)",
      [](ServerConfig& c, const std::string& n, const std::string& v) {
        c.max_body_bytes = static_cast<size_t>(parse_integer(n, v, 1024, 1LL << 30));

@@ -13,7 +13,6 @@ struct ServerConfig {
   std::string host = "0.0.0.0";
   int port = 8080;
   int threads = 64;                  // connection workers (one per keep-alive connection)
-  int compute_slots = 0;             // concurrent solves; 0: one per core
   size_t max_body_bytes = 8u << 20;  // request body limit, chunked or not
   size_t max_in_flight = 512;        // beyond it: 503 with Retry-After
   std::chrono::seconds read_timeout{10};

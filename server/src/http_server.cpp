@@ -5,6 +5,8 @@
 #include <httplib.h>
 #include <spdlog/spdlog.h>
 
+#include <sys/socket.h>
+
 #include <chrono>
 #include <fstream>
 #include <random>
@@ -19,6 +21,14 @@ namespace milstol::server {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// cpp-httplib 0.11 listens with a backlog of 5: a burst of new connections
+// overflows it and the clients' SYNs are retried a second later. Listening
+// again on the bound socket raises the backlog (Linux keeps the socket).
+class BackloggedServer : public httplib::Server {
+ public:
+  bool raise_backlog(int backlog) { return ::listen(svr_sock_, backlog) == 0; }
+};
 
 // What the logger and the metrics need to know about the request a worker
 // thread is handling (httplib runs a request and its logger on one thread).
@@ -100,10 +110,7 @@ void require_deck(const httplib::Request& req) {
 }  // namespace
 
 HttpServer::HttpServer(const ServerConfig& config, api::Service& service, std::shared_ptr<spdlog::logger> log)
-    : config_(config), service_(service), log_(std::move(log)), http_(std::make_unique<httplib::Server>()) {
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  compute_slots_ = std::make_unique<std::counting_semaphore<>>(config.compute_slots > 0 ? config.compute_slots
-                                                                                          : static_cast<int>(cores));
+    : config_(config), service_(service), log_(std::move(log)), http_(std::make_unique<BackloggedServer>()) {
   const size_t threads = static_cast<size_t>(config.threads);
   http_->new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
   http_->set_tcp_nodelay(true);
@@ -262,11 +269,6 @@ void HttpServer::install_routes() {
       try {
         deck ? require_deck(req) : require_json(req);
         const std::string content = read_body(req, &reader);
-        compute_slots_->acquire();
-        struct Release {
-          std::counting_semaphore<>& s;
-          ~Release() { s.release(); }
-        } release{*compute_slots_};
         respond(res, body(req, content));
       } catch (const api::Problem& p) {
         respond(res, api::problem_response(p));
@@ -335,8 +337,10 @@ void HttpServer::install_routes() {
 }
 
 int HttpServer::bind() {
-  if (config_.port == 0) return http_->bind_to_any_port(config_.host);
-  return http_->bind_to_port(config_.host, config_.port) ? config_.port : -1;
+  const int port = config_.port == 0 ? http_->bind_to_any_port(config_.host)
+                                     : (http_->bind_to_port(config_.host, config_.port) ? config_.port : -1);
+  if (port > 0) static_cast<BackloggedServer&>(*http_).raise_backlog(1024);
+  return port;
 }
 
 bool HttpServer::run() { return http_->listen_after_bind(); }

@@ -4,7 +4,6 @@
 // graceful stop that lets requests in flight finish.
 #include <atomic>
 #include <memory>
-#include <semaphore>
 #include <string>
 
 #include "config.hpp"
@@ -49,7 +48,6 @@ class HttpServer {
   Metrics metrics_;
   std::atomic<size_t> in_flight_{0};
   std::atomic<bool> draining_{false};
-  std::unique_ptr<std::counting_semaphore<>> compute_slots_;
 };
 
 }  // namespace milstol::server
