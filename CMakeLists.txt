@@ -13,6 +13,7 @@ endif()
 option(MILSTOL_BUILD_TESTS "Build the test suite" ON)
 option(MILSTOL_BUILD_SERVER "Build the api library, the HTTP server and the CLI" ON)
 option(MILSTOL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(MILSTOL_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 option(MILSTOL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
@@ -33,6 +34,10 @@ endif()
 
 if(MILSTOL_BUILD_BENCHMARKS AND MILSTOL_BUILD_SERVER)
   add_subdirectory(bench)
+endif()
+
+if(MILSTOL_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 if(MILSTOL_BUILD_TESTS)

@@ -1,5 +1,3646 @@
 openapi: 3.1.0
+jsonSchemaDialect: https://json-schema.org/draft/2020-12/schema
 info:
   title: MILSTOL takeoff and landing performance service
   version: 0.1.0
-paths: {}
+  summary: The 1973 MILSTOL powered-lift STOL takeoff and landing program as an HTTP/JSON service.
+  description: |
+    Balanced-field takeoff and no-flare landing performance of powered-lift STOL
+    aircraft (mechanical flap / vectored thrust, externally blown flap, internally
+    blown flap), computed as the 1973 Convair MILSTOL program computed them.
+
+    ## Conventions
+
+    - Every figure carries its unit in its name: `weight_lb`, `speed_kt` (knots),
+      `distance_ft`, `time_s`, `rate_of_climb_fpm` (ft/min), `sink_rate_fps`
+      (ft/s), `rotation_rate_dps` (deg/s), `temperature_F`. Descriptions name the
+      1973 report's variable (VSC, DGLO, VMCGK, ...) where there is one.
+    - Every optional input has the default of the 1973 listing's DATA statements;
+      responses echo every input with its defaults filled in, so a response shows
+      exactly what was solved.
+    - Request objects are closed: a field the service does not know is refused
+      with `422 unknown-field`, so a misspelling never silently becomes a default.
+      A `null` value is taken as "absent" (the default applies).
+    - Response objects may gain fields in later versions; clients should ignore
+      fields they do not know.
+    - JSON bodies are sent as `application/json` (any `+json` type, no
+      Content-Type, and `application/x-www-form-urlencoded` as `curl -d` sends are
+      accepted too, when the body parses as JSON).
+
+    ## Aircraft ids, caching, routing
+
+    An aircraft posted to `POST /v1/aircraft` (or sent inline as `aircraft`) is
+    stored under its content hash: the first 32 hex digits of SHA-256 over the
+    canonical JSON that the service writes from the typed definition (every field,
+    defaults filled in, keys sorted, numbers as doubles). Key order, white space,
+    omitted defaults and `1` vs `1.0` therefore do not change the id; any change of
+    a value or of the name does. The report's sample aircraft is built in under the
+    id `milstol-1973-sample` and is never evicted.
+
+    Stored aircraft and results live in bounded least-recently-used caches, sized
+    in bytes (`--aircraft-cache-bytes`, `--result-cache-bytes`, 64 MiB each by
+    default). A result is cached under the hash of the aircraft id, the canonical
+    conditions, the canonical rules and the options: the `X-Cache` response header
+    says `hit` or `miss`. A `404 unknown-aircraft` for an id means it was never
+    sent to this replica, was evicted, or the replica restarted: POST the
+    definition again (the id will be the same) or send it inline. The
+    `/v1/aircraft/{id}/...` routes carry the id in the path so that a load
+    balancer can route all requests for one aircraft to one replica.
+
+    ## Errors
+
+    Every error is an RFC 9457 `application/problem+json` body whose `type` is
+    `urn:milstol:problem:<slug>`; `pointer` (a JSON pointer into the request body)
+    names the offending field where there is one, and `line` the input deck's line
+    for deck errors. Slugs: `malformed-json`, `too-deep`, `incomplete-body`
+    (400); `unknown-aircraft`, `not-found` (404); `method-not-allowed` (405, with
+    `Allow`); `body-too-large`, `too-large` (413); `unsupported-media-type` (415);
+    `wrong-type`, `invalid-field`, `unknown-field`, `grid-too-large`,
+    `deck-syntax` (422); `internal` (500); `overloaded` (503, with `Retry-After`);
+    and `http-<status>` for what the HTTP layer refuses before a route runs (a
+    malformed request or a header over 8 KiB: `http-400`; a URI over 8 KiB:
+    `http-414`).
+
+    A path that is not in this document answers `404 not-found`
+    (`#/components/responses/NoSuchRoute`); a path that is, with a method it does
+    not take, answers `405 method-not-allowed` with an `Allow` header
+    (`#/components/responses/MethodNotAllowed`).
+
+    ## Limits (defaults; each is a server option)
+
+    Request body 8 MiB (`--max-body-bytes`); JSON nesting 32 levels; 2000 cases
+    per matrix or deck (`--max-grid-cases`); 1000 values per matrix axis, 20
+    atmospheres; aerodynamic table axes 64 breakpoints, coefficient tables 40000
+    values, propulsion tables 256 values; aircraft name 200 characters; compute
+    time 5 s per request (`--compute-deadline-ms`; a run cut short returns status
+    `deadline_exceeded`); 512 requests in flight (`--max-in-flight`) before `503`.
+  contact:
+    name: MILSTOL maintainers
+servers:
+  - url: /
+    description: The server that serves this document (`http://localhost:8080` for `milstol-server` started with no options).
+security: []
+tags:
+  - name: aircraft
+    description: Aircraft definitions, stored by content hash.
+  - name: performance
+    description: Takeoff, landing and matrix runs.
+  - name: decks
+    description: Original 1973 namelist input decks.
+  - name: operations
+    description: Health, readiness, metrics, this document and the web page.
+
+paths:
+  /:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    get:
+      tags: [operations]
+      operationId: getWebPage
+      summary: The web page
+      description: The single-page client compiled into the binary, when it was built with one (`server/web/`); its files are served beside it (`/{asset}`).
+      responses:
+        '200':
+          description: The page.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control-No-Cache'
+          content:
+            text/html:
+              schema:
+                type: string
+        '400':
+          $ref: '#/components/responses/BadHttpRequest'
+        '404':
+          description: The binary was built without a web page.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+          content:
+            application/problem+json:
+              schema:
+                allOf:
+                  - $ref: '#/components/schemas/Problem'
+                  - properties:
+                      type:
+                        const: urn:milstol:problem:not-found
+                      status:
+                        const: 404
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /{asset}:
+    parameters:
+      - name: asset
+        in: path
+        required: true
+        description: A file of the web page, as the page names it (`app.js`, `style.css`, ...).
+        schema:
+          type: string
+          pattern: '^[A-Za-z0-9._-]+$'
+        example: app.js
+      - $ref: '#/components/parameters/RequestId'
+    get:
+      tags: [operations]
+      operationId: getWebAsset
+      summary: A file of the web page
+      description: The scripts, style sheets and images of the web page, compiled into the binary with it. Any other single-segment path is a 404.
+      responses:
+        '200':
+          description: The file.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control-No-Cache'
+          content:
+            text/javascript:
+              schema:
+                type: string
+            text/css:
+              schema:
+                type: string
+            image/svg+xml:
+              schema:
+                type: string
+            image/png:
+              schema:
+                type: string
+                contentMediaType: image/png
+            application/json:
+              schema: {}
+        '400':
+          $ref: '#/components/responses/BadHttpRequest'
+        '404':
+          $ref: '#/components/responses/NoSuchRoute'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /healthz:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    get:
+      tags: [operations]
+      operationId: getHealth
+      summary: Liveness
+      description: 200 while the process serves HTTP. Never shed with 503 (exempt from `--max-in-flight`).
+      responses:
+        '200':
+          description: Alive.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Health'
+              examples:
+                ok:
+                  value:
+                    status: ok
+        '400':
+          $ref: '#/components/responses/BadHttpRequest'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '500':
+          $ref: '#/components/responses/InternalError'
+
+  /readyz:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    get:
+      tags: [operations]
+      operationId: getReadiness
+      summary: Readiness
+      description: |
+        200 while the server takes new work; 503 once it has been told to stop
+        (SIGTERM) and is finishing the requests in flight. Never shed (exempt from
+        `--max-in-flight`).
+      responses:
+        '200':
+          description: Ready.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Readiness'
+              examples:
+                ready:
+                  value:
+                    status: ready
+        '400':
+          $ref: '#/components/responses/BadHttpRequest'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          description: Draining after SIGTERM; take this replica out of rotation. The body is JSON, not a problem.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Readiness'
+              examples:
+                draining:
+                  value:
+                    status: draining
+
+  /metrics:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    get:
+      tags: [operations]
+      operationId: getMetrics
+      summary: Prometheus metrics
+      description: |
+        Prometheus text exposition format 0.0.4 (`Content-Type: text/plain;
+        version=0.0.4`): `milstol_http_requests_total{method,route,status}`,
+        `milstol_http_request_duration_seconds` (histogram by route),
+        `milstol_http_requests_shed_total`, `milstol_http_requests_in_flight`,
+        `milstol_aircraft_cache_*` and `milstol_result_cache_*` (hits, misses,
+        evictions, entries, bytes, capacity_bytes), `milstol_solves_total{phase}`,
+        `milstol_solver_balance_iterations_total`,
+        `milstol_solver_stall_iterations_total`,
+        `milstol_solver_not_converged_total`.
+      responses:
+        '200':
+          description: The metrics.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+          content:
+            text/plain:
+              schema:
+                type: string
+              examples:
+                excerpt:
+                  summary: The first lines
+                  value: |
+                    # HELP milstol_http_requests_total HTTP requests by route, method and status.
+                    # TYPE milstol_http_requests_total counter
+                    milstol_http_requests_total{method="GET",route="/healthz",status="200"} 1
+        '400':
+          $ref: '#/components/responses/BadHttpRequest'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /openapi.yaml:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    get:
+      tags: [operations]
+      operationId: getOpenApi
+      summary: This document
+      description: The OpenAPI document compiled into the binary.
+      responses:
+        '200':
+          description: The document.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control-No-Cache'
+          content:
+            application/yaml:
+              schema:
+                type: string
+        '400':
+          $ref: '#/components/responses/BadHttpRequest'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/aircraft:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    get:
+      tags: [aircraft]
+      operationId: listAircraft
+      summary: List the aircraft this replica holds
+      description: The built-in aircraft, and the ids of the stored ones, most recently used first.
+      responses:
+        '200':
+          description: The aircraft.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/AircraftList'
+              examples:
+                after-one-post:
+                  summary: After the sample definition was posted once
+                  value:
+                    builtin:
+                    - href: /v1/aircraft/milstol-1973-sample
+                      id: milstol-1973-sample
+                      name: GE 13-F28 engine sample case, externally blown flap
+                    stored: [82ebbfddf460dba646da9aeb0743de5f]
+        '400':
+          $ref: '#/components/responses/BadHttpRequest'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+    post:
+      tags: [aircraft]
+      operationId: createAircraft
+      summary: Store an aircraft definition
+      description: |
+        Validates the definition, builds its tables and stores it under its content
+        hash (see the introduction). 201 when this replica did not hold it, 200 when
+        it did; both give the id in the body, `Location` and `ETag`.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/AircraftDefinition'
+            examples:
+              sample:
+                summary: The report's sample aircraft (docs/examples/sample-aircraft.json)
+                value:
+                  name: GE 13-F28 engine sample case, externally blown flap
+                  configuration: externally_blown_flap
+                  wing_area_ft2: 1550.0
+                  wing_span_ft: 0.0
+                  quarter_chord_height_ft: 0.0
+                  wing_incidence_deg: 0.0
+                  flat_plate_drag_area_ft2: 0.0
+                  lift_dumpers:
+                    delta_cl: -2.0
+                    delta_cd: 0.25
+                  engine_out_controls:
+                    delta_cl: -0.45
+                    delta_cd: 0.06
+                  takeoff_limits:
+                    stall_alpha_deg: 27.0
+                    max_alpha_deg: 20.0
+                    ground_contact_alpha_deg: 20.0
+                  landing_limits:
+                    stall_alpha_deg: 24.0
+                    max_alpha_deg: 18.0
+                    ground_contact_alpha_deg: 20.0
+                  aero_tables:
+                    alpha_deg: [-4.0, 0.0, 4.0, 8.0, 12.0, 16.0, 20.0, 24.0, 28.0, 32.0]
+                    thrust_coefficient: [0.0, 1.0, 3.0, 5.0]
+                    flap_deg: [0.0, 30.0, 60.0, 80.0]
+                    lift_coefficient: [-0.25, 0.03, 0.35, 0.67, 0.99, 1.3, 1.62, 1.94, 2.25, 2.5, -0.35, 0.01, 0.34, 0.74,
+                      1.14, 1.51, 1.91, 2.3, 2.7, 3.1, -0.75, -0.25, 0.33, 0.84, 1.39, 1.93, 2.47, 2.99, 3.52, 4.0, -1.0,
+                      -0.35, 0.31, 0.96, 1.63, 2.31, 2.98, 3.64, 4.31, 4.9, 0.65, 1.19, 1.51, 1.83, 2.19, 2.52, 2.82, 3.09,
+                      3.18, 3.0, 0.95, 1.44, 1.96, 2.49, 3.01, 3.53, 4.05, 4.48, 4.65, 4.5, 1.3, 1.98, 2.66, 3.38, 4.02,
+                      4.72, 5.39, 6.07, 6.71, 7.1, 1.5, 2.33, 3.14, 3.93, 4.73, 5.53, 6.28, 7.11, 7.87, 8.5, 1.35, 1.65,
+                      1.96, 2.28, 2.59, 2.9, 3.21, 3.5, 3.33, 3.0, 2.5, 2.91, 3.37, 3.81, 4.29, 4.76, 5.18, 5.45, 5.26,
+                      5.0, 3.8, 4.43, 5.03, 5.647, 6.28, 6.83, 7.3, 7.65, 7.9, 8.0, 4.8, 5.45, 6.12, 6.8, 7.48, 8.13, 8.87,
+                      9.11, 9.42, 9.5, 1.35, 1.65, 1.96, 2.28, 2.59, 2.9, 3.21, 3.5, 3.33, 3.0, 2.5, 2.91, 3.37, 3.81, 4.29,
+                      4.76, 5.18, 5.45, 5.26, 5.0, 3.8, 4.43, 5.03, 5.66, 6.28, 6.83, 7.3, 7.65, 7.9, 8.0, 4.8, 5.45, 6.12,
+                      6.8, 7.48, 8.13, 8.87, 9.11, 9.42, 9.5]
+                    drag_coefficient: [0.15, 0.15, 0.15, 0.16, 0.19, 0.2, 0.22, 0.26, 0.33, 0.45, -0.9, -0.9, -0.88, -0.85,
+                      -0.82, -0.78, -0.73, -0.67, -0.58, -0.4, -2.9, -2.9, -2.85, -2.83, -2.79, -2.73, -2.66, -2.55, -2.41,
+                      -2.1, -4.9, -4.9, -4.85, -4.83, -4.77, -4.68, -4.56, -4.43, -4.23, -3.9, 0.21, 0.21, 0.24, 0.3, 0.38,
+                      0.47, 0.58, 0.71, 0.91, 0.65, -0.42, -0.42, -0.36, -0.26, -0.12, 0.08, 0.32, 0.54, 0.83, 0.55, -2.02,
+                      -2.02, -1.95, -1.8, -1.57, -1.28, -0.93, -0.51, 0.01, 0.4, -3.02, -3.02, -2.96, -2.81, -2.57, -2.22,
+                      -1.89, -1.24, -0.56, 0.1, 0.35, 0.35, 0.39, 0.45, 0.53, 0.63, 0.76, 0.94, 1.15, 0.65, 0.34, 0.34,
+                      0.46, 0.62, 0.83, 1.08, 1.37, 1.66, 1.85, 1.25, -0.4, -0.3, -0.05, 0.26, 0.63, 1.04, 1.47, 1.8, 2.13,
+                      2.25, -0.8, -0.7, -0.38, 0.02, 0.49, 1.01, 1.48, 1.88, 2.2, 2.3, 0.35, 0.35, 0.39, 0.45, 0.53, 0.63,
+                      0.76, 0.94, 1.15, 0.65, 0.34, 0.34, 0.46, 0.62, 0.83, 1.08, 1.37, 1.66, 1.85, 1.25, -0.4, -0.3, -0.05,
+                      0.26, 0.63, 1.04, 1.47, 1.8, 2.13, 2.25, -0.8, -0.7, -0.38, 0.02, 0.49, 1.01, 1.48, 1.88, 2.2, 2.3]
+                  propulsion:
+                    engine_count: 4.0
+                    scale: 1.0
+                    thrust_incidence_deg: 0.0
+                    reverse_mode: all_engines
+                    airspeed_kt: [0.0, 20.0, 40.0, 60.0, 80.0, 100.0, 120.0, 140.0, 160.0, 180.0, 200.0]
+                    max_gross_thrust_lb: [16480.0, 16600.0, 16735.0, 16893.0, 17098.0, 17400.0, 17707.0, 18029.0, 18378.0,
+                      18773.0, 19269.0]
+                    ram_drag_lb: [0.0, 693.0, 1386.0, 2080.0, 2773.0, 3466.0, 4160.0, 4901.0, 5649.0, 6412.0, 7210.0]
+                    idle_gross_thrust_lb: [490.0, 370.0, 260.0, 155.0, 65.0, -30.0, -125.0, -210.0, -295.0, -370.0, -450.0]
+                    reverse_thrust_lb: [0.0, -3000.0, -6000.0, -7410.0, -7190.0, -6970.0, -6780.0, -6580.0, -6400.0, -6210.0,
+                      -6050.0]
+      responses:
+        '200':
+          description: This replica already held the definition.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Location:
+              $ref: '#/components/headers/Location'
+            ETag:
+              $ref: '#/components/headers/ETag'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/AircraftCreated'
+              examples:
+                known:
+                  value:
+                    created: false
+                    href: /v1/aircraft/82ebbfddf460dba646da9aeb0743de5f
+                    id: 82ebbfddf460dba646da9aeb0743de5f
+        '201':
+          description: Stored now.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Location:
+              $ref: '#/components/headers/Location'
+            ETag:
+              $ref: '#/components/headers/ETag'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/AircraftCreated'
+              examples:
+                created:
+                  value:
+                    created: true
+                    href: /v1/aircraft/82ebbfddf460dba646da9aeb0743de5f
+                    id: 82ebbfddf460dba646da9aeb0743de5f
+        '400':
+          $ref: '#/components/responses/BadRequestJson'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedJson'
+        '422':
+          $ref: '#/components/responses/UnprocessableJson'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/aircraft/{id}:
+    parameters:
+      - $ref: '#/components/parameters/AircraftId'
+      - $ref: '#/components/parameters/RequestId'
+    get:
+      tags: [aircraft]
+      operationId: getAircraft
+      summary: An aircraft's canonical definition
+      description: |
+        The canonical JSON the id was computed from: every field, defaults filled
+        in, keys sorted. Immutable: it is served with `Cache-Control: public,
+        max-age=31536000, immutable` and the `ETag` `"<id>"`; `If-None-Match` with
+        that ETag (or the bare id, or `*`) answers 304 with no body.
+      parameters:
+        - $ref: '#/components/parameters/IfNoneMatch'
+      responses:
+        '200':
+          description: The definition.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            ETag:
+              $ref: '#/components/headers/ETag'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control-Immutable'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/CanonicalAircraftDefinition'
+              examples:
+                sample:
+                  summary: GET /v1/aircraft/milstol-1973-sample
+                  value:
+                    aero_tables:
+                      alpha_deg: [-4.0, 0.0, 4.0, 8.0, 12.0, 16.0, 20.0, 24.0, 28.0, 32.0]
+                      drag_coefficient: [0.15, 0.15, 0.15, 0.16, 0.19, 0.2, 0.22, 0.26, 0.33, 0.45, -0.9, -0.9, -0.88, -0.85,
+                        -0.82, -0.78, -0.73, -0.67, -0.58, -0.4, -2.9, -2.9, -2.85, -2.83, -2.79, -2.73, -2.66, -2.55, -2.41,
+                        -2.1, -4.9, -4.9, -4.85, -4.83, -4.77, -4.68, -4.56, -4.43, -4.23, -3.9, 0.21, 0.21, 0.24, 0.3, 0.38,
+                        0.47, 0.58, 0.71, 0.91, 0.65, -0.42, -0.42, -0.36, -0.26, -0.12, 0.08, 0.32, 0.54, 0.83, 0.55, -2.02,
+                        -2.02, -1.95, -1.8, -1.57, -1.28, -0.93, -0.51, 0.01, 0.4, -3.02, -3.02, -2.96, -2.81, -2.57, -2.22,
+                        -1.89, -1.24, -0.56, 0.1, 0.35, 0.35, 0.39, 0.45, 0.53, 0.63, 0.76, 0.94, 1.15, 0.65, 0.34, 0.34,
+                        0.46, 0.62, 0.83, 1.08, 1.37, 1.66, 1.85, 1.25, -0.4, -0.3, -0.05, 0.26, 0.63, 1.04, 1.47, 1.8, 2.13,
+                        2.25, -0.8, -0.7, -0.38, 0.02, 0.49, 1.01, 1.48, 1.88, 2.2, 2.3, 0.35, 0.35, 0.39, 0.45, 0.53, 0.63,
+                        0.76, 0.94, 1.15, 0.65, 0.34, 0.34, 0.46, 0.62, 0.83, 1.08, 1.37, 1.66, 1.85, 1.25, -0.4, -0.3, -0.05,
+                        0.26, 0.63, 1.04, 1.47, 1.8, 2.13, 2.25, -0.8, -0.7, -0.38, 0.02, 0.49, 1.01, 1.48, 1.88, 2.2, 2.3]
+                      flap_deg: [0.0, 30.0, 60.0, 80.0]
+                      lift_coefficient: [-0.25, 0.03, 0.35, 0.67, 0.99, 1.3, 1.62, 1.94, 2.25, 2.5, -0.35, 0.01, 0.34, 0.74,
+                        1.14, 1.51, 1.91, 2.3, 2.7, 3.1, -0.75, -0.25, 0.33, 0.84, 1.39, 1.93, 2.47, 2.99, 3.52, 4.0, -1.0,
+                        -0.35, 0.31, 0.96, 1.63, 2.31, 2.98, 3.64, 4.31, 4.9, 0.65, 1.19, 1.51, 1.83, 2.19, 2.52, 2.82, 3.09,
+                        3.18, 3.0, 0.95, 1.44, 1.96, 2.49, 3.01, 3.53, 4.05, 4.48, 4.65, 4.5, 1.3, 1.98, 2.66, 3.38, 4.02,
+                        4.72, 5.39, 6.07, 6.71, 7.1, 1.5, 2.33, 3.14, 3.93, 4.73, 5.53, 6.28, 7.11, 7.87, 8.5, 1.35, 1.65,
+                        1.96, 2.28, 2.59, 2.9, 3.21, 3.5, 3.33, 3.0, 2.5, 2.91, 3.37, 3.81, 4.29, 4.76, 5.18, 5.45, 5.26,
+                        5.0, 3.8, 4.43, 5.03, 5.647, 6.28, 6.83, 7.3, 7.65, 7.9, 8.0, 4.8, 5.45, 6.12, 6.8, 7.48, 8.13, 8.87,
+                        9.11, 9.42, 9.5, 1.35, 1.65, 1.96, 2.28, 2.59, 2.9, 3.21, 3.5, 3.33, 3.0, 2.5, 2.91, 3.37, 3.81, 4.29,
+                        4.76, 5.18, 5.45, 5.26, 5.0, 3.8, 4.43, 5.03, 5.66, 6.28, 6.83, 7.3, 7.65, 7.9, 8.0, 4.8, 5.45, 6.12,
+                        6.8, 7.48, 8.13, 8.87, 9.11, 9.42, 9.5]
+                      thrust_coefficient: [0.0, 1.0, 3.0, 5.0]
+                    configuration: externally_blown_flap
+                    engine_out_controls:
+                      delta_cd: 0.06
+                      delta_cl: -0.45
+                    flat_plate_drag_area_ft2: 0.0
+                    landing_limits:
+                      ground_contact_alpha_deg: 20.0
+                      max_alpha_deg: 18.0
+                      stall_alpha_deg: 24.0
+                    lift_dumpers:
+                      delta_cd: 0.25
+                      delta_cl: -2.0
+                    name: GE 13-F28 engine sample case, externally blown flap
+                    propulsion:
+                      airspeed_kt: [0.0, 20.0, 40.0, 60.0, 80.0, 100.0, 120.0, 140.0, 160.0, 180.0, 200.0]
+                      engine_count: 4.0
+                      idle_gross_thrust_lb: [490.0, 370.0, 260.0, 155.0, 65.0, -30.0, -125.0, -210.0, -295.0, -370.0, -450.0]
+                      max_gross_thrust_lb: [16480.0, 16600.0, 16735.0, 16893.0, 17098.0, 17400.0, 17707.0, 18029.0, 18378.0,
+                        18773.0, 19269.0]
+                      ram_drag_lb: [0.0, 693.0, 1386.0, 2080.0, 2773.0, 3466.0, 4160.0, 4901.0, 5649.0, 6412.0, 7210.0]
+                      reverse_mode: all_engines
+                      reverse_thrust_lb: [0.0, -3000.0, -6000.0, -7410.0, -7190.0, -6970.0, -6780.0, -6580.0, -6400.0, -6210.0,
+                        -6050.0]
+                      scale: 1.0
+                      slot_thrust_lb: []
+                      thrust_incidence_deg: 0.0
+                      windmill_drag_lb: []
+                    quarter_chord_height_ft: 0.0
+                    takeoff_limits:
+                      ground_contact_alpha_deg: 20.0
+                      max_alpha_deg: 20.0
+                      stall_alpha_deg: 27.0
+                    wing_area_ft2: 1550.0
+                    wing_incidence_deg: 0.0
+                    wing_span_ft: 0.0
+        '304':
+          description: The client's copy (If-None-Match) is current. No body.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            ETag:
+              $ref: '#/components/headers/ETag'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control-Immutable'
+        '400':
+          $ref: '#/components/responses/BadHttpRequest'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/aircraft/{id}/takeoff:
+    parameters:
+      - $ref: '#/components/parameters/AircraftId'
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      tags: [performance]
+      operationId: takeoffById
+      summary: Balanced-field takeoff of a stored aircraft
+      description: As `POST /v1/takeoff`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/TakeoffByIdRequest'
+            examples:
+              sample:
+                summary: POST /v1/aircraft/82ebbfddf460dba646da9aeb0743de5f/takeoff (docs/examples/sample-conditions.json)
+                value:
+                  conditions:
+                    weight_lb: 135000
+                    runway_altitude_ft: 2500
+                    atmosphere:
+                      day: hot
+                  rules:
+                    vmcg_kt: 65
+                    vmca_kt: 85
+      responses:
+        '200':
+          $ref: '#/components/responses/TakeoffOk'
+        '400':
+          $ref: '#/components/responses/BadRequestJson'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedJson'
+        '422':
+          $ref: '#/components/responses/UnprocessableJson'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/aircraft/{id}/landing:
+    parameters:
+      - $ref: '#/components/parameters/AircraftId'
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      tags: [performance]
+      operationId: landingById
+      summary: No-flare landing of a stored aircraft
+      description: As `POST /v1/landing`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/LandingByIdRequest'
+            examples:
+              sample:
+                value:
+                  conditions:
+                    weight_lb: 135000
+                    runway_altitude_ft: 2500
+                    atmosphere:
+                      day: hot
+                  rules:
+                    flap_deg: 50
+                    max_sink_rate_fps: 12
+      responses:
+        '200':
+          $ref: '#/components/responses/LandingOk'
+        '400':
+          $ref: '#/components/responses/BadRequestJson'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedJson'
+        '422':
+          $ref: '#/components/responses/UnprocessableJson'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/aircraft/{id}/matrix:
+    parameters:
+      - $ref: '#/components/parameters/AircraftId'
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      tags: [performance]
+      operationId: matrixById
+      summary: A grid of takeoffs and landings of a stored aircraft
+      description: As `POST /v1/performance/matrix`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/MatrixByIdRequest'
+            examples:
+              sample:
+                value:
+                  weights_lb: [125000, 135000]
+                  runway_altitudes_ft: [2500]
+                  atmospheres:
+                    - day: hot
+                  takeoff_rules:
+                    vmcg_kt: 65
+                    vmca_kt: 85
+      responses:
+        '200':
+          $ref: '#/components/responses/MatrixOk'
+        '400':
+          $ref: '#/components/responses/BadRequestJson'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedJson'
+        '422':
+          $ref: '#/components/responses/UnprocessableMatrix'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/takeoff:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      tags: [performance]
+      operationId: takeoff
+      summary: Balanced-field takeoff
+      description: |
+        Solves one balanced-field takeoff (report figure 1-1): the engine-failure
+        speed V1 at which continuing (engine out at V1, rotation at VR, liftoff at
+        VLOF) and aborting (reaction time, braking delay, stop) need the same
+        distance. The aircraft is given inline (`aircraft`, stored as if posted) or
+        by id (`aircraft_id`): exactly one of the two.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/TakeoffRequest'
+            examples:
+              sample:
+                summary: The report's sample case (docs/examples/sample-takeoff.json)
+                value:
+                  aircraft_id: milstol-1973-sample
+                  conditions:
+                    weight_lb: 135000
+                    runway_altitude_ft: 2500
+                    atmosphere:
+                      day: hot
+                  rules:
+                    vmcg_kt: 65
+                    vmca_kt: 85
+              sample-with-history:
+                summary: The same, with every printed condition (docs/examples/sample-takeoff-history.json)
+                value:
+                  aircraft_id: milstol-1973-sample
+                  conditions:
+                    weight_lb: 135000
+                    runway_altitude_ft: 2500
+                    atmosphere:
+                      day: hot
+                  rules:
+                    vmcg_kt: 65
+                    vmca_kt: 85
+                  options:
+                    history: conditions
+      responses:
+        '200':
+          $ref: '#/components/responses/TakeoffOk'
+        '400':
+          $ref: '#/components/responses/BadRequestJson'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedJson'
+        '422':
+          $ref: '#/components/responses/UnprocessableJson'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/landing:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      tags: [performance]
+      operationId: landing
+      summary: No-flare landing
+      description: |
+        Solves one landing (report figure 1-2): a steady approach over the obstacle
+        at the approach speed, touchdown without flare, derotation to the nosewheel,
+        then lift dumpers, brakes and reverse thrust to a stop. The aircraft is
+        given inline (`aircraft`) or by id (`aircraft_id`): exactly one of the two.
+        `rules` may be omitted (every landing rule has a default).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/LandingRequest'
+            examples:
+              sample:
+                summary: The report's sample case (docs/examples/sample-landing.json)
+                value:
+                  aircraft_id: milstol-1973-sample
+                  conditions:
+                    weight_lb: 135000
+                    runway_altitude_ft: 2500
+                    atmosphere:
+                      day: hot
+                  rules:
+                    flap_deg: 50
+                    max_sink_rate_fps: 12
+      responses:
+        '200':
+          $ref: '#/components/responses/LandingOk'
+        '400':
+          $ref: '#/components/responses/BadRequestJson'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedJson'
+        '422':
+          $ref: '#/components/responses/UnprocessableJson'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/performance/matrix:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      tags: [performance]
+      operationId: matrix
+      summary: A grid of takeoffs and landings
+      description: |
+        Every combination of the axes (weights x runway altitudes x headwinds x
+        atmospheres), each case solved as an independent run with the takeoff
+        rules, the landing rules, or both; cases run in parallel and come from the
+        result cache when they can (`X-Cache-Hits` counts them). Cases are ordered
+        atmosphere (outermost), headwind, runway altitude, weight (fastest). At most
+        `--max-grid-cases` (2000) cases: more is `422 grid-too-large`.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/MatrixRequest'
+            examples:
+              sample:
+                summary: Two weights of the sample case, takeoff and landing (docs/examples/sample-matrix.json)
+                value:
+                  aircraft_id: milstol-1973-sample
+                  weights_lb: [125000, 135000]
+                  runway_altitudes_ft: [2500]
+                  atmospheres:
+                  - day: hot
+                  takeoff_rules:
+                    vmcg_kt: 65
+                    vmca_kt: 85
+                  landing_rules:
+                    flap_deg: 50
+                    max_sink_rate_fps: 12
+      responses:
+        '200':
+          $ref: '#/components/responses/MatrixOk'
+        '400':
+          $ref: '#/components/responses/BadRequestJson'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedJson'
+        '422':
+          $ref: '#/components/responses/UnprocessableMatrix'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/decks:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      tags: [decks]
+      operationId: runDeck
+      summary: Run an original 1973 input deck
+      description: |
+        Reads a MILSTOL input deck (CDC Fortran namelist cards, report Tables 4-1
+        to 4-7; see docs/deck-format.md) the way PROGRAM MILSTOL read it, and runs
+        every takeoff (EXSEQ 5) and landing (EXSEQ 6) it asks for, each over its
+        matrix of runway altitudes (HFL) by weights (WTL). Each run's aircraft is
+        stored as if posted, so its `aircraft_id` can be used afterwards. Syntax and
+        structure errors are `422 deck-syntax` with the deck `line`; physics errors
+        are `422 invalid-field` with the `line` of the run's namelist MAIN and a
+        `pointer` under `/runs/<i>`. Send the deck as `text/plain`
+        (`application/octet-stream`, `application/x-www-form-urlencoded` and no
+        Content-Type are accepted too); at most 1,000,000 characters, 100 runs.
+      requestBody:
+        required: true
+        content:
+          text/plain:
+            schema:
+              type: string
+              maxLength: 1000000
+            examples:
+              sample:
+                summary: The report's sample deck (tests/data/sample-deck.txt)
+                value: |
+                    $MAIN NWT=1, WTL=135000., NHF=1, HFL=2500., IATM=3, VWK=0.,
+                     INSEQ=2,5,3,4,7, EXSEQ=5,7 $
+                     GE 13-F28 ENGINE   SAMPLE CASE
+                    FOR AN EXTERNALLY BLOWN FLAP CONFIGURATION
+                    $TAKEOF1 VSC=1.05, DFLP=25., RCOEF=0.1, BCOEF=0.3, VMCGK=65., VMCAK=85.,
+                     ROTATN=8., TIMR=1., TIMB=2., DGLO=0.1, ROTPT=0. $
+                    $AERT1 S=1550., ALPMX=20., GALMX=20., ACLMD=27., JFIG=2, DCLSP=-2.0,
+                     DCDSP=0.25, EODCL=-0.45, EODCD=0.06,
+                     NX=10, NY=4, NZ=4,
+                     XC= -4.,0.,4.,8.,12.,16.,20.,24.,28.,32.,
+                     YC= 0.0,1.0,3.0,5.0,
+                     ZC= 0.0,30.0,60.0,80.0,
+                     CLA=
+                    -0.25, 0.03, 0.35, 0.67, 0.99, 1.30, 1.62, 1.94, 2.25, 2.50,
+                    -0.35, 0.01, 0.34, 0.74, 1.14, 1.51, 1.91, 2.30, 2.70, 3.10,
+                    -0.75, -0.25, 0.33, 0.84, 1.39, 1.93, 2.47, 2.99, 3.52, 4.00,
+                    -1.00, -0.35, 0.31, 0.96, 1.63, 2.31, 2.98, 3.64, 4.31, 4.90,
+                    0.65, 1.19, 1.51, 1.83, 2.19, 2.52, 2.82, 3.09, 3.18, 3.00,
+                    0.95, 1.44, 1.96, 2.49, 3.01, 3.53, 4.05, 4.48, 4.65, 4.50,
+                    1.30, 1.98, 2.66, 3.38, 4.02, 4.72, 5.39, 6.07, 6.71, 7.10,
+                    1.50, 2.33, 3.14, 3.93, 4.73, 5.53, 6.28, 7.11, 7.87, 8.50,
+                    1.35, 1.65, 1.96, 2.28, 2.59, 2.90, 3.21, 3.50, 3.33, 3.00,
+                    2.50, 2.91, 3.37, 3.81, 4.29, 4.76, 5.18, 5.45, 5.26, 5.00,
+                    3.80, 4.43, 5.03, 5.647, 6.28, 6.83, 7.30, 7.65, 7.90, 8.00,
+                    4.80, 5.45, 6.12, 6.80, 7.48, 8.13, 8.87, 9.11, 9.42, 9.50,
+                    1.35, 1.65, 1.96, 2.28, 2.59, 2.90, 3.21, 3.50, 3.33, 3.00,
+                    2.50, 2.91, 3.37, 3.81, 4.29, 4.76, 5.18, 5.45, 5.26, 5.00,
+                    3.80, 4.43, 5.03, 5.66, 6.28, 6.83, 7.30, 7.65, 7.90, 8.00,
+                    4.80, 5.45, 6.12, 6.80, 7.48, 8.13, 8.87, 9.11, 9.42, 9.50,
+                     CDA=
+                    0.15, 0.15, 0.15, 0.16, 0.19, 0.20, 0.22, 0.26, 0.33, 0.45,
+                    -0.90, -0.90, -0.88, -0.85, -0.82, -0.78, -0.73, -0.67, -0.58, -0.40,
+                    -2.90, -2.90, -2.85, -2.83, -2.79, -2.73, -2.66, -2.55, -2.41, -2.10,
+                    -4.90, -4.90, -4.85, -4.83, -4.77, -4.68, -4.56, -4.43, -4.23, -3.90,
+                    0.21, 0.21, 0.24, 0.30, 0.38, 0.47, 0.58, 0.71, 0.91, 0.65,
+                    -0.42, -0.42, -0.36, -0.26, -0.12, 0.08, 0.32, 0.54, 0.83, 0.55,
+                    -2.02, -2.02, -1.95, -1.80, -1.57, -1.28, -0.93, -0.51, 0.01, 0.40,
+                    -3.02, -3.02, -2.96, -2.81, -2.57, -2.22, -1.89, -1.24, -0.56, 0.10,
+                    0.35, 0.35, 0.39, 0.45, 0.53, 0.63, 0.76, 0.94, 1.15, 0.65,
+                    0.34, 0.34, 0.46, 0.62, 0.83, 1.08, 1.37, 1.66, 1.85, 1.25,
+                    -0.40, -0.30, -0.05, 0.26, 0.63, 1.04, 1.47, 1.80, 2.13, 2.25,
+                    -0.80, -0.70, -0.38, 0.02, 0.49, 1.01, 1.48, 1.88, 2.20, 2.30,
+                    0.35, 0.35, 0.39, 0.45, 0.53, 0.63, 0.76, 0.94, 1.15, 0.65,
+                    0.34, 0.34, 0.46, 0.62, 0.83, 1.08, 1.37, 1.66, 1.85, 1.25,
+                    -0.40, -0.30, -0.05, 0.26, 0.63, 1.04, 1.47, 1.80, 2.13, 2.25,
+                    -0.80, -0.70, -0.38, 0.02, 0.49, 1.01, 1.48, 1.88, 2.20, 2.30 $
+                    $THT1 THID=0., ENGNO=4., SCALE=1.,
+                     N=11,
+                     VKS=0.0,20.0,40.0,60.0,80.0,100.0,120.0,140.0,160.0,180.0,200.0,
+                     THST=16480.,16600.,16735.,16893.,17098.,17400.,17707.,18029.,18378.,
+                     18773.,19269.,
+                     RDRG=0.0,693.,1386.,2080.,2773.,3466.,4160.,4901.,5649.,6412.,7210.,
+                     TIDL=490.,370.,260.,155.,65.,-30.,-125.,-210.,-295.,-370.,-450.,
+                     TREV=0.0,-3000.,-6000.,-7410.,-7190.,-6970.,-6780.,-6580.,-6400.,
+                     -6210.,-6050. $
+                    $MAIN INSEQ=6,3,7, EXSEQ=6,8 $
+                    $LAND1 DFLP=50., HFOB=50., ROTATN=8., TBRK=2., TSP=2., TREV=2., APR=1.1,
+                     DGTH=0.3, DGTD=0.15, RCOEF=0.1, BCOEF=0.3, GAMMA=-7.5, RS=12.,
+                     ROTPT=0. $
+                    $AERT1 ALPMX=18., GALMX=20., ACLMD=24. $
+      responses:
+        '200':
+          description: Every run of the deck, in deck order.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/DeckResponse'
+              examples:
+                sample:
+                  value:
+                    engine_id: GE 13-F28 ENGINE
+                    runs:
+                    - aircraft_id: 220d603c76ae41ba4577d0bd208d9b2d
+                      cases:
+                      - atmosphere:
+                          day: hot
+                        headwind_kt: 0.0
+                        runway_altitude_ft: 2500.0
+                        takeoff:
+                          aborted_distance_ft: 2405.3691511150873
+                          aborted_time_s: 34.26565417608606
+                          balance_iterations: 4
+                          balanced: true
+                          balanced_field_length_ft: 2405.4117165635066
+                          continued_distance_ft: 2405.4117165635066
+                          continued_time_s: 28.218227579474988
+                          liftoff:
+                            alpha_deg: 19.75814418303904
+                            cd: 1.2057085616743308
+                            cl: 3.1016301339618897
+                            climb_rate_available_fpm: -439.84633927368844
+                            speed_factor: 1.08
+                            speed_reference: vmca
+                          segments:
+                            ground_run_to_v1_ft: 1431.2955376721634
+                            ground_run_to_v1_s: 21.66779707263632
+                            rotation_ft: 380.3921089446804
+                            rotation_s: 2.4697680228798813
+                            stop_from_v1_ft: 974.0736134429237
+                            stop_from_v1_s: 12.597857103449742
+                            v1_to_vr_ft: 593.7240699466628
+                            v1_to_vr_s: 4.080662483958786
+                          stall_iterations: 3
+                          status: balanced
+                          v1_kt: 82.49332030621737
+                          vlof_kt: 91.80000000000001
+                          vmca_kt: 85.0
+                          vmcg_kt: 65.0
+                          vr_kt: 89.66219960332282
+                          vstall_kt: 79.03852111696854
+                          warnings:
+                          - code: VLO_INCREASED
+                            message: AIRPLANE LIFTS OFF AT ALPHA = 20.830 DEG  VLO INCREASED TO 1.060 TIMES VMCAIR
+                            severity: info
+                          - code: VLO_INCREASED
+                            message: AIRPLANE LIFTS OFF AT ALPHA = 20.462 DEG  VLO INCREASED TO 1.070 TIMES VMCAIR
+                            severity: info
+                          - code: VLO_INCREASED
+                            message: AIRPLANE LIFTS OFF AT ALPHA = 20.106 DEG  VLO INCREASED TO 1.080 TIMES VMCAIR
+                            severity: info
+                          - code: FIELD_NOT_BALANCED
+                            message: FIELD NOT BALANCED     NEW V1 SPEED = 79.55 KTS
+                            severity: info
+                          - code: FIELD_NOT_BALANCED
+                            message: FIELD NOT BALANCED     NEW V1 SPEED = 83.25 KTS
+                            severity: info
+                          - code: FIELD_NOT_BALANCED
+                            message: FIELD NOT BALANCED     NEW V1 SPEED = 82.45 KTS
+                            severity: info
+                          - code: FIELD_NOT_BALANCED
+                            message: FIELD NOT BALANCED     NEW V1 SPEED = 82.49 KTS
+                            severity: info
+                          - code: FIELD_BALANCED
+                            message: FIELD BALANCED IN 4 ITERATIONS
+                            severity: info
+                        weight_lb: 135000.0
+                      kind: takeoff
+                      line: 1
+                      takeoff_rules:
+                        braking_delay_s: 2.0
+                        braking_friction: 0.3
+                        flap_deg: 25.0
+                        liftoff_load_factor_increment: 0.1
+                        liftoff_speed_ratio: 1.05
+                        reaction_time_s: 1.0
+                        rolling_friction: 0.1
+                        rotation_rate_dps: 8.0
+                        vmca_kt: 85.0
+                        vmcg_kt: 65.0
+                    - aircraft_id: 743f557852f7d0b91183f2163a125d58
+                      cases:
+                      - atmosphere:
+                          day: hot
+                        headwind_kt: 0.0
+                        landing:
+                          air_distance_ft: 546.6477330452831
+                          air_time_s: 4.166666666666667
+                          approach_speed_factor: 1.140175425099138
+                          approach_speed_kt: 78.04686751771374
+                          glide_slope_deg: -5.226107410072868
+                          ground_distance_ft: 746.9708775534718
+                          ground_time_s: 11.071013207747773
+                          obstacle:
+                            alpha_deg: 9.603086324941943
+                            climb_rate_available_fpm: -1563.91813793224
+                          segments:
+                            braking_distance_ft: 676.1938228097647
+                            braking_time_s: 10.526856345594743
+                            nosedown_distance_ft: 70.77705474370718
+                            nosedown_speed_kt: 76.08565876123315
+                            nosedown_time_s: 0.5441568621530307
+                          stall_iterations: 4
+                          stall_speed_kt: 68.45163103820413
+                          status: ok
+                          total_distance_ft: 1293.618610598755
+                          total_time_s: 15.23767987441444
+                          touchdown:
+                            alpha_deg: 9.579400085962094
+                            climb_rate_available_fpm: -1562.3964717866647
+                            sink_rate_fpm: -720.0
+                            theta_deg: 4.353292675889225
+                            throttle: 0.9336924197436064
+                          warnings:
+                          - code: GAMMA_RESET
+                            message: MAXIMUM RATE-OF-SINK EXCEEDED. GAMMA RESET TO -5.226 DEG
+                            severity: info
+                          - code: LIFT_DUMPERS_DEPLOYED
+                            message: LIFT DUMPERS DEPLOYED
+                            severity: info
+                          - code: BRAKES_ON
+                            message: BRAKES ON
+                            severity: info
+                          - code: REVERSE_THRUST_ON
+                            message: REVERSE THRUST ON
+                            severity: info
+                        runway_altitude_ft: 2500.0
+                        weight_lb: 135000.0
+                      kind: landing
+                      landing_rules:
+                        approach_speed_ratio: 1.1
+                        brake_delay_s: 2.0
+                        braking_friction: 0.3
+                        dumper_delay_s: 2.0
+                        flap_deg: 50.0
+                        glide_slope_deg: -7.5
+                        max_sink_rate_fps: 12.0
+                        obstacle_height_ft: 50.0
+                        obstacle_load_factor_increment: 0.3
+                        reverse_delay_s: 2.0
+                        rolling_friction: 0.1
+                        rotation_rate_dps: 8.0
+                        touchdown_load_factor_increment: 0.15
+                        vmca_kt: 0.0
+                        vmcg_kt: 0.0
+                      line: 56
+                    titles: [SAMPLE CASE, FOR AN EXTERNALLY BLOWN FLAP CONFIGURATION]
+        '400':
+          $ref: '#/components/responses/BadRequestDeck'
+        '413':
+          $ref: '#/components/responses/BodyTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedDeck'
+        '422':
+          $ref: '#/components/responses/UnprocessableDeck'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+components:
+  parameters:
+    AircraftId:
+      name: id
+      in: path
+      required: true
+      description: An aircraft id, as `POST /v1/aircraft` returned it (32 lowercase hex digits), or the built-in `milstol-1973-sample`.
+      schema:
+        type: string
+        minLength: 1
+        maxLength: 100
+        pattern: '^[^/]+$'
+      examples:
+        builtin:
+          value: milstol-1973-sample
+        stored:
+          value: 82ebbfddf460dba646da9aeb0743de5f
+    RequestId:
+      name: X-Request-Id
+      in: header
+      required: false
+      description: A caller's request id, echoed in the response and the server's log line when it is 1 to 128 characters of `A-Z a-z 0-9 . _ -`; otherwise the server makes one.
+      schema:
+        type: string
+      example: checkout-7f3a.1
+    IfNoneMatch:
+      name: If-None-Match
+      in: header
+      required: false
+      description: 'The ETag of the copy the client holds: `"<id>"`, the bare id, or `*`. A list of ETags or a weak (`W/`) one is not matched.'
+      schema:
+        type: string
+      example: '"milstol-1973-sample"'
+
+  headers:
+    X-Request-Id:
+      description: The request's id, the caller's when valid, else 16 hex digits made by the server. The same id is in the server's log line for the request.
+      required: true
+      schema:
+        type: string
+        pattern: '^[A-Za-z0-9._-]{1,128}$'
+    X-Request-Id-Mostly:
+      description: The request's id as for every response; absent when the HTTP layer refused the request before any route ran (`http-400`).
+      required: false
+      schema:
+        type: string
+        pattern: '^[A-Za-z0-9._-]{1,128}$'
+    ETag:
+      description: '`"<id>"`: the aircraft id in quotes. A definition never changes under its id.'
+      required: true
+      schema:
+        type: string
+        pattern: '^"[^"]+"$'
+      example: '"82ebbfddf460dba646da9aeb0743de5f"'
+    Location:
+      description: '`/v1/aircraft/<id>`, relative to the server.'
+      required: true
+      schema:
+        type: string
+        pattern: '^/v1/aircraft/[^/]+$'
+      example: /v1/aircraft/82ebbfddf460dba646da9aeb0743de5f
+    Cache-Control-Immutable:
+      description: '`public, max-age=31536000, immutable`: the definition under an id never changes.'
+      required: true
+      schema:
+        type: string
+        const: public, max-age=31536000, immutable
+    Cache-Control-No-Cache:
+      description: '`no-cache`: revalidate; the document changes with the binary.'
+      required: true
+      schema:
+        type: string
+        const: no-cache
+    X-Cache:
+      description: '`hit` when the result came from the result cache, `miss` when it was solved for this request.'
+      required: true
+      schema:
+        type: string
+        enum: [hit, miss]
+    X-Cache-Hits:
+      description: How many of the grid's solves (one per case and phase) came from the result cache.
+      required: true
+      schema:
+        type: string
+        pattern: '^[0-9]+$'
+      example: '2'
+    Retry-After:
+      description: Seconds to wait before retrying.
+      required: true
+      schema:
+        type: string
+        pattern: '^[0-9]+$'
+      example: '1'
+    Allow:
+      description: The methods the path takes, e.g. `GET, POST`.
+      required: true
+      schema:
+        type: string
+      example: POST
+
+  responses:
+    TakeoffOk:
+      description: The takeoff, with the inputs echoed (defaults filled in). A run that could not be completed is still a 200; its `result.status` and `result.warnings` say why.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        X-Cache:
+          $ref: '#/components/headers/X-Cache'
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/TakeoffResponse'
+          examples:
+            sample:
+              summary: The report's sample case
+              value:
+                aircraft_id: milstol-1973-sample
+                conditions:
+                  atmosphere:
+                    day: hot
+                  headwind_kt: 0.0
+                  runway_altitude_ft: 2500.0
+                  weight_lb: 135000.0
+                rules:
+                  braking_delay_s: 2.0
+                  braking_friction: 0.3
+                  flap_deg: 25.0
+                  liftoff_load_factor_increment: 0.1
+                  liftoff_speed_ratio: 1.05
+                  reaction_time_s: 1.0
+                  rolling_friction: 0.1
+                  rotation_rate_dps: 8.0
+                  vmca_kt: 85.0
+                  vmcg_kt: 65.0
+                result:
+                  aborted_distance_ft: 2405.3691511150873
+                  aborted_time_s: 34.26565417608606
+                  balance_iterations: 4
+                  balanced: true
+                  balanced_field_length_ft: 2405.4117165635066
+                  continued_distance_ft: 2405.4117165635066
+                  continued_time_s: 28.218227579474988
+                  liftoff:
+                    alpha_deg: 19.75814418303904
+                    cd: 1.2057085616743308
+                    cl: 3.1016301339618897
+                    climb_rate_available_fpm: -439.84633927368844
+                    speed_factor: 1.08
+                    speed_reference: vmca
+                  segments:
+                    ground_run_to_v1_ft: 1431.2955376721634
+                    ground_run_to_v1_s: 21.66779707263632
+                    rotation_ft: 380.3921089446804
+                    rotation_s: 2.4697680228798813
+                    stop_from_v1_ft: 974.0736134429237
+                    stop_from_v1_s: 12.597857103449742
+                    v1_to_vr_ft: 593.7240699466628
+                    v1_to_vr_s: 4.080662483958786
+                  stall_iterations: 3
+                  status: balanced
+                  v1_kt: 82.49332030621737
+                  vlof_kt: 91.80000000000001
+                  vmca_kt: 85.0
+                  vmcg_kt: 65.0
+                  vr_kt: 89.66219960332282
+                  vstall_kt: 79.03852111696854
+                  warnings:
+                  - code: VLO_INCREASED
+                    message: AIRPLANE LIFTS OFF AT ALPHA = 20.830 DEG  VLO INCREASED TO 1.060 TIMES VMCAIR
+                    severity: info
+                  - code: VLO_INCREASED
+                    message: AIRPLANE LIFTS OFF AT ALPHA = 20.462 DEG  VLO INCREASED TO 1.070 TIMES VMCAIR
+                    severity: info
+                  - code: VLO_INCREASED
+                    message: AIRPLANE LIFTS OFF AT ALPHA = 20.106 DEG  VLO INCREASED TO 1.080 TIMES VMCAIR
+                    severity: info
+                  - code: FIELD_NOT_BALANCED
+                    message: FIELD NOT BALANCED     NEW V1 SPEED = 79.55 KTS
+                    severity: info
+                  - code: FIELD_NOT_BALANCED
+                    message: FIELD NOT BALANCED     NEW V1 SPEED = 83.25 KTS
+                    severity: info
+                  - code: FIELD_NOT_BALANCED
+                    message: FIELD NOT BALANCED     NEW V1 SPEED = 82.45 KTS
+                    severity: info
+                  - code: FIELD_NOT_BALANCED
+                    message: FIELD NOT BALANCED     NEW V1 SPEED = 82.49 KTS
+                    severity: info
+                  - code: FIELD_BALANCED
+                    message: FIELD BALANCED IN 4 ITERATIONS
+                    severity: info
+            sample-with-history:
+              summary: The sample case with "options":{"history":"conditions"}
+              value:
+                aircraft_id: milstol-1973-sample
+                conditions:
+                  atmosphere:
+                    day: hot
+                  headwind_kt: 0.0
+                  runway_altitude_ft: 2500.0
+                  weight_lb: 135000.0
+                rules:
+                  braking_delay_s: 2.0
+                  braking_friction: 0.3
+                  flap_deg: 25.0
+                  liftoff_load_factor_increment: 0.1
+                  liftoff_speed_ratio: 1.05
+                  reaction_time_s: 1.0
+                  rolling_friction: 0.1
+                  rotation_rate_dps: 8.0
+                  vmca_kt: 85.0
+                  vmcg_kt: 65.0
+                result:
+                  aborted_distance_ft: 2405.3691511150873
+                  aborted_time_s: 34.26565417608606
+                  balance_iterations: 4
+                  balanced: true
+                  balanced_field_length_ft: 2405.4117165635066
+                  continued_distance_ft: 2405.4117165635066
+                  continued_time_s: 28.218227579474988
+                  history:
+                    columns: [segment, iteration, integration_step, time_s, distance_ft, height_ft, airspeed_kt, rate_of_climb_fpm,
+                      theta_deg, alpha_deg, gamma_deg, theta_dot_dps, normal_accel_fps2, tangential_accel_fps2, cl, cd,
+                      lift_lb, drag_lb, thrust_lb, thrust_alpha_deg, throttle, altitude_ft, flap_deg, weight_lb]
+                    rows:
+                    - [2, 0, false, 0.0, 0.0, 0.0, 89.25, 0.0, 20.830170750639162, 20.830170750639162, 0.0, 0.0, 0.00018272019887971845,
+                      -1.6117924309982148, 3.2571818097161116, 1.2791318241925094, 116618.57283995645, 45797.42136792232,
+                      51693.57875390625, 20.830170750639162, 1.0, 2500.0, 25.0, 135000.0]
+                    - [2, 0, false, 0.0, 0.0, 0.0, 90.1, 0.0, 20.46186350501038, 20.46186350501038, 0.0, 0.0, 0.00014875493783262348,
+                      -1.5905284753343318, 3.2041608915626942, 1.2544540207448296, 116915.79019834267, 45773.445237745225,
+                      51732.46440674999, 20.46186350501038, 1.0, 2500.0, 25.0, 135000.0]
+                    - [2, 0, false, 0.0, 0.0, 0.0, 90.94999999999999, 0.0, 20.105956151257953, 20.105956151257953, 0.0,
+                      0.0, 0.00011722325443631057, -1.5723444691230974, 3.1522912552596107, 1.2306726911985317, 117203.61738433118,
+                      45756.96835878158, 51771.623923218736, 20.105956151257953, 1.0, 2500.0, 25.0, 135000.0]
+                    - [1, 0, false, 0.0, 0.0, 0.0, 91.80000000000001, 0.0, 19.75814418303904, 19.75814418303904, 0.0,
+                      0.0, 8.274046611791272e-05, -1.5384509687390717, 3.1016301339618897, 1.2057085616743308, 117485.60071236255,
+                      45670.62755203677, 51811.036116, 19.75814418303904, 1.0, 2500.0, 25.0, 135000.0]
+                    - [3, 0, false, 0.0, 0.0, 0.0, 91.80000000000001, -439.84633927368844, 17.018092503442475, 19.729653439137792,
+                      -2.71156093569532, 0.0, 3.7461332552954005e-05, 0.0, 3.0982748425922857, 1.2041259759578489, 117358.5067633431,
+                      45610.68132197414, 51811.036116, 19.729653439137792, 1.0, 2500.0, 25.0, 135000.0]
+                    - [5, 0, false, -2.4697680228798813, -380.3921089446804, 0.0, 89.66219960332282, 0.0, 0.0, 0.0, 0.0,
+                      8.0, -25.629460809918783, 2.684292415950465, 0.7599452840832024, 0.5637792821523882, 27460.62224437353,
+                      20372.163918443104, 51712.40045180943, 0.0, 1.0, 2500.0, 25.0, 135000.0]
+                    - [7, 0, false, -11.631132251757574, -1539.9731911310087, 0.0, 65.0, 0.0, 0.0, 0.0, 0.0, 8.0, -27.705037838401317,
+                      4.5749943534797115, 0.9874236017392797, 0.6968003760295707, 18751.650027505762, 13232.574922582138,
+                      50813.671875, 0.0, 1.0, 2500.0, 25.0, 135000.0]
+                    - [9, 0, false, 11.150089480075208, 717.1223186123135, 0.0, 0.0, -0.0, 0.0, 0.0, -0.0, 0.0, -32.174049,
+                      -9.535434818444443, -0.9502256944444443, 0.43690972222222224, -0.0, 0.0, 490.0, 0.0, 0.0, 2500.0,
+                      25.0, 135000.0]
+                    - [1, 1, false, 0.0, 0.0, 0.0, 91.80000000000001, 0.0, 19.75814418303904, 19.75814418303904, 0.0,
+                      0.0, 8.274046611791272e-05, -1.5384509687390717, 3.1016301339618897, 1.2057085616743308, 117485.60071236255,
+                      45670.62755203677, 51811.036116, 19.75814418303904, 1.0, 2500.0, 25.0, 135000.0]
+                    - [3, 1, false, 0.0, 0.0, 0.0, 91.80000000000001, -439.84633927368844, 17.018092503442475, 19.729653439137792,
+                      -2.71156093569532, 0.0, 3.7461332552954005e-05, 0.0, 3.0982748425922857, 1.2041259759578489, 117358.5067633431,
+                      45610.68132197414, 51811.036116, 19.729653439137792, 1.0, 2500.0, 25.0, 135000.0]
+                    - [5, 1, false, -2.4697680228798813, -380.3921089446804, 0.0, 89.66219960332282, 0.0, 0.0, 0.0, 0.0,
+                      8.0, -25.629460809918783, 2.684292415950465, 0.7599452840832024, 0.5637792821523882, 27460.62224437353,
+                      20372.163918443104, 51712.40045180943, 0.0, 1.0, 2500.0, 25.0, 135000.0]
+                    - [7, 1, false, -5.5490205770648, -794.5888918417501, 0.0, 79.55159060032877, 0.0, 0.0, 0.0, 0.0,
+                      8.0, -26.58599401294024, 3.5016706215087794, 0.8242931928343213, 0.603167182877852, 23447.077588930977,
+                      17157.132752006706, 51277.58260214297, 0.0, 1.0, 2500.0, 25.0, 135000.0]
+                    - [9, 1, false, 12.367870281198444, 931.0359931144802, 0.0, 0.0, -0.0, 0.0, 0.0, -0.0, 0.0, -32.174049,
+                      -9.535434818444443, -0.9502256944444443, 0.43690972222222224, -0.0, 0.0, 490.0, 0.0, 0.0, 2500.0,
+                      25.0, 135000.0]
+                    - [1, 2, false, 0.0, 0.0, 0.0, 91.80000000000001, 0.0, 19.75814418303904, 19.75814418303904, 0.0,
+                      0.0, 8.274046611791272e-05, -1.5384509687390717, 3.1016301339618897, 1.2057085616743308, 117485.60071236255,
+                      45670.62755203677, 51811.036116, 19.75814418303904, 1.0, 2500.0, 25.0, 135000.0]
+                    - [3, 2, false, 0.0, 0.0, 0.0, 91.80000000000001, -439.84633927368844, 17.018092503442475, 19.729653439137792,
+                      -2.71156093569532, 0.0, 3.7461332552954005e-05, 0.0, 3.0982748425922857, 1.2041259759578489, 117358.5067633431,
+                      45610.68132197414, 51811.036116, 19.729653439137792, 1.0, 2500.0, 25.0, 135000.0]
+                    - [5, 2, false, -2.4697680228798813, -380.3921089446804, 0.0, 89.66219960332282, 0.0, 0.0, 0.0, 0.0,
+                      8.0, -25.629460809918783, 2.684292415950465, 0.7599452840832024, 0.5637792821523882, 27460.62224437353,
+                      20372.163918443104, 51712.40045180943, 0.0, 1.0, 2500.0, 25.0, 135000.0]
+                    - [7, 2, false, -3.6846783420780342, -538.3291231801713, 0.0, 83.25199232911226, 0.0, 0.0, 0.0, 0.0,
+                      8.0, -26.254155614676378, 3.2035546518850615, 0.7973397063820504, 0.587870696128546, 24839.44768713096,
+                      18313.879625462243, 51428.78566215355, 0.0, 1.0, 2500.0, 25.0, 135000.0]
+                    - [9, 2, false, 12.656882440279285, 986.0269607261632, 0.0, 0.0, -0.0, 0.0, 0.0, -0.0, 0.0, -32.174049,
+                      -9.535434818444443, -0.9502256944444443, 0.43690972222222224, -0.0, 0.0, 490.0, 0.0, 0.0, 2500.0,
+                      25.0, 135000.0]
+                    - [1, 3, false, 0.0, 0.0, 0.0, 91.80000000000001, 0.0, 19.75814418303904, 19.75814418303904, 0.0,
+                      0.0, 8.274046611791272e-05, -1.5384509687390717, 3.1016301339618897, 1.2057085616743308, 117485.60071236255,
+                      45670.62755203677, 51811.036116, 19.75814418303904, 1.0, 2500.0, 25.0, 135000.0]
+                    - [3, 3, false, 0.0, 0.0, 0.0, 91.80000000000001, -439.84633927368844, 17.018092503442475, 19.729653439137792,
+                      -2.71156093569532, 0.0, 3.7461332552954005e-05, 0.0, 3.0982748425922857, 1.2041259759578489, 117358.5067633431,
+                      45610.68132197414, 51811.036116, 19.729653439137792, 1.0, 2500.0, 25.0, 135000.0]
+                    - [5, 3, false, -2.4697680228798813, -380.3921089446804, 0.0, 89.66219960332282, 0.0, 0.0, 0.0, 0.0,
+                      8.0, -25.629460809918783, 2.684292415950465, 0.7599452840832024, 0.5637792821523882, 27460.62224437353,
+                      20372.163918443104, 51712.40045180943, 0.0, 1.0, 2500.0, 25.0, 135000.0]
+                    - [7, 3, false, -4.102106289179484, -596.7093411465504, 0.0, 82.45180712327016, 0.0, 0.0, 0.0, 0.0,
+                      8.0, -26.32769657124544, 3.2681634626442473, 0.8027926953502629, 0.591069783482955, 24530.87511248165,
+                      18061.27425593446, 51394.971006308115, 0.0, 1.0, 2500.0, 25.0, 135000.0]
+                    - [9, 3, false, 12.594632434983975, 973.4186004005837, 0.0, 0.0, -0.0, 0.0, 0.0, -0.0, 0.0, -32.174049,
+                      -9.535434818444443, -0.9502256944444443, 0.43690972222222224, -0.0, 0.0, 490.0, 0.0, 0.0, 2500.0,
+                      25.0, 135000.0]
+                    - [1, 4, false, 0.0, 0.0, 0.0, 91.80000000000001, 0.0, 19.75814418303904, 19.75814418303904, 0.0,
+                      0.0, 8.274046611791272e-05, -1.5384509687390717, 3.1016301339618897, 1.2057085616743308, 117485.60071236255,
+                      45670.62755203677, 51811.036116, 19.75814418303904, 1.0, 2500.0, 25.0, 135000.0]
+                    - [3, 4, false, 0.0, 0.0, 0.0, 91.80000000000001, -439.84633927368844, 17.018092503442475, 19.729653439137792,
+                      -2.71156093569532, 0.0, 3.7461332552954005e-05, 0.0, 3.0982748425922857, 1.2041259759578489, 117358.5067633431,
+                      45610.68132197414, 51811.036116, 19.729653439137792, 1.0, 2500.0, 25.0, 135000.0]
+                    - [5, 4, false, -2.4697680228798813, -380.3921089446804, 0.0, 89.66219960332282, 0.0, 0.0, 0.0, 0.0,
+                      8.0, -25.629460809918783, 2.684292415950465, 0.7599452840832024, 0.5637792821523882, 27460.62224437353,
+                      20372.163918443104, 51712.40045180943, 0.0, 1.0, 2500.0, 25.0, 135000.0]
+                    - [7, 4, false, -4.080662483958786, -593.7240699466628, 0.0, 82.49332030621737, 0.0, 0.0, 0.0, 0.0,
+                      8.0, -26.3239054189805, 3.264813857525338, 0.8025049773491413, 0.5909025182519585, 24546.782515238654,
+                      18074.34970827248, 51396.71532086708, 0.0, 1.0, 2500.0, 25.0, 135000.0]
+                    - [9, 4, false, 12.597857103449742, 974.0736134429237, 0.0, 0.0, -0.0, 0.0, 0.0, -0.0, 0.0, -32.174049,
+                      -9.535434818444443, -0.9502256944444443, 0.43690972222222224, -0.0, 0.0, 490.0, 0.0, 0.0, 2500.0,
+                      25.0, 135000.0]
+                    - [11, 4, false, 21.66779707263632, 1431.2955376721634, 0.0, 82.49332030621737, 0.0, 0.0, 0.0, 0.0,
+                      0.0, -22.294034273378884, 7.103886824662949, 1.3553104953048911, 0.586171720361572, 41455.83255914885,
+                      17929.64547563026, 68528.95376115611, 0.0, 1.0, 2500.0, 25.0, 135000.0]
+                    segments:
+                      '1': liftoff alpha
+                      '10': V=0 to V1 integration step
+                      '11': conditions after the ground run to V1
+                      '2': VLO increased to avoid ground contact
+                      '3': R/C available at liftoff, one engine out
+                      '4': VLO to VR integration step
+                      '5': conditions after VLO to VR
+                      '6': VR to V1 integration step
+                      '7': conditions after VR to V1
+                      '8': V1 to stop integration step
+                      '9': conditions after V1 to stop
+                  liftoff:
+                    alpha_deg: 19.75814418303904
+                    cd: 1.2057085616743308
+                    cl: 3.1016301339618897
+                    climb_rate_available_fpm: -439.84633927368844
+                    speed_factor: 1.08
+                    speed_reference: vmca
+                  segments:
+                    ground_run_to_v1_ft: 1431.2955376721634
+                    ground_run_to_v1_s: 21.66779707263632
+                    rotation_ft: 380.3921089446804
+                    rotation_s: 2.4697680228798813
+                    stop_from_v1_ft: 974.0736134429237
+                    stop_from_v1_s: 12.597857103449742
+                    v1_to_vr_ft: 593.7240699466628
+                    v1_to_vr_s: 4.080662483958786
+                  stall_iterations: 3
+                  status: balanced
+                  v1_kt: 82.49332030621737
+                  vlof_kt: 91.80000000000001
+                  vmca_kt: 85.0
+                  vmcg_kt: 65.0
+                  vr_kt: 89.66219960332282
+                  vstall_kt: 79.03852111696854
+                  warnings:
+                  - code: VLO_INCREASED
+                    message: AIRPLANE LIFTS OFF AT ALPHA = 20.830 DEG  VLO INCREASED TO 1.060 TIMES VMCAIR
+                    severity: info
+                  - code: VLO_INCREASED
+                    message: AIRPLANE LIFTS OFF AT ALPHA = 20.462 DEG  VLO INCREASED TO 1.070 TIMES VMCAIR
+                    severity: info
+                  - code: VLO_INCREASED
+                    message: AIRPLANE LIFTS OFF AT ALPHA = 20.106 DEG  VLO INCREASED TO 1.080 TIMES VMCAIR
+                    severity: info
+                  - code: FIELD_NOT_BALANCED
+                    message: FIELD NOT BALANCED     NEW V1 SPEED = 79.55 KTS
+                    severity: info
+                  - code: FIELD_NOT_BALANCED
+                    message: FIELD NOT BALANCED     NEW V1 SPEED = 83.25 KTS
+                    severity: info
+                  - code: FIELD_NOT_BALANCED
+                    message: FIELD NOT BALANCED     NEW V1 SPEED = 82.45 KTS
+                    severity: info
+                  - code: FIELD_NOT_BALANCED
+                    message: FIELD NOT BALANCED     NEW V1 SPEED = 82.49 KTS
+                    severity: info
+                  - code: FIELD_BALANCED
+                    message: FIELD BALANCED IN 4 ITERATIONS
+                    severity: info
+    LandingOk:
+      description: The landing, with the inputs echoed (defaults filled in). A run that could not be completed is still a 200; its `result.status` and `result.warnings` say why.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        X-Cache:
+          $ref: '#/components/headers/X-Cache'
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/LandingResponse'
+          examples:
+            sample:
+              summary: The report's sample case
+              value:
+                aircraft_id: milstol-1973-sample
+                conditions:
+                  atmosphere:
+                    day: hot
+                  headwind_kt: 0.0
+                  runway_altitude_ft: 2500.0
+                  weight_lb: 135000.0
+                rules:
+                  approach_speed_ratio: 1.1
+                  brake_delay_s: 2.0
+                  braking_friction: 0.3
+                  dumper_delay_s: 2.0
+                  flap_deg: 50.0
+                  glide_slope_deg: -7.5
+                  max_sink_rate_fps: 12.0
+                  obstacle_height_ft: 50.0
+                  obstacle_load_factor_increment: 0.3
+                  reverse_delay_s: 2.0
+                  rolling_friction: 0.1
+                  rotation_rate_dps: 8.0
+                  touchdown_load_factor_increment: 0.15
+                  vmca_kt: 0.0
+                  vmcg_kt: 0.0
+                result:
+                  air_distance_ft: 546.6477330452831
+                  air_time_s: 4.166666666666667
+                  approach_speed_factor: 1.140175425099138
+                  approach_speed_kt: 78.04686751771374
+                  glide_slope_deg: -5.226107410072868
+                  ground_distance_ft: 746.9708775534718
+                  ground_time_s: 11.071013207747773
+                  obstacle:
+                    alpha_deg: 9.603086324941943
+                    climb_rate_available_fpm: -1563.91813793224
+                  segments:
+                    braking_distance_ft: 676.1938228097647
+                    braking_time_s: 10.526856345594743
+                    nosedown_distance_ft: 70.77705474370718
+                    nosedown_speed_kt: 76.08565876123315
+                    nosedown_time_s: 0.5441568621530307
+                  stall_iterations: 4
+                  stall_speed_kt: 68.45163103820413
+                  status: ok
+                  total_distance_ft: 1293.618610598755
+                  total_time_s: 15.23767987441444
+                  touchdown:
+                    alpha_deg: 9.579400085962094
+                    climb_rate_available_fpm: -1562.3964717866647
+                    sink_rate_fpm: -720.0
+                    theta_deg: 4.353292675889225
+                    throttle: 0.9336924197436064
+                  warnings:
+                  - code: GAMMA_RESET
+                    message: MAXIMUM RATE-OF-SINK EXCEEDED. GAMMA RESET TO -5.226 DEG
+                    severity: info
+                  - code: LIFT_DUMPERS_DEPLOYED
+                    message: LIFT DUMPERS DEPLOYED
+                    severity: info
+                  - code: BRAKES_ON
+                    message: BRAKES ON
+                    severity: info
+                  - code: REVERSE_THRUST_ON
+                    message: REVERSE THRUST ON
+                    severity: info
+    MatrixOk:
+      description: Every case of the grid.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        X-Cache-Hits:
+          $ref: '#/components/headers/X-Cache-Hits'
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/MatrixResponse'
+          examples:
+            sample:
+              summary: Two weights, takeoff and landing (135000 lb came from the cache)
+              value:
+                aircraft_id: milstol-1973-sample
+                cases:
+                - atmosphere:
+                    day: hot
+                  headwind_kt: 0.0
+                  landing:
+                    air_distance_ft: 516.6977276547653
+                    air_time_s: 4.166666666666667
+                    approach_speed_factor: 1.140175425099138
+                    approach_speed_kt: 73.80729383556327
+                    glide_slope_deg: -5.527209923222768
+                    ground_distance_ft: 657.8084424999378
+                    ground_time_s: 10.385688788609837
+                    obstacle:
+                      alpha_deg: 10.532622204272744
+                      climb_rate_available_fpm: -1369.753830356621
+                    segments:
+                      braking_distance_ft: 581.2751460462097
+                      braking_time_s: 9.762995479985086
+                      nosedown_distance_ft: 76.5332964537281
+                      nosedown_speed_kt: 71.04521061468621
+                      nosedown_time_s: 0.6226933086247511
+                    stall_iterations: 4
+                    stall_speed_kt: 64.73327894183103
+                    status: ok
+                    total_distance_ft: 1174.506170154703
+                    total_time_s: 14.552355455276505
+                    touchdown:
+                      alpha_deg: 10.508652626983771
+                      climb_rate_available_fpm: -1368.2196749500865
+                      sink_rate_fpm: -720.0000000000001
+                      theta_deg: 4.981442703761004
+                      throttle: 0.8510493076431735
+                    warnings:
+                    - code: GAMMA_RESET
+                      message: MAXIMUM RATE-OF-SINK EXCEEDED. GAMMA RESET TO -5.527 DEG
+                      severity: info
+                    - code: LIFT_DUMPERS_DEPLOYED
+                      message: LIFT DUMPERS DEPLOYED
+                      severity: info
+                    - code: BRAKES_ON
+                      message: BRAKES ON
+                      severity: info
+                    - code: REVERSE_THRUST_ON
+                      message: REVERSE THRUST ON
+                      severity: info
+                  runway_altitude_ft: 2500.0
+                  takeoff:
+                    aborted_distance_ft: 2015.7141817795477
+                    aborted_time_s: 30.237504915717402
+                    balance_iterations: 3
+                    balanced: true
+                    balanced_field_length_ft: 2016.7362034390603
+                    continued_distance_ft: 2016.7362034390603
+                    continued_time_s: 24.448142622552318
+                    liftoff:
+                      alpha_deg: 18.873901780759972
+                      cd: 1.1745492651030616
+                      cl: 3.0242257775486285
+                      climb_rate_available_fpm: -174.18632407933862
+                      speed_factor: 1.05
+                      speed_reference: vmca
+                    segments:
+                      ground_run_to_v1_ft: 1132.1418064592306
+                      ground_run_to_v1_s: 18.2238426599263
+                      rotation_ft: 350.93334310965855
+                      rotation_s: 2.3592377225949974
+                      stop_from_v1_ft: 883.5723753203172
+                      stop_from_v1_s: 12.013662255791102
+                      v1_to_vr_ft: 533.6610538701711
+                      v1_to_vr_s: 3.865062240031018
+                    stall_iterations: 4
+                    status: balanced
+                    v1_kt: 77.24958912578757
+                    vlof_kt: 89.25
+                    vmca_kt: 85.0
+                    vmcg_kt: 65.0
+                    vr_kt: 86.05118649086428
+                    vstall_kt: 74.54423925519208
+                    warnings:
+                    - code: FIELD_NOT_BALANCED
+                      message: FIELD NOT BALANCED     NEW V1 SPEED = 75.14 KTS
+                      severity: info
+                    - code: FIELD_NOT_BALANCED
+                      message: FIELD NOT BALANCED     NEW V1 SPEED = 77.56 KTS
+                      severity: info
+                    - code: FIELD_NOT_BALANCED
+                      message: FIELD NOT BALANCED     NEW V1 SPEED = 77.25 KTS
+                      severity: info
+                    - code: FIELD_BALANCED
+                      message: FIELD BALANCED IN 3 ITERATIONS
+                      severity: info
+                  weight_lb: 125000.0
+                - atmosphere:
+                    day: hot
+                  headwind_kt: 0.0
+                  landing:
+                    air_distance_ft: 546.6477330452831
+                    air_time_s: 4.166666666666667
+                    approach_speed_factor: 1.140175425099138
+                    approach_speed_kt: 78.04686751771374
+                    glide_slope_deg: -5.226107410072868
+                    ground_distance_ft: 746.9708775534718
+                    ground_time_s: 11.071013207747773
+                    obstacle:
+                      alpha_deg: 9.603086324941943
+                      climb_rate_available_fpm: -1563.91813793224
+                    segments:
+                      braking_distance_ft: 676.1938228097647
+                      braking_time_s: 10.526856345594743
+                      nosedown_distance_ft: 70.77705474370718
+                      nosedown_speed_kt: 76.08565876123315
+                      nosedown_time_s: 0.5441568621530307
+                    stall_iterations: 4
+                    stall_speed_kt: 68.45163103820413
+                    status: ok
+                    total_distance_ft: 1293.618610598755
+                    total_time_s: 15.23767987441444
+                    touchdown:
+                      alpha_deg: 9.579400085962094
+                      climb_rate_available_fpm: -1562.3964717866647
+                      sink_rate_fpm: -720.0
+                      theta_deg: 4.353292675889225
+                      throttle: 0.9336924197436064
+                    warnings:
+                    - code: GAMMA_RESET
+                      message: MAXIMUM RATE-OF-SINK EXCEEDED. GAMMA RESET TO -5.226 DEG
+                      severity: info
+                    - code: LIFT_DUMPERS_DEPLOYED
+                      message: LIFT DUMPERS DEPLOYED
+                      severity: info
+                    - code: BRAKES_ON
+                      message: BRAKES ON
+                      severity: info
+                    - code: REVERSE_THRUST_ON
+                      message: REVERSE THRUST ON
+                      severity: info
+                  runway_altitude_ft: 2500.0
+                  takeoff:
+                    aborted_distance_ft: 2405.3691511150873
+                    aborted_time_s: 34.26565417608606
+                    balance_iterations: 4
+                    balanced: true
+                    balanced_field_length_ft: 2405.4117165635066
+                    continued_distance_ft: 2405.4117165635066
+                    continued_time_s: 28.218227579474988
+                    liftoff:
+                      alpha_deg: 19.75814418303904
+                      cd: 1.2057085616743308
+                      cl: 3.1016301339618897
+                      climb_rate_available_fpm: -439.84633927368844
+                      speed_factor: 1.08
+                      speed_reference: vmca
+                    segments:
+                      ground_run_to_v1_ft: 1431.2955376721634
+                      ground_run_to_v1_s: 21.66779707263632
+                      rotation_ft: 380.3921089446804
+                      rotation_s: 2.4697680228798813
+                      stop_from_v1_ft: 974.0736134429237
+                      stop_from_v1_s: 12.597857103449742
+                      v1_to_vr_ft: 593.7240699466628
+                      v1_to_vr_s: 4.080662483958786
+                    stall_iterations: 3
+                    status: balanced
+                    v1_kt: 82.49332030621737
+                    vlof_kt: 91.80000000000001
+                    vmca_kt: 85.0
+                    vmcg_kt: 65.0
+                    vr_kt: 89.66219960332282
+                    vstall_kt: 79.03852111696854
+                    warnings:
+                    - code: VLO_INCREASED
+                      message: AIRPLANE LIFTS OFF AT ALPHA = 20.830 DEG  VLO INCREASED TO 1.060 TIMES VMCAIR
+                      severity: info
+                    - code: VLO_INCREASED
+                      message: AIRPLANE LIFTS OFF AT ALPHA = 20.462 DEG  VLO INCREASED TO 1.070 TIMES VMCAIR
+                      severity: info
+                    - code: VLO_INCREASED
+                      message: AIRPLANE LIFTS OFF AT ALPHA = 20.106 DEG  VLO INCREASED TO 1.080 TIMES VMCAIR
+                      severity: info
+                    - code: FIELD_NOT_BALANCED
+                      message: FIELD NOT BALANCED     NEW V1 SPEED = 79.55 KTS
+                      severity: info
+                    - code: FIELD_NOT_BALANCED
+                      message: FIELD NOT BALANCED     NEW V1 SPEED = 83.25 KTS
+                      severity: info
+                    - code: FIELD_NOT_BALANCED
+                      message: FIELD NOT BALANCED     NEW V1 SPEED = 82.45 KTS
+                      severity: info
+                    - code: FIELD_NOT_BALANCED
+                      message: FIELD NOT BALANCED     NEW V1 SPEED = 82.49 KTS
+                      severity: info
+                    - code: FIELD_BALANCED
+                      message: FIELD BALANCED IN 4 ITERATIONS
+                      severity: info
+                  weight_lb: 135000.0
+                count: 2
+                landing_rules:
+                  approach_speed_ratio: 1.1
+                  brake_delay_s: 2.0
+                  braking_friction: 0.3
+                  dumper_delay_s: 2.0
+                  flap_deg: 50.0
+                  glide_slope_deg: -7.5
+                  max_sink_rate_fps: 12.0
+                  obstacle_height_ft: 50.0
+                  obstacle_load_factor_increment: 0.3
+                  reverse_delay_s: 2.0
+                  rolling_friction: 0.1
+                  rotation_rate_dps: 8.0
+                  touchdown_load_factor_increment: 0.15
+                  vmca_kt: 0.0
+                  vmcg_kt: 0.0
+                takeoff_rules:
+                  braking_delay_s: 2.0
+                  braking_friction: 0.3
+                  flap_deg: 25.0
+                  liftoff_load_factor_increment: 0.1
+                  liftoff_speed_ratio: 1.05
+                  reaction_time_s: 1.0
+                  rolling_friction: 0.1
+                  rotation_rate_dps: 8.0
+                  vmca_kt: 85.0
+                  vmcg_kt: 65.0
+
+    BadHttpRequest:
+      description: The HTTP layer could not read the request (malformed, or a header over 8 KiB). Sent before any route runs, so without `X-Request-Id`.
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    const: urn:milstol:problem:http-400
+                  status:
+                    const: 400
+    BadRequestJson:
+      description: |
+        The body is not JSON (`malformed-json`, also for an empty body), nests
+        deeper than 32 levels (`too-deep`), or ended early or was sent without
+        Content-Length or chunked encoding (`incomplete-body`); or
+        the HTTP layer refused the request (`http-400`, without `X-Request-Id`).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id-Mostly'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    enum:
+                      - urn:milstol:problem:malformed-json
+                      - urn:milstol:problem:too-deep
+                      - urn:milstol:problem:incomplete-body
+                      - urn:milstol:problem:http-400
+                  status:
+                    const: 400
+          examples:
+            malformed-json:
+              value:
+                detail: 'byte 55: syntax error while parsing object key - unexpected end of input; expected string literal'
+                status: 400
+                title: The body is not valid JSON
+                type: urn:milstol:problem:malformed-json
+            too-deep:
+              value:
+                detail: arrays and objects nest more than 32 levels deep
+                status: 400
+                title: The JSON nests too deeply
+                type: urn:milstol:problem:too-deep
+    BadRequestDeck:
+      description: The body ended early (`incomplete-body`), or the HTTP layer refused the request (`http-400`, without `X-Request-Id`).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id-Mostly'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    enum:
+                      - urn:milstol:problem:incomplete-body
+                      - urn:milstol:problem:http-400
+                  status:
+                    const: 400
+    UnknownAircraft:
+      description: |
+        The aircraft id is not held by this replica: never sent to it, evicted from
+        its cache, or the replica restarted. POST the definition to `/v1/aircraft`
+        again (it gets the same id) or send it inline as `aircraft`.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    const: urn:milstol:problem:unknown-aircraft
+                  status:
+                    const: 404
+          examples:
+            unknown-aircraft:
+              value:
+                detail: 'aircraft 0123456789abcdef0123456789abcdef is not stored here (never sent, or evicted from the
+                  cache, or this replica restarted): POST its definition to /v1/aircraft again, or send it inline as "aircraft"'
+                pointer: /aircraft_id
+                status: 404
+                title: Unknown aircraft id
+                type: urn:milstol:problem:unknown-aircraft
+    NoSuchRoute:
+      description: Nothing is served at this path (any path not in this document).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    const: urn:milstol:problem:not-found
+                  status:
+                    const: 404
+          examples:
+            not-found:
+              value:
+                detail: nothing is served at /v2/takeoff (the API is under /v1; see /openapi.yaml)
+                status: 404
+                title: No such route
+                type: urn:milstol:problem:not-found
+    MethodNotAllowed:
+      description: The path exists but does not take this method (any method not in this document for the path).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Allow:
+          $ref: '#/components/headers/Allow'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    const: urn:milstol:problem:method-not-allowed
+                  status:
+                    const: 405
+          examples:
+            method-not-allowed:
+              value:
+                detail: 'GET is not allowed on /v1/takeoff; allowed: POST'
+                status: 405
+                title: Method not allowed
+                type: urn:milstol:problem:method-not-allowed
+    PayloadTooLarge:
+      description: |
+        The body is larger than `--max-body-bytes` (`body-too-large`), or one of
+        its arrays has more values than the service accepts (`too-large`, with the
+        `pointer` of the array: 64 breakpoints per aerodynamic axis, 40000
+        coefficients, 256 propulsion values, 1000 values per matrix axis).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    enum:
+                      - urn:milstol:problem:body-too-large
+                      - urn:milstol:problem:too-large
+                  status:
+                    const: 413
+          examples:
+            body-too-large:
+              summary: A 200 kB body to a server started with --max-body-bytes 100000
+              value:
+                detail: the body exceeds 100000 bytes
+                status: 413
+                title: The request body is larger than this service accepts
+                type: urn:milstol:problem:body-too-large
+            too-large:
+              value:
+                detail: '/propulsion/airspeed_kt: at most 256 values'
+                pointer: /propulsion/airspeed_kt
+                status: 413
+                title: A table is larger than this service accepts
+                type: urn:milstol:problem:too-large
+    BodyTooLarge:
+      description: The body is larger than `--max-body-bytes`.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    const: urn:milstol:problem:body-too-large
+                  status:
+                    const: 413
+    UriTooLong:
+      description: The request line is longer than 8 KiB. Sent by the HTTP layer before any route runs, so without `X-Request-Id`.
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    const: urn:milstol:problem:http-414
+                  status:
+                    const: 414
+    UnsupportedJson:
+      description: The Content-Type is not JSON (`application/json`, `*/*+json`, `application/x-www-form-urlencoded` or none).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    const: urn:milstol:problem:unsupported-media-type
+                  status:
+                    const: 415
+          examples:
+            unsupported-media-type:
+              value:
+                detail: 'Content-Type text/plain is not accepted here: send application/json'
+                status: 415
+                title: This route takes JSON
+                type: urn:milstol:problem:unsupported-media-type
+    UnsupportedDeck:
+      description: The Content-Type is not text (`text/plain`, `application/octet-stream`, `application/x-www-form-urlencoded` or none).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    const: urn:milstol:problem:unsupported-media-type
+                  status:
+                    const: 415
+    UnprocessableJson:
+      description: |
+        The JSON is well formed but not what the route takes: a field of the wrong
+        JSON type (`wrong-type`), a value that breaks a rule, a missing required
+        field, an unknown enum value, a table of the wrong size or breakpoints not
+        strictly increasing (`invalid-field`), or a field the service does not know
+        (`unknown-field`). `pointer` names the field (it is absent when the whole body is not a JSON object).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    enum:
+                      - urn:milstol:problem:wrong-type
+                      - urn:milstol:problem:invalid-field
+                      - urn:milstol:problem:unknown-field
+                  status:
+                    const: 422
+          examples:
+            wrong-type:
+              value:
+                detail: '/conditions/weight_lb: must be a number'
+                pointer: /conditions/weight_lb
+                status: 422
+                title: A field has the wrong JSON type
+                type: urn:milstol:problem:wrong-type
+            missing-field:
+              value:
+                detail: '/conditions/weight_lb: is required'
+                pointer: /conditions/weight_lb
+                status: 422
+                title: A field breaks a rule
+                type: urn:milstol:problem:invalid-field
+            out-of-range:
+              value:
+                detail: '/conditions/runway_altitude_ft: must be <= 40000 ft for a runway'
+                pointer: /conditions/runway_altitude_ft
+                status: 422
+                title: A field breaks a rule
+                type: urn:milstol:problem:invalid-field
+            unknown-enum:
+              value:
+                detail: '/conditions/atmosphere/day: must be one of standard, tropic, polar, hot, cold, temperature'
+                pointer: /conditions/atmosphere/day
+                status: 422
+                title: A field breaks a rule
+                type: urn:milstol:problem:invalid-field
+            table-size:
+              value:
+                detail: '/aero_tables/lift_coefficient: must have 160 values, has 159'
+                pointer: /aero_tables/lift_coefficient
+                status: 422
+                title: A field breaks a rule
+                type: urn:milstol:problem:invalid-field
+            breakpoints:
+              value:
+                detail: '/aero_tables/alpha_deg/3: breakpoints must be strictly increasing'
+                pointer: /aero_tables/alpha_deg/3
+                status: 422
+                title: A field breaks a rule
+                type: urn:milstol:problem:invalid-field
+            unknown-field:
+              value:
+                detail: '/rules/vmcg: unknown field (check its spelling)'
+                pointer: /rules/vmcg
+                status: 422
+                title: A field this service does not know
+                type: urn:milstol:problem:unknown-field
+    UnprocessableMatrix:
+      description: As for a single run (`wrong-type`, `invalid-field`, `unknown-field`), or the grid has more cases than `--max-grid-cases` (`grid-too-large`, pointer `/weights_lb`).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    enum:
+                      - urn:milstol:problem:wrong-type
+                      - urn:milstol:problem:invalid-field
+                      - urn:milstol:problem:unknown-field
+                      - urn:milstol:problem:grid-too-large
+                  status:
+                    const: 422
+          examples:
+            grid-too-large:
+              value:
+                detail: the grid has 2500 cases; at most 2000 (split it into several requests)
+                pointer: /weights_lb
+                status: 422
+                title: The grid has more cases than this service solves in one request
+                type: urn:milstol:problem:grid-too-large
+    UnprocessableDeck:
+      description: |
+        The deck cannot be read (`deck-syntax`, with its `line`), a run breaks a
+        rule of the physics (`invalid-field`, with the `line` of the run's namelist
+        MAIN and a `pointer` under `/runs/<i>`), or the deck asks for more than
+        `--max-grid-cases` cases (`grid-too-large`).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    enum:
+                      - urn:milstol:problem:deck-syntax
+                      - urn:milstol:problem:invalid-field
+                      - urn:milstol:problem:grid-too-large
+                  status:
+                    const: 422
+          examples:
+            deck-syntax:
+              value:
+                detail: 'line 1: IATM must be from 0 to 5, found 9 in namelist MAIN'
+                line: 1
+                status: 422
+                title: The input deck could not be read
+                type: urn:milstol:problem:deck-syntax
+    InternalError:
+      description: The server failed on this request (a bug); it has been logged with the request id.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    const: urn:milstol:problem:internal
+                  status:
+                    const: 500
+    Overloaded:
+      description: More than `--max-in-flight` requests are in progress; retry after `Retry-After` seconds. `/healthz` and `/readyz` are never shed.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Retry-After:
+          $ref: '#/components/headers/Retry-After'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    const: urn:milstol:problem:overloaded
+                  status:
+                    const: 503
+          examples:
+            overloaded:
+              summary: A server started with --max-in-flight 1, while a matrix was running
+              value:
+                detail: the server is at its limit of 1 requests in flight; retry shortly
+                status: 503
+                title: Too many requests in flight
+                type: urn:milstol:problem:overloaded
+
+  schemas:
+    Problem:
+      type: object
+      description: An RFC 9457 problem.
+      additionalProperties: false
+      required: [type, title, status, detail]
+      properties:
+        type:
+          type: string
+          description: '`urn:milstol:problem:<slug>`; the slugs are listed in the introduction.'
+          pattern: '^urn:milstol:problem:[a-z0-9-]+$'
+        title:
+          type: string
+          description: A short summary of the problem type.
+        status:
+          type: integer
+          description: The HTTP status code.
+          minimum: 400
+          maximum: 599
+        detail:
+          type: string
+          description: 'What was wrong with this request, starting with the field''s pointer when there is one (`/conditions/weight_lb: must be > 0`).'
+        pointer:
+          type: string
+          description: The JSON pointer (RFC 6901) of the offending field in the request body; absent when the problem is not about one field.
+          format: json-pointer
+        line:
+          type: integer
+          description: The input deck's line (1-based), for deck errors.
+          minimum: 1
+
+    AircraftIdString:
+      type: string
+      description: An aircraft id (see the introduction).
+      minLength: 1
+      maxLength: 100
+      examples: [milstol-1973-sample]
+
+    Health:
+      type: object
+      additionalProperties: false
+      required: [status]
+      properties:
+        status:
+          type: string
+          const: ok
+    Readiness:
+      type: object
+      additionalProperties: false
+      required: [status]
+      properties:
+        status:
+          type: string
+          enum: [ready, draining]
+
+    # ------------------------------------------------------------- aircraft
+    AircraftDefinition:
+      type: object
+      description: |
+        An aircraft as the report's namelists AERT1 (aerodynamics) and THT1
+        (propulsion) describe it. Only `configuration`, `wing_area_ft2`, the two
+        alpha limit sets, `aero_tables` and the required propulsion tables must be
+        given.
+      additionalProperties: false
+      required: [configuration, wing_area_ft2, takeoff_limits, landing_limits, aero_tables, propulsion]
+      properties:
+        name:
+          type: string
+          description: A label, part of the content hash. Default `""`.
+          maxLength: 200
+          default: ''
+        configuration:
+          type: string
+          description: 'JFIG: the powered-lift concept (1 mechanical flap / vectored thrust, 2 externally blown flap, 3 internally blown flap).'
+          enum: [mechanical_flap_vectored_thrust, externally_blown_flap, internally_blown_flap]
+        wing_area_ft2:
+          type: number
+          description: S, wing reference area (ft²). Must be > 0.
+          exclusiveMinimum: 0
+        wing_span_ft:
+          type: number
+          description: BW, wing span (ft); not used by the equations. Default 0.
+          minimum: 0
+          default: 0
+        quarter_chord_height_ft:
+          type: number
+          description: C4HT, height of the wing quarter chord above the ground (ft). Default 0.
+          minimum: 0
+          default: 0
+        wing_incidence_deg:
+          type: number
+          description: WINCD, wing incidence to the fuselage reference line (deg), -30 to 30. Default 0.
+          minimum: -30
+          maximum: 30
+          default: 0
+        flat_plate_drag_area_ft2:
+          type: number
+          description: FBP, equivalent flat-plate drag area added to the table drag (ft²). Default 0.
+          minimum: 0
+          default: 0
+        lift_dumpers:
+          $ref: '#/components/schemas/CoefficientIncrement'
+          description: DCLSP, DCDSP, the lift and drag coefficient increments of the lift dumpers (spoilers) deployed on the landing roll. Default 0, 0.
+        engine_out_controls:
+          $ref: '#/components/schemas/CoefficientIncrement'
+          description: EODCL, EODCD, the lift and drag coefficient increments of the controls trimming an engine failure. Default 0, 0.
+        takeoff_limits:
+          $ref: '#/components/schemas/AlphaLimits'
+          description: The angle-of-attack limits at the takeoff flap (first AERT1).
+        landing_limits:
+          $ref: '#/components/schemas/AlphaLimits'
+          description: The angle-of-attack limits at the landing flap (the AERT1 read for the landing).
+        aero_tables:
+          $ref: '#/components/schemas/AeroTables'
+        propulsion:
+          $ref: '#/components/schemas/Propulsion'
+    CanonicalAircraftDefinition:
+      description: 'The canonical definition, as stored and hashed: every field present, defaults filled in, empty optional tables as `[]`.'
+      allOf:
+        - $ref: '#/components/schemas/AircraftDefinition'
+        - required:
+            - name
+            - configuration
+            - wing_area_ft2
+            - wing_span_ft
+            - quarter_chord_height_ft
+            - wing_incidence_deg
+            - flat_plate_drag_area_ft2
+            - lift_dumpers
+            - engine_out_controls
+            - takeoff_limits
+            - landing_limits
+            - aero_tables
+            - propulsion
+          properties:
+            lift_dumpers:
+              allOf:
+                - $ref: '#/components/schemas/CoefficientIncrement'
+              required: [delta_cl, delta_cd]
+            engine_out_controls:
+              allOf:
+                - $ref: '#/components/schemas/CoefficientIncrement'
+              required: [delta_cl, delta_cd]
+            propulsion:
+              allOf:
+                - $ref: '#/components/schemas/Propulsion'
+              required:
+                - engine_count
+                - scale
+                - thrust_incidence_deg
+                - reverse_mode
+                - airspeed_kt
+                - max_gross_thrust_lb
+                - ram_drag_lb
+                - idle_gross_thrust_lb
+                - slot_thrust_lb
+                - reverse_thrust_lb
+                - windmill_drag_lb
+    CoefficientIncrement:
+      type: object
+      additionalProperties: false
+      properties:
+        delta_cl:
+          type: number
+          description: Lift coefficient increment. Default 0.
+          default: 0
+        delta_cd:
+          type: number
+          description: Drag coefficient increment. Default 0.
+          default: 0
+    AlphaLimits:
+      type: object
+      additionalProperties: false
+      required: [stall_alpha_deg, max_alpha_deg, ground_contact_alpha_deg]
+      properties:
+        stall_alpha_deg:
+          type: number
+          description: ACLMD, the angle of attack of maximum lift (deg), -90 to 90.
+          minimum: -90
+          maximum: 90
+        max_alpha_deg:
+          type: number
+          description: ALPMX, the largest angle of attack allowed in flight (deg), -90 to 90.
+          minimum: -90
+          maximum: 90
+        ground_contact_alpha_deg:
+          type: number
+          description: GALMX, the angle of attack at which the tail touches the ground (deg), 0 to 90.
+          minimum: 0
+          maximum: 90
+    AeroTables:
+      type: object
+      description: |
+        Lift and drag coefficients tabulated over angle of attack (XC), thrust
+        coefficient (YC) and flap deflection (ZC), interpolated as the listing's
+        LOOK (four-point Lagrange on each axis, linear beyond the ends). Each axis
+        has 4 to 64 strictly increasing breakpoints; each coefficient table has
+        exactly len(alpha) x len(thrust_coefficient) x len(flap) values, alpha
+        varying fastest, then thrust coefficient, then flap
+        (index = i + nx*(j + ny*k)).
+      additionalProperties: false
+      required: [alpha_deg, thrust_coefficient, flap_deg, lift_coefficient, drag_coefficient]
+      properties:
+        alpha_deg:
+          type: array
+          description: XC, angle-of-attack breakpoints (deg), strictly increasing.
+          items:
+            type: number
+          minItems: 4
+          maxItems: 64
+        thrust_coefficient:
+          type: array
+          description: YC, thrust-coefficient breakpoints, strictly increasing.
+          items:
+            type: number
+          minItems: 4
+          maxItems: 64
+        flap_deg:
+          type: array
+          description: ZC, flap-deflection breakpoints (deg), strictly increasing.
+          items:
+            type: number
+          minItems: 4
+          maxItems: 64
+        lift_coefficient:
+          type: array
+          description: CLA, lift coefficients, alpha fastest.
+          items:
+            type: number
+          minItems: 64
+          maxItems: 40000
+        drag_coefficient:
+          type: array
+          description: CDA, drag coefficients (including thrust recovery, so they may be negative), alpha fastest.
+          items:
+            type: number
+          minItems: 64
+          maxItems: 40000
+    Propulsion:
+      type: object
+      description: |
+        Per-engine thrust tables against true airspeed (THT1), interpolated as the
+        listing's FIND (cubic through four points, linear beyond the ends). Every
+        table has one value per `airspeed_kt` breakpoint; an optional table that
+        is absent or `[]` is zero.
+      additionalProperties: false
+      required: [airspeed_kt, max_gross_thrust_lb, ram_drag_lb, idle_gross_thrust_lb]
+      properties:
+        engine_count:
+          type: number
+          description: ENGNO, the number of engines, a whole number from 2 to 16. Default 4.
+          minimum: 2
+          maximum: 16
+          multipleOf: 1
+          default: 4
+        scale:
+          type: number
+          description: SCALE, the factor applied to every thrust table. Must be > 0. Default 1.
+          exclusiveMinimum: 0
+          default: 1
+        thrust_incidence_deg:
+          type: number
+          description: THID, thrust line incidence to the wing chord (deg), -90 to 90. Default 0.
+          minimum: -90
+          maximum: 90
+          default: 0
+        reverse_mode:
+          type: string
+          description: 'NENG: which engines give reverse thrust on the landing roll: `none`, `all_engines`, or `engine_out_symmetric` (the failed engine and its opposite idle). Default `all_engines`.'
+          enum: [none, all_engines, engine_out_symmetric]
+          default: all_engines
+        airspeed_kt:
+          type: array
+          description: VKS, true airspeed breakpoints (kt), 2 to 256, strictly increasing.
+          items:
+            type: number
+          minItems: 2
+          maxItems: 256
+        max_gross_thrust_lb:
+          type: array
+          description: THST, maximum gross thrust per engine (lb), every value > 0.
+          items:
+            type: number
+            exclusiveMinimum: 0
+          minItems: 2
+          maxItems: 256
+        ram_drag_lb:
+          type: array
+          description: RDRG, ram drag per engine (lb).
+          items:
+            type: number
+          minItems: 2
+          maxItems: 256
+        idle_gross_thrust_lb:
+          type: array
+          description: TIDL, idle gross thrust per engine (lb).
+          items:
+            type: number
+          minItems: 2
+          maxItems: 256
+        slot_thrust_lb:
+          type: array
+          description: TSLT, slot (internally blown flap) thrust per engine (lb). Optional.
+          items:
+            type: number
+          maxItems: 256
+          default: []
+        reverse_thrust_lb:
+          type: array
+          description: TREV, reverse thrust per engine (lb, negative). Optional.
+          items:
+            type: number
+          maxItems: 256
+          default: []
+        windmill_drag_lb:
+          type: array
+          description: DWME, windmilling drag of a failed engine (lb). Optional.
+          items:
+            type: number
+          maxItems: 256
+          default: []
+    AircraftCreated:
+      type: object
+      additionalProperties: false
+      required: [id, created, href]
+      properties:
+        id:
+          type: string
+          description: The content hash (32 lowercase hex digits).
+          pattern: '^[0-9a-f]{32}$'
+        created:
+          type: boolean
+          description: True when this request stored it (201), false when the replica already held it (200).
+        href:
+          type: string
+          description: '`/v1/aircraft/<id>`'
+          pattern: '^/v1/aircraft/[0-9a-f]{32}$'
+    AircraftList:
+      type: object
+      additionalProperties: false
+      required: [builtin, stored]
+      properties:
+        builtin:
+          type: array
+          description: The aircraft compiled into the server; never evicted.
+          items:
+            type: object
+            additionalProperties: false
+            required: [id, name, href]
+            properties:
+              id:
+                type: string
+              name:
+                type: string
+              href:
+                type: string
+                pattern: '^/v1/aircraft/[^/]+$'
+        stored:
+          type: array
+          description: The ids this replica holds now, most recently used first. The cache may evict any of them.
+          items:
+            type: string
+            pattern: '^[0-9a-f]{32}$'
+
+    # ------------------------------------------------------------- inputs
+    Atmosphere:
+      type: object
+      description: |
+        IATM: the 1962 US Standard Atmosphere (pressure altitude) with the
+        standard day's temperature, a MIL-STD-210A day (tropic, polar, hot, cold),
+        or a temperature of the caller's (`temperature`, with TEMF).
+      additionalProperties: false
+      properties:
+        day:
+          type: string
+          description: 'IATM 0 `standard`, 1 `tropic`, 2 `polar`, 3 `hot`, 4 `cold`, 5 `temperature`. Default `standard`.'
+          enum: [standard, tropic, polar, hot, cold, temperature]
+          default: standard
+        temperature_F:
+          type: number
+          description: TEMF, the ambient temperature (°F), -100 to 160; required with, and only allowed with, `"day":"temperature"`.
+          minimum: -100
+          maximum: 160
+      anyOf:
+        - description: A temperature of the caller's.
+          required: [day, temperature_F]
+          properties:
+            day:
+              const: temperature
+        - description: A standard or MIL-STD-210A day, without temperature_F.
+          properties:
+            day:
+              enum: [standard, tropic, polar, hot, cold]
+            temperature_F: false
+    Conditions:
+      type: object
+      description: Namelist MAIN, one case.
+      additionalProperties: false
+      required: [weight_lb]
+      properties:
+        weight_lb:
+          type: number
+          description: WT, gross weight (lb), > 0 and at most 5,000,000.
+          exclusiveMinimum: 0
+          maximum: 5000000
+        runway_altitude_ft:
+          type: number
+          description: HF, runway pressure altitude (ft), -5000 to 40000. Default 0.
+          minimum: -5000
+          maximum: 40000
+          default: 0
+        headwind_kt:
+          type: number
+          description: VWK, headwind (knots equivalent airspeed; negative is a tailwind), -50 to 100. Default 0.
+          minimum: -50
+          maximum: 100
+          default: 0
+        atmosphere:
+          $ref: '#/components/schemas/Atmosphere'
+          description: 'IATM, TEMF. Default `{"day":"standard"}`.'
+    TakeoffRules:
+      type: object
+      description: Namelist TAKEOF1, the takeoff ground rules (report figure 1-1). Only `vmcg_kt` must be given.
+      additionalProperties: false
+      required: [vmcg_kt]
+      properties:
+        flap_deg:
+          type: number
+          description: DFLP, takeoff flap deflection (deg), -90 to 90. Default 25.
+          minimum: -90
+          maximum: 90
+          default: 25
+        liftoff_speed_ratio:
+          type: number
+          description: VSC, the liftoff speed as a ratio of VMCA (or of the stall speed when that is higher), > 0. Default 1.05.
+          exclusiveMinimum: 0
+          default: 1.05
+        liftoff_load_factor_increment:
+          type: number
+          description: DGLO, the normal load factor increment (g) available at liftoff, 0 to 5. Default 0.10.
+          minimum: 0
+          maximum: 5
+          default: 0.1
+        rolling_friction:
+          type: number
+          description: RCOEF, the rolling friction coefficient, 0 to 1. Default 0.10.
+          minimum: 0
+          maximum: 1
+          default: 0.1
+        braking_friction:
+          type: number
+          description: BCOEF, the braking friction coefficient, 0 to 1. Default 0.30.
+          minimum: 0
+          maximum: 1
+          default: 0.3
+        vmcg_kt:
+          type: number
+          description: VMCGK, the minimum control speed on the ground (kt), > 0 and at most 400. Required. V1 is never below it.
+          exclusiveMinimum: 0
+          maximum: 400
+        vmca_kt:
+          type: number
+          description: VMCAK, the minimum control speed in the air (kt), 0 to 400; 0 lets the stall speed govern the liftoff speed. Default 0.
+          minimum: 0
+          maximum: 400
+          default: 0
+        rotation_rate_dps:
+          type: number
+          description: ROTATN, the pitch rate of the rotation (deg/s), > 0 and at most 60. Default 8.
+          exclusiveMinimum: 0
+          maximum: 60
+          default: 8
+        reaction_time_s:
+          type: number
+          description: TIMR, the pilot's reaction time after the engine failure before the abort begins (s), 0 to 60. Default 1.
+          minimum: 0
+          maximum: 60
+          default: 1
+        braking_delay_s:
+          type: number
+          description: TIMB, the time from the end of the reaction time to full braking (s), 0 to 60. Default 2.
+          minimum: 0
+          maximum: 60
+          default: 2
+    LandingRules:
+      type: object
+      description: Namelist LAND1, the landing ground rules (report figure 1-2). Every field has a default.
+      additionalProperties: false
+      properties:
+        flap_deg:
+          type: number
+          description: DFLP, landing flap deflection (deg), -90 to 90. Default 60.
+          minimum: -90
+          maximum: 90
+          default: 60
+        obstacle_height_ft:
+          type: number
+          description: HFOB, the obstacle height (ft), > 0 and at most 2000. Default 50.
+          exclusiveMinimum: 0
+          maximum: 2000
+          default: 50
+        rotation_rate_dps:
+          type: number
+          description: ROTATN, the nose-down pitch rate after touchdown (deg/s), > 0 and at most 60. Default 8.
+          exclusiveMinimum: 0
+          maximum: 60
+          default: 8
+        brake_delay_s:
+          type: number
+          description: TBRK, the time from nosewheel contact to braking (s), 0 to 60. Default 2.
+          minimum: 0
+          maximum: 60
+          default: 2
+        dumper_delay_s:
+          type: number
+          description: TSP, the time from nosewheel contact to lift dumper deployment (s), 0 to 60. Default 2.
+          minimum: 0
+          maximum: 60
+          default: 2
+        reverse_delay_s:
+          type: number
+          description: TREV, the time from nosewheel contact to reverse thrust (s), 0 to 60. Default 2.
+          minimum: 0
+          maximum: 60
+          default: 2
+        approach_speed_ratio:
+          type: number
+          description: APR, the approach speed as a ratio of the stall speed, > 0 and at most 5 (raised when the limits require it). Default 1.10.
+          exclusiveMinimum: 0
+          maximum: 5
+          default: 1.1
+        obstacle_load_factor_increment:
+          type: number
+          description: DGTH, the normal load factor increment (g) available at the obstacle, 0 to 5. Default 0.30.
+          minimum: 0
+          maximum: 5
+          default: 0.3
+        touchdown_load_factor_increment:
+          type: number
+          description: DGTD, the normal load factor increment (g) available at touchdown, 0 to 5. Default 0.15.
+          minimum: 0
+          maximum: 5
+          default: 0.15
+        rolling_friction:
+          type: number
+          description: RCOEF, the rolling friction coefficient, 0 to 1. Default 0.10.
+          minimum: 0
+          maximum: 1
+          default: 0.1
+        braking_friction:
+          type: number
+          description: BCOEF, the braking friction coefficient, 0 to 1. Default 0.30.
+          minimum: 0
+          maximum: 1
+          default: 0.3
+        glide_slope_deg:
+          type: number
+          description: GAMMA, the approach flight path angle (deg), < 0 and at least -45. Default -7.5. Made shallower when it would exceed the sink rate limit.
+          minimum: -45
+          exclusiveMaximum: 0
+          default: -7.5
+        max_sink_rate_fps:
+          type: number
+          description: RS, the largest rate of sink at touchdown (ft/s), > 0 and at most 100. Default 10.
+          exclusiveMinimum: 0
+          maximum: 100
+          default: 10
+        vmcg_kt:
+          type: number
+          description: VMCGK, the minimum control speed on the ground (kt), 0 to 400. Default 0.
+          minimum: 0
+          maximum: 400
+          default: 0
+        vmca_kt:
+          type: number
+          description: VMCAK, the minimum control speed in the air (kt), 0 to 400; the approach speed is not below it. Default 0.
+          minimum: 0
+          maximum: 400
+          default: 0
+    HistoryOptions:
+      type: object
+      description: What the response carries besides the summary. The options are part of the result cache key.
+      additionalProperties: false
+      properties:
+        history:
+          type: string
+          description: |
+            `none`: no history. `conditions`: every condition the 1973 program
+            printed (report Tables 4-8, 4-9). `all`: those and every integration
+            step. Default `none`.
+          enum: [none, conditions, all]
+          default: none
+        history_interval_s:
+          type: number
+          description: With `all`, keep an integration step only when it is at least this many seconds after the last one kept in its segment (the first step of each segment is always kept), 0 to 100. Default 0 (every step).
+          minimum: 0
+          maximum: 100
+          default: 0
+
+    TakeoffRequest:
+      type: object
+      additionalProperties: false
+      required: [conditions, rules]
+      properties:
+        aircraft:
+          $ref: '#/components/schemas/AircraftDefinition'
+          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
+        aircraft_id:
+          $ref: '#/components/schemas/AircraftIdString'
+          description: The id of a stored or built-in aircraft.
+        conditions:
+          $ref: '#/components/schemas/Conditions'
+        rules:
+          $ref: '#/components/schemas/TakeoffRules'
+        options:
+          $ref: '#/components/schemas/HistoryOptions'
+      oneOf:
+        - required: [aircraft]
+        - required: [aircraft_id]
+    TakeoffByIdRequest:
+      type: object
+      additionalProperties: false
+      required: [conditions, rules]
+      properties:
+        aircraft_id:
+          $ref: '#/components/schemas/AircraftIdString'
+          description: Optional; must equal the id in the path.
+        conditions:
+          $ref: '#/components/schemas/Conditions'
+        rules:
+          $ref: '#/components/schemas/TakeoffRules'
+        options:
+          $ref: '#/components/schemas/HistoryOptions'
+    LandingRequest:
+      type: object
+      additionalProperties: false
+      required: [conditions]
+      properties:
+        aircraft:
+          $ref: '#/components/schemas/AircraftDefinition'
+          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
+        aircraft_id:
+          $ref: '#/components/schemas/AircraftIdString'
+          description: The id of a stored or built-in aircraft.
+        conditions:
+          $ref: '#/components/schemas/Conditions'
+        rules:
+          $ref: '#/components/schemas/LandingRules'
+          description: 'Default: every landing rule at its default.'
+        options:
+          $ref: '#/components/schemas/HistoryOptions'
+      oneOf:
+        - required: [aircraft]
+        - required: [aircraft_id]
+    LandingByIdRequest:
+      type: object
+      additionalProperties: false
+      required: [conditions]
+      properties:
+        aircraft_id:
+          $ref: '#/components/schemas/AircraftIdString'
+          description: Optional; must equal the id in the path.
+        conditions:
+          $ref: '#/components/schemas/Conditions'
+        rules:
+          $ref: '#/components/schemas/LandingRules'
+          description: 'Default: every landing rule at its default.'
+        options:
+          $ref: '#/components/schemas/HistoryOptions'
+    WeightsAxis:
+      type: array
+      description: WTL, gross weights (lb), each > 0 and at most 5,000,000.
+      items:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 5000000
+      minItems: 1
+      maxItems: 1000
+    AltitudesAxis:
+      type: array
+      description: HFL, runway pressure altitudes (ft), each -5000 to 40000. Default `[0]`.
+      items:
+        type: number
+        minimum: -5000
+        maximum: 40000
+      minItems: 1
+      maxItems: 1000
+      default: [0]
+    HeadwindsAxis:
+      type: array
+      description: VWK, headwinds (knots equivalent airspeed; negative is a tailwind), each -50 to 100. Default `[0]`.
+      items:
+        type: number
+        minimum: -50
+        maximum: 100
+      minItems: 1
+      maxItems: 1000
+      default: [0]
+    AtmospheresAxis:
+      type: array
+      description: 'Atmospheres, 1 to 20. Default `[{"day":"standard"}]`.'
+      items:
+        $ref: '#/components/schemas/Atmosphere'
+      minItems: 1
+      maxItems: 20
+    MatrixRequest:
+      type: object
+      description: The axes (`weights_lb` required) and at least one of `takeoff_rules`, `landing_rules`; the aircraft inline or by id, exactly one of the two.
+      additionalProperties: false
+      required: [weights_lb]
+      properties:
+        aircraft:
+          $ref: '#/components/schemas/AircraftDefinition'
+          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
+        aircraft_id:
+          $ref: '#/components/schemas/AircraftIdString'
+          description: The id of a stored or built-in aircraft.
+        weights_lb:
+          $ref: '#/components/schemas/WeightsAxis'
+        runway_altitudes_ft:
+          $ref: '#/components/schemas/AltitudesAxis'
+        headwinds_kt:
+          $ref: '#/components/schemas/HeadwindsAxis'
+        atmospheres:
+          $ref: '#/components/schemas/AtmospheresAxis'
+        takeoff_rules:
+          $ref: '#/components/schemas/TakeoffRules'
+          description: Solve a takeoff for every case with these rules.
+        landing_rules:
+          $ref: '#/components/schemas/LandingRules'
+          description: Solve a landing for every case with these rules.
+      allOf:
+        - oneOf:
+            - required: [aircraft]
+            - required: [aircraft_id]
+        - anyOf:
+            - required: [takeoff_rules]
+            - required: [landing_rules]
+    MatrixByIdRequest:
+      type: object
+      description: As MatrixRequest, with the aircraft named by the path.
+      additionalProperties: false
+      required: [weights_lb]
+      properties:
+        aircraft_id:
+          $ref: '#/components/schemas/AircraftIdString'
+          description: Optional; must equal the id in the path.
+        weights_lb:
+          $ref: '#/components/schemas/WeightsAxis'
+        runway_altitudes_ft:
+          $ref: '#/components/schemas/AltitudesAxis'
+        headwinds_kt:
+          $ref: '#/components/schemas/HeadwindsAxis'
+        atmospheres:
+          $ref: '#/components/schemas/AtmospheresAxis'
+        takeoff_rules:
+          $ref: '#/components/schemas/TakeoffRules'
+          description: Solve a takeoff for every case with these rules.
+        landing_rules:
+          $ref: '#/components/schemas/LandingRules'
+          description: Solve a landing for every case with these rules.
+      anyOf:
+        - required: [takeoff_rules]
+        - required: [landing_rules]
+
+    # ------------------------------------------------------------- outputs
+    ConditionsEcho:
+      description: The conditions solved, every field present.
+      allOf:
+        - $ref: '#/components/schemas/Conditions'
+        - required: [weight_lb, runway_altitude_ft, headwind_kt, atmosphere]
+          properties:
+            atmosphere:
+              allOf:
+                - $ref: '#/components/schemas/Atmosphere'
+              required: [day]
+    TakeoffRulesEcho:
+      description: The takeoff rules solved, every field present.
+      allOf:
+        - $ref: '#/components/schemas/TakeoffRules'
+        - required:
+            - flap_deg
+            - liftoff_speed_ratio
+            - liftoff_load_factor_increment
+            - rolling_friction
+            - braking_friction
+            - vmcg_kt
+            - vmca_kt
+            - rotation_rate_dps
+            - reaction_time_s
+            - braking_delay_s
+    LandingRulesEcho:
+      description: The landing rules solved, every field present.
+      allOf:
+        - $ref: '#/components/schemas/LandingRules'
+        - required:
+            - flap_deg
+            - obstacle_height_ft
+            - rotation_rate_dps
+            - brake_delay_s
+            - dumper_delay_s
+            - reverse_delay_s
+            - approach_speed_ratio
+            - obstacle_load_factor_increment
+            - touchdown_load_factor_increment
+            - rolling_friction
+            - braking_friction
+            - glide_slope_deg
+            - max_sink_rate_fps
+            - vmcg_kt
+            - vmca_kt
+    Warning:
+      type: object
+      description: |
+        Something the run reported. `code` is stable; `message` is the 1973
+        program's words where it printed any. Codes: FIELD_BALANCED,
+        FIELD_NOT_BALANCED, BALANCE_DIVERGED, VLO_INCREASED, VLO_INCREASED_FOR_VR,
+        LIFTOFF_ATTITUDE_NEGATIVE, LIFTOFF_SPEED_NOT_FOUND,
+        ROTATION_SPEED_NOT_FOUND, VAP_INCREASED, GAMMA_RESET, GAMMA_NOT_NEGATIVE,
+        NOSEWHEEL_FIRST, APPROACH_SPEED_NOT_FOUND, LIFT_DUMPERS_DEPLOYED,
+        BRAKES_ON, REVERSE_THRUST_ON, STALL_SPEED_NOT_CONVERGED, TRIM_SINGULAR,
+        TRIM_NOT_CONVERGED, THROTTLE_ABOVE_MAX, THROTTLE_BELOW_IDLE, TAILWIND,
+        INTEGRATION_LIMIT, DEADLINE_EXCEEDED.
+      additionalProperties: false
+      required: [code, severity, message]
+      properties:
+        code:
+          type: string
+          pattern: '^[A-Z0-9_]+$'
+        severity:
+          type: string
+          description: '`info` (a step of the method), `warning` (a result to look at), `error` (the run stopped).'
+          enum: [info, warning, error]
+        message:
+          type: string
+    History:
+      type: object
+      description: |
+        The printed conditions and, with `"history":"all"`, the integration steps,
+        as columns and rows (report Tables 4-8 and 4-9). Each row has one value per
+        column, in column order.
+      additionalProperties: false
+      required: [columns, segments, rows]
+      properties:
+        columns:
+          type: array
+          description: The names of the row values, with units.
+          const:
+            - segment
+            - iteration
+            - integration_step
+            - time_s
+            - distance_ft
+            - height_ft
+            - airspeed_kt
+            - rate_of_climb_fpm
+            - theta_deg
+            - alpha_deg
+            - gamma_deg
+            - theta_dot_dps
+            - normal_accel_fps2
+            - tangential_accel_fps2
+            - cl
+            - cd
+            - lift_lb
+            - drag_lb
+            - thrust_lb
+            - thrust_alpha_deg
+            - throttle
+            - altitude_ft
+            - flap_deg
+            - weight_lb
+        segments:
+          type: object
+          description: 'What each segment number (the listing''s ISEG) means, for this phase: `{"1": "liftoff alpha", ...}`.'
+          propertyNames:
+            pattern: '^[0-9]+$'
+          additionalProperties:
+            type: string
+        rows:
+          type: array
+          items:
+            $ref: '#/components/schemas/HistoryRow'
+    HistoryRow:
+      type: array
+      description: |
+        One condition or integration step: segment (ISEG), iteration (balancing
+        iteration for the takeoff, approach try for the landing),
+        integration_step (false for a printed condition), time_s, distance_ft,
+        height_ft, airspeed_kt (true airspeed), rate_of_climb_fpm, theta_deg (pitch
+        attitude), alpha_deg (angle of attack), gamma_deg (flight path angle),
+        theta_dot_dps (pitch rate), normal_accel_fps2, tangential_accel_fps2, cl,
+        cd, lift_lb, drag_lb, thrust_lb, thrust_alpha_deg (thrust line angle),
+        throttle (ratio of maximum thrust), altitude_ft (pressure altitude),
+        flap_deg, weight_lb.
+      prefixItems:
+        - type: integer
+        - type: integer
+        - type: boolean
+        - type: number
+        - type: number
+        - type: number
+        - type: number
+        - type: number
+        - type: number
+        - type: number
+        - type: number
+        - type: number
+        - type: number
+        - type: number
+        - type: number
+        - type: number
+        - type: number
+        - type: number
+        - type: number
+        - type: number
+        - type: number
+        - type: number
+        - type: number
+        - type: number
+      items: false
+      minItems: 24
+    TakeoffResult:
+      type: object
+      description: The balanced-field takeoff (report Table 4-8 summary).
+      additionalProperties: false
+      required:
+        - status
+        - balanced
+        - v1_kt
+        - vr_kt
+        - vlof_kt
+        - vstall_kt
+        - vmcg_kt
+        - vmca_kt
+        - balanced_field_length_ft
+        - continued_distance_ft
+        - continued_time_s
+        - aborted_distance_ft
+        - aborted_time_s
+        - segments
+        - balance_iterations
+        - liftoff
+        - stall_iterations
+        - warnings
+      properties:
+        status:
+          type: string
+          description: |
+            `balanced` (continued and aborted distances within 2 ft),
+            `balanced_at_vmcg` (V1 = VMCG and the abort is the shorter: balanced by
+            definition), `not_balanced` (20 balancing iterations without closing),
+            `liftoff_attitude_negative`, `liftoff_speed_not_found`, `trim_failed`,
+            `integration_limit`, `deadline_exceeded`. Other than the first two, the
+            figures are those reached when the run stopped; see `warnings`.
+          enum:
+            - balanced
+            - balanced_at_vmcg
+            - not_balanced
+            - liftoff_attitude_negative
+            - liftoff_speed_not_found
+            - trim_failed
+            - integration_limit
+            - deadline_exceeded
+        balanced:
+          type: boolean
+          description: True for `balanced` and `balanced_at_vmcg`.
+        v1_kt:
+          type: number
+          description: V1, the engine failure speed (kt, true airspeed).
+        vr_kt:
+          type: number
+          description: VR, the rotation speed (kt).
+        vlof_kt:
+          type: number
+          description: VLOF (VLO), the liftoff speed (kt).
+        vstall_kt:
+          type: number
+          description: VSTALL, the stall speed at the takeoff flap (kt).
+        vmcg_kt:
+          type: number
+          description: VMCG, the minimum control speed on the ground used (kt).
+        vmca_kt:
+          type: number
+          description: VMCA, the minimum control speed in the air used (kt).
+        balanced_field_length_ft:
+          type: number
+          description: The balanced field length (ft), the larger of the continued and aborted distances.
+        continued_distance_ft:
+          type: number
+          description: V=0 to liftoff with an engine failed at V1 (ft).
+        continued_time_s:
+          type: number
+          description: Its time (s).
+        aborted_distance_ft:
+          type: number
+          description: V=0 to V1, then to a stop (ft).
+        aborted_time_s:
+          type: number
+          description: Its time (s).
+        segments:
+          type: object
+          additionalProperties: false
+          required:
+            - ground_run_to_v1_ft
+            - ground_run_to_v1_s
+            - v1_to_vr_ft
+            - v1_to_vr_s
+            - rotation_ft
+            - rotation_s
+            - stop_from_v1_ft
+            - stop_from_v1_s
+          properties:
+            ground_run_to_v1_ft:
+              type: number
+              description: SEG1, V=0 to V1, all engines (ft).
+            ground_run_to_v1_s:
+              type: number
+              description: TIME1 (s).
+            v1_to_vr_ft:
+              type: number
+              description: SEG3, V1 to VR, engine out (ft).
+            v1_to_vr_s:
+              type: number
+              description: TIME3 (s).
+            rotation_ft:
+              type: number
+              description: SEG2, VR to liftoff, rotating (ft).
+            rotation_s:
+              type: number
+              description: TIME2 (s).
+            stop_from_v1_ft:
+              type: number
+              description: 'SEG5, V1 to a stop: reaction time, braking delay, braking (ft).'
+            stop_from_v1_s:
+              type: number
+              description: TIME5 (s).
+        balance_iterations:
+          type: integer
+          description: IBAL, the V1 balancing iterations (at most 20).
+          minimum: 0
+        liftoff:
+          type: object
+          additionalProperties: false
+          required: [alpha_deg, cl, cd, speed_factor, speed_reference, climb_rate_available_fpm]
+          properties:
+            alpha_deg:
+              type: number
+              description: Angle of attack at liftoff (deg).
+            cl:
+              type: number
+              description: Lift coefficient at liftoff.
+            cd:
+              type: number
+              description: Drag coefficient at liftoff.
+            speed_factor:
+              type: number
+              description: VLOF over the reference speed (VSC, raised when the liftoff alpha would touch the ground).
+            speed_reference:
+              type: string
+              description: 'ILOF: the speed VLOF is a multiple of, `vmca` or `vstall` (the higher governs).'
+              enum: [vmca, vstall]
+            climb_rate_available_fpm:
+              type: number
+              description: Rate of climb available at liftoff with one engine out (ft/min).
+        stall_iterations:
+          type: integer
+          description: Stall speed iterations.
+          minimum: 0
+        warnings:
+          type: array
+          items:
+            $ref: '#/components/schemas/Warning'
+        history:
+          $ref: '#/components/schemas/History'
+          description: 'Only with `"options":{"history":"conditions"}` or `"all"`. Segments: 1 liftoff alpha, 2 VLO increased to avoid ground contact, 3 R/C available at liftoff one engine out, 4 VLO to VR integration step, 5 conditions after VLO to VR, 6 VR to V1 integration step, 7 conditions after VR to V1, 8 V1 to stop integration step, 9 conditions after V1 to stop, 10 V=0 to V1 integration step, 11 conditions after the ground run to V1.'
+    LandingResult:
+      type: object
+      description: The no-flare landing (report Table 4-9 summary).
+      additionalProperties: false
+      required:
+        - status
+        - approach_speed_kt
+        - stall_speed_kt
+        - approach_speed_factor
+        - glide_slope_deg
+        - touchdown
+        - obstacle
+        - air_distance_ft
+        - air_time_s
+        - ground_distance_ft
+        - ground_time_s
+        - total_distance_ft
+        - total_time_s
+        - segments
+        - stall_iterations
+        - warnings
+      properties:
+        status:
+          type: string
+          description: |
+            `ok`; `nosewheel_first` (pitch attitude below zero at touchdown),
+            `gamma_not_negative` (no descending approach meets the rules),
+            `approach_speed_not_found` (the alpha or attitude limits cannot be
+            met), `trim_failed`, `integration_limit`, `deadline_exceeded`. Other
+            than `ok`, the figures are those reached when the run stopped; see
+            `warnings`.
+          enum:
+            - ok
+            - nosewheel_first
+            - gamma_not_negative
+            - approach_speed_not_found
+            - trim_failed
+            - integration_limit
+            - deadline_exceeded
+        approach_speed_kt:
+          type: number
+          description: VAPF, the approach speed (kt, true airspeed).
+        stall_speed_kt:
+          type: number
+          description: VSF, the stall speed at the landing flap (kt).
+        approach_speed_factor:
+          type: number
+          description: APV, the approach speed over the stall speed (APR, raised when the limits require it).
+        glide_slope_deg:
+          type: number
+          description: GAMMA flown (deg); shallower than asked when the sink rate limit RS required it (warning GAMMA_RESET).
+        touchdown:
+          type: object
+          additionalProperties: false
+          required: [alpha_deg, theta_deg, sink_rate_fpm, throttle, climb_rate_available_fpm]
+          properties:
+            alpha_deg:
+              type: number
+              description: Angle of attack at touchdown (deg).
+            theta_deg:
+              type: number
+              description: Pitch attitude at touchdown (deg).
+            sink_rate_fpm:
+              type: number
+              description: Rate of climb at touchdown (ft/min; negative, descending).
+            throttle:
+              type: number
+              description: Throttle setting on the approach, a ratio of maximum thrust.
+            climb_rate_available_fpm:
+              type: number
+              description: Rate of climb available at touchdown with one engine out (ft/min).
+        obstacle:
+          type: object
+          additionalProperties: false
+          required: [alpha_deg, climb_rate_available_fpm]
+          properties:
+            alpha_deg:
+              type: number
+              description: Angle of attack at the obstacle (deg).
+            climb_rate_available_fpm:
+              type: number
+              description: Rate of climb available at the obstacle with one engine out (ft/min).
+        air_distance_ft:
+          type: number
+          description: Obstacle to touchdown (ft).
+        air_time_s:
+          type: number
+          description: Its time (s).
+        ground_distance_ft:
+          type: number
+          description: Touchdown to a stop (ft), the nosedown and braking segments.
+        ground_time_s:
+          type: number
+          description: Its time (s).
+        total_distance_ft:
+          type: number
+          description: Obstacle to a stop (ft), the landing distance.
+        total_time_s:
+          type: number
+          description: Its time (s).
+        segments:
+          type: object
+          additionalProperties: false
+          required:
+            - nosedown_distance_ft
+            - nosedown_time_s
+            - nosedown_speed_kt
+            - braking_distance_ft
+            - braking_time_s
+          properties:
+            nosedown_distance_ft:
+              type: number
+              description: Touchdown to nosewheel contact (ft).
+            nosedown_time_s:
+              type: number
+              description: Its time (s).
+            nosedown_speed_kt:
+              type: number
+              description: Speed at nosewheel contact (kt).
+            braking_distance_ft:
+              type: number
+              description: Nosewheel contact to a stop, with dumpers, brakes and reverse thrust as the delays allow (ft).
+            braking_time_s:
+              type: number
+              description: Its time (s).
+        stall_iterations:
+          type: integer
+          description: Stall speed iterations.
+          minimum: 0
+        warnings:
+          type: array
+          items:
+            $ref: '#/components/schemas/Warning'
+        history:
+          $ref: '#/components/schemas/History'
+          description: 'Only with `"options":{"history":"conditions"}` or `"all"`. Segments: 1 touchdown alpha, 2 R/C available at touchdown one engine out, 3 obstacle alpha, 4 R/C available at the obstacle one engine out, 5 obstacle to touchdown, 6 touchdown to nosedown integration step, 7 conditions at nosedown, 8 nosedown to stop integration step, 9 conditions at stop.'
+    TakeoffResponse:
+      type: object
+      additionalProperties: false
+      required: [aircraft_id, conditions, rules, result]
+      properties:
+        aircraft_id:
+          type: string
+          description: The aircraft solved (the content hash of an inline one).
+        conditions:
+          $ref: '#/components/schemas/ConditionsEcho'
+        rules:
+          $ref: '#/components/schemas/TakeoffRulesEcho'
+        result:
+          $ref: '#/components/schemas/TakeoffResult'
+    LandingResponse:
+      type: object
+      additionalProperties: false
+      required: [aircraft_id, conditions, rules, result]
+      properties:
+        aircraft_id:
+          type: string
+          description: The aircraft solved (the content hash of an inline one).
+        conditions:
+          $ref: '#/components/schemas/ConditionsEcho'
+        rules:
+          $ref: '#/components/schemas/LandingRulesEcho'
+        result:
+          $ref: '#/components/schemas/LandingResult'
+    MatrixCase:
+      type: object
+      description: One case of a grid or deck run, its conditions and its results (without history).
+      additionalProperties: false
+      required: [weight_lb, runway_altitude_ft, headwind_kt, atmosphere]
+      properties:
+        weight_lb:
+          type: number
+          description: WT (lb).
+        runway_altitude_ft:
+          type: number
+          description: HF (ft).
+        headwind_kt:
+          type: number
+          description: VWK (kt).
+        atmosphere:
+          allOf:
+            - $ref: '#/components/schemas/Atmosphere'
+          required: [day]
+        takeoff:
+          $ref: '#/components/schemas/TakeoffResult'
+        landing:
+          $ref: '#/components/schemas/LandingResult'
+    MatrixResponse:
+      type: object
+      additionalProperties: false
+      required: [aircraft_id, count, cases]
+      properties:
+        aircraft_id:
+          type: string
+        count:
+          type: integer
+          description: The number of cases.
+          minimum: 1
+        takeoff_rules:
+          $ref: '#/components/schemas/TakeoffRulesEcho'
+        landing_rules:
+          $ref: '#/components/schemas/LandingRulesEcho'
+        cases:
+          type: array
+          description: Atmosphere outermost, then headwind, runway altitude, weight fastest.
+          items:
+            $ref: '#/components/schemas/MatrixCase'
+    DeckRun:
+      description: One EXSEQ 5 (takeoff) or 6 (landing) of the deck, over its altitudes (outer) by weights (inner).
+      oneOf:
+        - $ref: '#/components/schemas/TakeoffDeckRun'
+        - $ref: '#/components/schemas/LandingDeckRun'
+      discriminator:
+        propertyName: kind
+        mapping:
+          takeoff: '#/components/schemas/TakeoffDeckRun'
+          landing: '#/components/schemas/LandingDeckRun'
+    TakeoffDeckRun:
+      type: object
+      description: An EXSEQ 5, a takeoff for every case.
+      additionalProperties: false
+      required: [kind, line, aircraft_id, takeoff_rules, cases]
+      properties:
+        kind:
+          type: string
+          const: takeoff
+        line:
+          type: integer
+          description: The deck line of the namelist MAIN that started the case.
+          minimum: 1
+        aircraft_id:
+          type: string
+          description: The content hash of the aircraft the deck defined for this run; stored, so usable afterwards.
+          pattern: '^[0-9a-f]{32}$'
+        takeoff_rules:
+          $ref: '#/components/schemas/TakeoffRulesEcho'
+        cases:
+          type: array
+          description: Runway altitudes (outer) by weights (inner); each case has `takeoff`.
+          items:
+            $ref: '#/components/schemas/MatrixCase'
+    LandingDeckRun:
+      type: object
+      description: An EXSEQ 6, a landing for every case.
+      additionalProperties: false
+      required: [kind, line, aircraft_id, landing_rules, cases]
+      properties:
+        kind:
+          type: string
+          const: landing
+        line:
+          type: integer
+          description: The deck line of the namelist MAIN that started the case.
+          minimum: 1
+        aircraft_id:
+          type: string
+          description: The content hash of the aircraft the deck defined for this run; stored, so usable afterwards.
+          pattern: '^[0-9a-f]{32}$'
+        landing_rules:
+          $ref: '#/components/schemas/LandingRulesEcho'
+        cases:
+          type: array
+          description: Runway altitudes (outer) by weights (inner); each case has `landing`.
+          items:
+            $ref: '#/components/schemas/MatrixCase'
+    DeckResponse:
+      type: object
+      additionalProperties: false
+      required: [engine_id, titles, runs]
+      properties:
+        engine_id:
+          type: string
+          description: Title card 1, columns 2-20 (from the last title cards read).
+        titles:
+          type: array
+          description: Title card 1 columns 21-80, and title card 2.
+          items:
+            type: string
+          minItems: 2
+          maxItems: 2
+        runs:
+          type: array
+          maxItems: 100
+          items:
+            $ref: '#/components/schemas/DeckRun'

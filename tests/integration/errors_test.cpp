@@ -19,6 +19,9 @@ class Errors : public ::testing::Test {
     server_ = new ServerProcess({"--max-body-bytes", "200000", "--max-grid-cases", "50"});
   }
   static void TearDownTestSuite() {
+    // A sanitizer's report, or any failure to stop cleanly, shows here.
+    const int code = server_->stop();
+    EXPECT_EQ(code, 0) << server_->log().substr(0, 8000);
     delete server_;
     server_ = nullptr;
   }

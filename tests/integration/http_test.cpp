@@ -27,6 +27,9 @@ class Http : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { server_ = new ServerProcess(); }
   static void TearDownTestSuite() {
+    // A sanitizer's report, or any failure to stop cleanly, shows here.
+    const int code = server_->stop();
+    EXPECT_EQ(code, 0) << server_->log().substr(0, 8000);
     delete server_;
     server_ = nullptr;
   }

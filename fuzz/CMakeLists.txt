@@ -1,0 +1,8 @@
+# libFuzzer targets. .ci/fuzz configures the whole build with clang and
+# -fsanitize=fuzzer-no-link,address,undefined so the libraries under test are
+# instrumented too; the targets add libFuzzer's main at link time.
+foreach(target request aircraft deck)
+  add_executable(fuzz_${target} fuzz_${target}.cpp)
+  target_link_libraries(fuzz_${target} PRIVATE milstol::api)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()

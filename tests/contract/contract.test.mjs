@@ -1,0 +1,651 @@
+// Contract test: the real milstol-server against openapi.yaml.
+//
+//   MILSTOL_SERVER_BINARY=/path/to/milstol-server node --test contract.test.mjs
+//   (or ./run.sh test /path/to/milstol-server)
+//
+// Every response the server sends here is checked against the operation,
+// status, headers and body schema that openapi.yaml declares for it (see
+// spec.mjs); the tests add what the schema cannot say (the right error slug and
+// pointer, the content-hash rule, caching, examples being real output).
+import assert from 'node:assert/strict';
+import { createHash } from 'node:crypto';
+import net from 'node:net';
+import { readFileSync } from 'node:fs';
+import path from 'node:path';
+import { after, before, describe, test } from 'node:test';
+
+import { seen, startServer } from './server.mjs';
+import {
+  allExamples,
+  deref,
+  operations,
+  pointerOf,
+  repositoryRoot,
+  requestSchemaPointer,
+  resolvePointer,
+  spec,
+  specText,
+  validateAt,
+} from './spec.mjs';
+
+const binary = process.env.MILSTOL_SERVER_BINARY;
+if (!binary) throw new Error('set MILSTOL_SERVER_BINARY to the milstol-server binary (run.sh test does)');
+
+const SAMPLE = 'milstol-1973-sample';
+const readRepo = (p) => readFileSync(path.join(repositoryRoot, p), 'utf8');
+const readJson = (p) => JSON.parse(readRepo(p));
+const examples = {
+  aircraft: readJson('docs/examples/sample-aircraft.json'),
+  takeoff: readJson('docs/examples/sample-takeoff.json'),
+  takeoffHistory: readJson('docs/examples/sample-takeoff-history.json'),
+  landing: readJson('docs/examples/sample-landing.json'),
+  matrix: readJson('docs/examples/sample-matrix.json'),
+  conditions: readJson('docs/examples/sample-conditions.json'),
+  deck: readRepo('tests/data/sample-deck.txt'),
+};
+const clone = (x) => structuredClone(x);
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const sha256 = (text) => createHash('sha256').update(text).digest('hex');
+const exampleValue = (pointer) => deref(resolvePointer(pointer)).node.value;
+
+// Numbers equal to 1e-9 relative; everything else exactly.
+function assertClose(actual, expected, where = '') {
+  if (typeof expected === 'number') {
+    assert.equal(typeof actual, 'number', `${where}: ${JSON.stringify(actual)} is not a number`);
+    const tolerance = 1e-9 * Math.max(1, Math.abs(expected), Math.abs(actual));
+    assert.ok(Math.abs(actual - expected) <= tolerance, `${where}: ${actual} != ${expected}`);
+  } else if (Array.isArray(expected)) {
+    assert.ok(Array.isArray(actual), `${where}: not an array`);
+    assert.equal(actual.length, expected.length, `${where}: length`);
+    expected.forEach((e, i) => assertClose(actual[i], e, `${where}/${i}`));
+  } else if (expected && typeof expected === 'object') {
+    assert.ok(actual && typeof actual === 'object', `${where}: not an object`);
+    assert.deepEqual(Object.keys(actual).sort(), Object.keys(expected).sort(), `${where}: keys`);
+    for (const k of Object.keys(expected)) assertClose(actual[k], expected[k], `${where}/${k}`);
+  } else {
+    assert.equal(actual, expected, where);
+  }
+}
+
+// What the test sends is checked against the request schema too: a valid
+// request must be valid there, and an invalid one refused there where JSON
+// Schema can say so.
+function assertRequestSchema(template, method, body, valid) {
+  const pointer = requestSchemaPointer(template, method);
+  assert.ok(pointer, `${method} ${template} has no JSON request body schema`);
+  const r = validateAt(pointer, body);
+  if (valid) assert.ok(r.ok, `the request schema of ${method} ${template} refuses a request the server takes:\n  ${r.errors.join('\n  ')}`);
+  else assert.ok(!r.ok, `the request schema of ${method} ${template} takes a request the server refuses: ${JSON.stringify(body).slice(0, 300)}`);
+}
+
+function assertProblem(response, status, slug, pointer) {
+  assert.equal(response.status, status, `status: ${response.text}`);
+  assert.equal(response.headers.get('content-type'), 'application/problem+json');
+  assert.equal(response.body.type, `urn:milstol:problem:${slug}`, response.text);
+  assert.equal(response.body.status, status);
+  if (pointer !== undefined) assert.equal(response.body.pointer, pointer, response.text);
+}
+
+let main; // default options
+let smallBody; // --max-body-bytes 100000
+let shed; // --max-in-flight 1
+const servers = [];
+
+before(async () => {
+  main = await startServer(binary);
+  smallBody = await startServer(binary, ['--max-body-bytes', '100000']);
+  shed = await startServer(binary, ['--max-in-flight', '1']);
+  servers.push(main, smallBody, shed);
+});
+
+after(async () => {
+  await Promise.all(servers.map((s) => s.stop()));
+});
+
+// ------------------------------------------------------------------ document
+
+describe('openapi.yaml', () => {
+  test('is OpenAPI 3.1.0 with the JSON Schema 2020-12 dialect', () => {
+    assert.equal(spec.openapi, '3.1.0');
+    assert.equal(spec.jsonSchemaDialect, 'https://json-schema.org/draft/2020-12/schema');
+  });
+
+  test('every example matches its schema', () => {
+    const found = allExamples();
+    assert.ok(found.length >= 40, `only ${found.length} examples`);
+    const bad = found
+      .map((e) => ({ e, r: validateAt(e.schema, e.value) }))
+      .filter(({ r }) => !r.ok)
+      .map(({ e, r }) => `${e.at}:\n    ${r.errors.slice(0, 5).join('\n    ')}`);
+    assert.deepEqual(bad, []);
+  });
+
+  test('the request examples are the files under docs/examples', () => {
+    const req = (p, m, name) =>
+      deref(resolvePointer(pointerOf('paths', p, m, 'requestBody'))).node.content['application/json'].examples[name].value;
+    assert.deepEqual(req('/v1/aircraft', 'post', 'sample'), examples.aircraft);
+    assert.deepEqual(req('/v1/takeoff', 'post', 'sample'), examples.takeoff);
+    assert.deepEqual(req('/v1/takeoff', 'post', 'sample-with-history'), examples.takeoffHistory);
+    assert.deepEqual(req('/v1/landing', 'post', 'sample'), examples.landing);
+    assert.deepEqual(req('/v1/performance/matrix', 'post', 'sample'), examples.matrix);
+    assert.deepEqual(req('/v1/aircraft/{id}/takeoff', 'post', 'sample'), examples.conditions);
+    const deck = resolvePointer(pointerOf('paths', '/v1/decks', 'post', 'requestBody', 'content', 'text/plain', 'examples', 'sample'));
+    assert.equal(deck.value, examples.deck);
+  });
+
+  test('request objects are closed (additionalProperties: false)', () => {
+    const open = [];
+    const visit = (schema, pointer, depth = 0) => {
+      if (!schema || typeof schema !== 'object' || depth > 30) return;
+      if (schema.$ref) return visit(resolvePointer(schema.$ref), schema.$ref, depth + 1);
+      if (schema.type === 'object' && schema.additionalProperties !== false) open.push(pointer);
+      for (const [k, v] of Object.entries(schema.properties ?? {})) visit(v, `${pointer}/properties/${k}`, depth + 1);
+      for (const key of ['allOf', 'anyOf', 'oneOf']) (schema[key] ?? []).forEach((s, i) => visit(s, `${pointer}/${key}/${i}`, depth + 1));
+      if (schema.items) visit(schema.items, `${pointer}/items`, depth + 1);
+    };
+    let bodies = 0;
+    for (const { template, method } of operations) {
+      const p = requestSchemaPointer(template, method);
+      if (!p) continue;
+      bodies += 1;
+      visit(resolvePointer(p), p);
+    }
+    assert.ok(bodies >= 7, `${bodies} JSON request bodies`);
+    assert.deepEqual([...new Set(open)], []);
+  });
+
+  test('every operation declares its error responses with the Problem schema', () => {
+    const missing = [];
+    for (const { template, method, op } of operations) {
+      for (const [status, raw] of Object.entries(op.responses)) {
+        if (Number(status) < 400) continue;
+        const { node } = deref(raw);
+        const problem = node.content?.['application/problem+json'];
+        const isReadyzDraining = template === '/readyz' && status === '503';
+        if (!problem && !isReadyzDraining) missing.push(`${method} ${template} ${status}`);
+      }
+      if (!op.responses['500']) missing.push(`${method} ${template} 500`);
+    }
+    assert.deepEqual(missing, []);
+  });
+});
+
+// ------------------------------------------------------------------ operations
+
+describe('operations', () => {
+  test('GET /healthz', async () => {
+    const r = await main.request('GET', '/healthz');
+    assert.equal(r.status, 200);
+    assert.deepEqual(r.body, { status: 'ok' });
+  });
+
+  test('X-Request-Id is echoed when valid, made when not, and logged', async () => {
+    const mine = 'contract-test.1_A';
+    const echoed = await main.request('GET', '/healthz', { headers: { 'X-Request-Id': mine } });
+    assert.equal(echoed.headers.get('x-request-id'), mine);
+    const replaced = await main.request('GET', '/healthz', { headers: { 'X-Request-Id': 'not valid!' } });
+    assert.match(replaced.headers.get('x-request-id'), /^[0-9a-f]{16}$/);
+    const made = await main.request('GET', '/readyz');
+    assert.match(made.headers.get('x-request-id'), /^[0-9a-f]{16}$/);
+    let line;
+    for (let i = 0; i < 100 && !line; ++i) {
+      line = main.log.find((l) => l.event === 'request' && l.request_id === mine);
+      if (!line) await sleep(10);
+    }
+    assert.ok(line, 'no log line carries the request id');
+    assert.equal(line.path, '/healthz');
+    assert.equal(line.status, 200);
+  });
+
+  test('GET /readyz', async () => {
+    const r = await main.request('GET', '/readyz');
+    assert.equal(r.status, 200);
+    assert.deepEqual(r.body, { status: 'ready' });
+  });
+
+  test('GET /metrics is Prometheus text', async () => {
+    const r = await main.request('GET', '/metrics');
+    assert.equal(r.status, 200);
+    assert.match(r.headers.get('content-type'), /^text\/plain; ?version=0\.0\.4/);
+    for (const name of [
+      'milstol_http_requests_total',
+      'milstol_http_request_duration_seconds_bucket',
+      'milstol_http_requests_in_flight',
+      'milstol_aircraft_cache_hits_total',
+      'milstol_result_cache_bytes',
+      'milstol_solves_total',
+    ])
+      assert.ok(r.text.includes(name), `no ${name}`);
+    for (const line of r.text.split('\n').filter((l) => l && !l.startsWith('#')))
+      assert.match(line, /^[a-z_]+(\{[^}]*\})? [-+0-9.eE]+$|^[a-z_]+(\{[^}]*\})? \+Inf$/, line);
+  });
+
+  test('GET /openapi.yaml serves this document', async () => {
+    const r = await main.request('GET', '/openapi.yaml');
+    assert.equal(r.status, 200);
+    assert.equal(r.text, specText, 'the binary embeds another openapi.yaml: rebuild it');
+  });
+
+  test('GET / serves the web page (or 404 when built without one), GET /{asset} its files', async () => {
+    const r = await main.request('GET', '/');
+    assert.ok([200, 404].includes(r.status), `got ${r.status}: ${r.text}`);
+    if (r.status === 200) {
+      const assets = [...r.text.matchAll(/(?:src|href)="\/([A-Za-z0-9._-]+)"/g)].map((m) => m[1]).filter((a) => a !== 'openapi.yaml');
+      for (const asset of new Set(assets)) {
+        const a = await main.request('GET', `/${asset}`);
+        assert.equal(a.status, 200, `/${asset}`);
+      }
+    }
+    const missing = await main.request('GET', '/no-such-file.js');
+    assertProblem(missing, 404, 'not-found');
+  });
+
+  test('POST /v1/aircraft: 201 new, 200 known; the id is the hash of the canonical JSON', async () => {
+    assertRequestSchema('/v1/aircraft', 'post', examples.aircraft, true);
+    const first = await main.request('POST', '/v1/aircraft', { json: examples.aircraft });
+    assert.equal(first.status, 201, first.text);
+    const { id } = first.body;
+    assert.deepEqual(first.body, { id, created: true, href: `/v1/aircraft/${id}` });
+    assert.equal(first.headers.get('location'), `/v1/aircraft/${id}`);
+    assert.equal(first.headers.get('etag'), `"${id}"`);
+    assert.deepEqual(first.body, exampleValue(pointerOf('paths', '/v1/aircraft', 'post', 'responses', '201', 'content', 'application/json', 'examples', 'created')));
+
+    const again = await main.request('POST', '/v1/aircraft', { json: examples.aircraft });
+    assert.equal(again.status, 200);
+    assert.deepEqual(again.body, { id, created: false, href: `/v1/aircraft/${id}` });
+    assert.equal(again.headers.get('etag'), `"${id}"`);
+
+    const canonical = await main.request('GET', `/v1/aircraft/${id}`);
+    assert.equal(canonical.status, 200);
+    assert.equal(sha256(canonical.text).slice(0, 32), id, 'id = first 32 hex digits of SHA-256 of the canonical JSON');
+    assert.ok(!/\s/.test(canonical.text.replace(/"[^"]*"/g, '')), 'the canonical JSON has no white space');
+
+    const list = await main.request('GET', '/v1/aircraft');
+    assert.equal(list.status, 200);
+    assert.ok(list.body.stored.includes(id));
+    assert.deepEqual(list.body.builtin.map((b) => b.id), [SAMPLE]);
+  });
+
+  test('the id ignores key order, white space, 1 vs 1.0 and omitted defaults; not the name', async () => {
+    const { id } = (await main.request('POST', '/v1/aircraft', { json: examples.aircraft })).body;
+    const reordered = Object.fromEntries(Object.entries(examples.aircraft).reverse());
+    reordered.wing_area_ft2 = 1550; // 1550.0 in the file
+    reordered.propulsion = { ...reordered.propulsion, slot_thrust_lb: [], windmill_drag_lb: [] };
+    const spaced = JSON.stringify(reordered, null, 7).replace(/\n/g, '\r\n\t');
+    const r = await main.request('POST', '/v1/aircraft', { body: spaced, headers: { 'Content-Type': 'application/json' } });
+    assert.equal(r.status, 200, r.text);
+    assert.equal(r.body.id, id);
+    const renamed = await main.request('POST', '/v1/aircraft', { json: { ...examples.aircraft, name: 'another name' } });
+    assert.equal(renamed.status, 201);
+    assert.notEqual(renamed.body.id, id);
+  });
+
+  test('GET /v1/aircraft/{id}: ETag, immutable, If-None-Match gives 304', async () => {
+    const r = await main.request('GET', `/v1/aircraft/${SAMPLE}`);
+    assert.equal(r.status, 200);
+    assert.equal(r.headers.get('etag'), `"${SAMPLE}"`);
+    assert.equal(r.headers.get('cache-control'), 'public, max-age=31536000, immutable');
+    assertClose(r.body, exampleValue(pointerOf('paths', '/v1/aircraft/{id}', 'get', 'responses', '200', 'content', 'application/json', 'examples', 'sample')), 'example');
+    for (const tag of [`"${SAMPLE}"`, SAMPLE, '*']) {
+      const nm = await main.request('GET', `/v1/aircraft/${SAMPLE}`, { headers: { 'If-None-Match': tag } });
+      assert.equal(nm.status, 304, `If-None-Match: ${tag}`);
+      assert.equal(nm.text, '');
+    }
+    const stale = await main.request('GET', `/v1/aircraft/${SAMPLE}`, { headers: { 'If-None-Match': '"0123"' } });
+    assert.equal(stale.status, 200);
+  });
+
+  test('POST /v1/takeoff: the sample case, a cache miss then a hit, as the example says', async () => {
+    assertRequestSchema('/v1/takeoff', 'post', examples.takeoff, true);
+    const first = await main.request('POST', '/v1/takeoff', { json: examples.takeoff });
+    assert.equal(first.status, 200, first.text);
+    assert.equal(first.headers.get('x-cache'), 'miss');
+    assert.equal(first.body.result.status, 'balanced');
+    assert.equal(first.body.result.history, undefined);
+    assertClose(first.body, exampleValue('#/components/responses/TakeoffOk/content/application~1json/examples/sample'), 'example');
+    const second = await main.request('POST', '/v1/takeoff', { json: examples.takeoff });
+    assert.equal(second.headers.get('x-cache'), 'hit');
+    assert.equal(second.text, first.text);
+  });
+
+  test('POST /v1/takeoff with history: columns, segments, rows', async () => {
+    assertRequestSchema('/v1/takeoff', 'post', examples.takeoffHistory, true);
+    const r = await main.request('POST', '/v1/takeoff', { json: examples.takeoffHistory });
+    assert.equal(r.status, 200);
+    assertClose(r.body, exampleValue('#/components/responses/TakeoffOk/content/application~1json/examples/sample-with-history'), 'example');
+    const h = r.body.result.history;
+    assert.ok(h.rows.length > 0 && h.rows.every((row) => row[2] === false), 'conditions only');
+    const all = { ...examples.takeoffHistory, options: { history: 'all', history_interval_s: 0.5 } };
+    assertRequestSchema('/v1/takeoff', 'post', all, true);
+    const steps = await main.request('POST', '/v1/takeoff', { json: all });
+    assert.equal(steps.status, 200);
+    assert.ok(steps.body.result.history.rows.some((row) => row[2] === true), 'integration steps');
+    assert.ok(steps.body.result.history.rows.length > h.rows.length);
+  });
+
+  test('POST /v1/takeoff with the aircraft inline stores it under its hash', async () => {
+    const body = { aircraft: examples.aircraft, conditions: examples.takeoff.conditions, rules: examples.takeoff.rules };
+    assertRequestSchema('/v1/takeoff', 'post', body, true);
+    const r = await main.request('POST', '/v1/takeoff', { json: body });
+    assert.equal(r.status, 200, r.text);
+    const posted = await main.request('POST', '/v1/aircraft', { json: examples.aircraft });
+    assert.equal(r.body.aircraft_id, posted.body.id);
+    assert.equal(r.body.result.status, 'balanced');
+  });
+
+  test('POST /v1/landing: the sample case as the example says; rules may be omitted', async () => {
+    assertRequestSchema('/v1/landing', 'post', examples.landing, true);
+    const r = await main.request('POST', '/v1/landing', { json: examples.landing });
+    assert.equal(r.status, 200, r.text);
+    assert.equal(r.headers.get('x-cache'), 'miss');
+    assert.equal(r.body.result.status, 'ok');
+    assertClose(r.body, exampleValue('#/components/responses/LandingOk/content/application~1json/examples/sample'), 'example');
+    const defaults = { aircraft_id: SAMPLE, conditions: { weight_lb: 120000 } };
+    assertRequestSchema('/v1/landing', 'post', defaults, true);
+    const d = await main.request('POST', '/v1/landing', { json: defaults });
+    assert.equal(d.status, 200);
+    assert.equal(d.body.rules.flap_deg, 60);
+    assert.deepEqual(d.body.conditions, { atmosphere: { day: 'standard' }, headwind_kt: 0, runway_altitude_ft: 0, weight_lb: 120000 });
+  });
+
+  test('a user temperature day, a headwind and an altitude are echoed', async () => {
+    const body = {
+      aircraft_id: SAMPLE,
+      conditions: { weight_lb: 130000, runway_altitude_ft: 1000, headwind_kt: 10, atmosphere: { day: 'temperature', temperature_F: 95 } },
+      rules: { vmcg_kt: 65, vmca_kt: 85 },
+      options: { history: 'none' },
+    };
+    assertRequestSchema('/v1/takeoff', 'post', body, true);
+    const r = await main.request('POST', '/v1/takeoff', { json: body });
+    assert.equal(r.status, 200, r.text);
+    assert.deepEqual(r.body.conditions, body.conditions);
+  });
+
+  test('POST /v1/performance/matrix: the grid as the example says', async () => {
+    assertRequestSchema('/v1/performance/matrix', 'post', examples.matrix, true);
+    const r = await main.request('POST', '/v1/performance/matrix', { json: examples.matrix });
+    assert.equal(r.status, 200, r.text);
+    assert.equal(r.body.count, 2);
+    assert.match(r.headers.get('x-cache-hits'), /^[0-9]+$/);
+    assertClose(r.body, exampleValue('#/components/responses/MatrixOk/content/application~1json/examples/sample'), 'example');
+    const grid = {
+      aircraft_id: SAMPLE,
+      weights_lb: [120000, 130000],
+      runway_altitudes_ft: [0, 2500],
+      headwinds_kt: [0, 10],
+      atmospheres: [{ day: 'standard' }, { day: 'cold' }],
+      landing_rules: {},
+    };
+    assertRequestSchema('/v1/performance/matrix', 'post', grid, true);
+    const g = await main.request('POST', '/v1/performance/matrix', { json: grid });
+    assert.equal(g.status, 200, g.text);
+    assert.equal(g.body.count, 16);
+    assert.equal(g.body.cases.length, 16);
+    // atmosphere outermost, then headwind, altitude, weight fastest
+    assert.deepEqual(g.body.cases.slice(0, 3).map((c) => [c.atmosphere.day, c.headwind_kt, c.runway_altitude_ft, c.weight_lb]), [
+      ['standard', 0, 0, 120000],
+      ['standard', 0, 0, 130000],
+      ['standard', 0, 2500, 120000],
+    ]);
+    assert.equal(g.body.cases[15].atmosphere.day, 'cold');
+    assert.ok(g.body.cases.every((c) => c.landing && !c.takeoff));
+  });
+
+  test('POST /v1/aircraft/{id}/takeoff, /landing, /matrix', async () => {
+    const { id } = (await main.request('POST', '/v1/aircraft', { json: examples.aircraft })).body;
+    assertRequestSchema('/v1/aircraft/{id}/takeoff', 'post', examples.conditions, true);
+    const t = await main.request('POST', `/v1/aircraft/${id}/takeoff`, { json: examples.conditions });
+    assert.equal(t.status, 200, t.text);
+    assert.equal(t.body.aircraft_id, id);
+    assertClose(t.body.result, exampleValue('#/components/responses/TakeoffOk/content/application~1json/examples/sample').result, 'same aircraft, same result');
+    const landing = { aircraft_id: id, conditions: examples.landing.conditions, rules: examples.landing.rules };
+    assertRequestSchema('/v1/aircraft/{id}/landing', 'post', landing, true);
+    const l = await main.request('POST', `/v1/aircraft/${id}/landing`, { json: landing });
+    assert.equal(l.status, 200, l.text);
+    assert.equal(l.body.result.status, 'ok');
+    const { aircraft_id, ...matrix } = examples.matrix;
+    assertRequestSchema('/v1/aircraft/{id}/matrix', 'post', matrix, true);
+    const m = await main.request('POST', `/v1/aircraft/${SAMPLE}/matrix`, { json: matrix });
+    assert.equal(m.status, 200, m.text);
+    assert.equal(m.body.aircraft_id, aircraft_id);
+  });
+
+  test('POST /v1/decks: the report sample deck as the example says', async () => {
+    const r = await main.request('POST', '/v1/decks', { body: examples.deck, headers: { 'Content-Type': 'text/plain' } });
+    assert.equal(r.status, 200, r.text);
+    assert.deepEqual(r.body.runs.map((run) => run.kind), ['takeoff', 'landing']);
+    assertClose(r.body, exampleValue(pointerOf('paths', '/v1/decks', 'post', 'responses', '200', 'content', 'application/json', 'examples', 'sample')), 'example');
+    for (const run of r.body.runs) {
+      const a = await main.request('GET', `/v1/aircraft/${run.aircraft_id}`);
+      assert.equal(a.status, 200, `the deck's aircraft ${run.aircraft_id} is stored`);
+    }
+    const bare = await main.request('POST', '/v1/decks', { body: Buffer.from(examples.deck) }); // no Content-Type
+    assert.equal(bare.status, 200, bare.text);
+  });
+});
+
+// ------------------------------------------------------------------ errors
+
+const S = { aircraft_id: SAMPLE };
+const takeoffWith = (changes) => ({ ...S, conditions: { weight_lb: 135000 }, rules: { vmcg_kt: 65 }, ...changes });
+const aircraftWith = (change) => {
+  const a = clone(examples.aircraft);
+  change(a);
+  return a;
+};
+
+// schema: true when JSON Schema can say the request is invalid (the request
+// schema must then refuse it), false when only the server can (sizes that
+// depend on other fields, increasing breakpoints, the path's id).
+const errorCases = [
+  { name: 'malformed JSON', path: '/v1/takeoff', body: '{"aircraft_id": "milstol-1973-sample", "conditions": {', status: 400, slug: 'malformed-json' },
+  { name: 'empty body', path: '/v1/takeoff', body: '', status: 400, slug: 'malformed-json' },
+  { name: 'nesting deeper than 32', path: '/v1/landing', body: `{"a":${'['.repeat(40)}${']'.repeat(40)}}`, status: 400, slug: 'too-deep' },
+  { name: 'body not an object', path: '/v1/takeoff', json: [1, 2], status: 422, slug: 'wrong-type', schema: true },
+  { name: 'wrong type', path: '/v1/takeoff', json: takeoffWith({ conditions: { weight_lb: '135000' } }), status: 422, slug: 'wrong-type', pointer: '/conditions/weight_lb', schema: true },
+  { name: 'wrong type in a table', path: '/v1/aircraft', json: aircraftWith((a) => (a.aero_tables.alpha_deg[2] = 'four')), status: 422, slug: 'wrong-type', pointer: '/aero_tables/alpha_deg/2', schema: true },
+  { name: 'missing field', path: '/v1/takeoff', json: takeoffWith({ conditions: { runway_altitude_ft: 2500 } }), status: 422, slug: 'invalid-field', pointer: '/conditions/weight_lb', schema: true },
+  { name: 'missing takeoff rules', path: '/v1/takeoff', json: { ...S, conditions: { weight_lb: 135000 } }, status: 422, slug: 'invalid-field', pointer: '/rules', schema: true },
+  { name: 'missing vmcg_kt', path: '/v1/takeoff', json: takeoffWith({ rules: { vmca_kt: 85 } }), status: 422, slug: 'invalid-field', pointer: '/rules/vmcg_kt', schema: true },
+  { name: 'missing aircraft', path: '/v1/takeoff', json: { conditions: { weight_lb: 135000 }, rules: { vmcg_kt: 65 } }, status: 422, slug: 'invalid-field', pointer: '/aircraft', schema: true },
+  { name: 'aircraft and aircraft_id', path: '/v1/landing', json: { ...S, aircraft: examples.aircraft, conditions: { weight_lb: 135000 } }, status: 422, slug: 'invalid-field', pointer: '/aircraft_id', schema: true },
+  { name: 'missing aircraft field', path: '/v1/aircraft', json: aircraftWith((a) => delete a.wing_area_ft2), status: 422, slug: 'invalid-field', pointer: '/wing_area_ft2', schema: true },
+  { name: 'out of range: weight', path: '/v1/takeoff', json: takeoffWith({ conditions: { weight_lb: -5 } }), status: 422, slug: 'invalid-field', pointer: '/conditions/weight_lb', schema: true },
+  { name: 'out of range: altitude', path: '/v1/landing', json: { ...S, conditions: { weight_lb: 135000, runway_altitude_ft: 60000 } }, status: 422, slug: 'invalid-field', pointer: '/conditions/runway_altitude_ft', schema: true },
+  { name: 'out of range: glide slope', path: '/v1/landing', json: { ...S, conditions: { weight_lb: 135000 }, rules: { glide_slope_deg: 3 } }, status: 422, slug: 'invalid-field', pointer: '/rules/glide_slope_deg', schema: true },
+  { name: 'out of range: history interval', path: '/v1/takeoff', json: takeoffWith({ options: { history: 'all', history_interval_s: 500 } }), status: 422, slug: 'invalid-field', pointer: '/options/history_interval_s', schema: true },
+  { name: 'out of range: engine count', path: '/v1/aircraft', json: aircraftWith((a) => (a.propulsion.engine_count = 2.5)), status: 422, slug: 'invalid-field', pointer: '/propulsion/engine_count', schema: true },
+  { name: 'temperature_F without "day":"temperature"', path: '/v1/takeoff', json: takeoffWith({ conditions: { weight_lb: 135000, atmosphere: { day: 'hot', temperature_F: 100 } } }), status: 422, slug: 'invalid-field', pointer: '/conditions/atmosphere/temperature_F', schema: true },
+  { name: 'table size mismatch', path: '/v1/aircraft', json: aircraftWith((a) => a.aero_tables.lift_coefficient.pop()), status: 422, slug: 'invalid-field', pointer: '/aero_tables/lift_coefficient', schema: false },
+  { name: 'propulsion table size mismatch', path: '/v1/aircraft', json: aircraftWith((a) => a.propulsion.ram_drag_lb.pop()), status: 422, slug: 'invalid-field', pointer: '/propulsion/ram_drag_lb', schema: false },
+  { name: 'non-increasing breakpoints', path: '/v1/aircraft', json: aircraftWith((a) => (a.aero_tables.alpha_deg[3] = 0)), status: 422, slug: 'invalid-field', pointer: '/aero_tables/alpha_deg/3', schema: false },
+  { name: 'unknown enum: day', path: '/v1/takeoff', json: takeoffWith({ conditions: { weight_lb: 135000, atmosphere: { day: 'warm' } } }), status: 422, slug: 'invalid-field', pointer: '/conditions/atmosphere/day', schema: true },
+  { name: 'unknown enum: configuration', path: '/v1/aircraft', json: aircraftWith((a) => (a.configuration = 'tilt_rotor')), status: 422, slug: 'invalid-field', pointer: '/configuration', schema: true },
+  { name: 'unknown enum: history', path: '/v1/landing', json: { ...S, conditions: { weight_lb: 135000 }, options: { history: 'some' } }, status: 422, slug: 'invalid-field', pointer: '/options/history', schema: true },
+  { name: 'unknown field', path: '/v1/takeoff', json: takeoffWith({ rules: { vmcg_kt: 65, vmcg: 65 } }), status: 422, slug: 'unknown-field', pointer: '/rules/vmcg', schema: true },
+  { name: 'unknown top-level field', path: '/v1/performance/matrix', json: { ...S, weights_lb: [135000], takeoff_rules: { vmcg_kt: 65 }, weight_lb: 1 }, status: 422, slug: 'unknown-field', pointer: '/weight_lb', schema: true },
+  { name: 'unknown aircraft field', path: '/v1/aircraft', json: { ...examples.aircraft, wingarea_ft2: 1550 }, status: 422, slug: 'unknown-field', pointer: '/wingarea_ft2', schema: true },
+  { name: 'unknown id', path: '/v1/takeoff', json: takeoffWith({ aircraft_id: '0123456789abcdef0123456789abcdef' }), status: 404, slug: 'unknown-aircraft', pointer: '/aircraft_id' },
+  { name: 'unknown id in the path', path: '/v1/aircraft/0123456789abcdef0123456789abcdef/landing', json: { conditions: { weight_lb: 135000 } }, status: 404, slug: 'unknown-aircraft' },
+  { name: 'unknown id in the path (matrix)', path: '/v1/aircraft/0123456789abcdef0123456789abcdef/matrix', json: { weights_lb: [1], takeoff_rules: { vmcg_kt: 65 } }, status: 404, slug: 'unknown-aircraft' },
+  { name: 'path id and a different body id', path: `/v1/aircraft/${SAMPLE}/takeoff`, json: takeoffWith({ aircraft_id: 'another' }), status: 422, slug: 'invalid-field', pointer: '/aircraft_id', schema: false },
+  { name: 'path id and an inline aircraft', path: `/v1/aircraft/${SAMPLE}/takeoff`, json: { aircraft: examples.aircraft, conditions: { weight_lb: 135000 }, rules: { vmcg_kt: 65 } }, status: 422, slug: 'invalid-field', pointer: '/aircraft', schema: true },
+  { name: 'a table over its limit', path: '/v1/aircraft', json: aircraftWith((a) => (a.propulsion.airspeed_kt = Array.from({ length: 300 }, (_, i) => i))), status: 413, slug: 'too-large', pointer: '/propulsion/airspeed_kt', schema: true },
+  { name: 'grid too large', path: '/v1/performance/matrix', json: { ...S, weights_lb: Array.from({ length: 500 }, (_, i) => 100000 + 100 * i), runway_altitudes_ft: [0, 1000, 2000, 3000, 4000], takeoff_rules: { vmcg_kt: 65 } }, status: 422, slug: 'grid-too-large', pointer: '/weights_lb', schema: false },
+  { name: 'no rules for the grid', path: '/v1/performance/matrix', json: { ...S, weights_lb: [135000] }, status: 422, slug: 'invalid-field', pointer: '/takeoff_rules', schema: true },
+  { name: 'empty grid axis', path: '/v1/performance/matrix', json: { ...S, weights_lb: [], takeoff_rules: { vmcg_kt: 65 } }, status: 422, slug: 'invalid-field', pointer: '/weights_lb', schema: true },
+  { name: 'a grid value out of range', path: '/v1/performance/matrix', json: { ...S, weights_lb: [135000], headwinds_kt: [0, 500], takeoff_rules: { vmcg_kt: 65 } }, status: 422, slug: 'invalid-field', pointer: '/headwinds_kt/1', schema: true },
+  { name: 'wrong content type (JSON route)', path: '/v1/takeoff', body: JSON.stringify(takeoffWith({})), headers: { 'Content-Type': 'text/plain' }, status: 415, slug: 'unsupported-media-type' },
+  { name: 'wrong content type (deck route)', path: '/v1/decks', body: examples.deck, headers: { 'Content-Type': 'application/json' }, status: 415, slug: 'unsupported-media-type' },
+  { name: 'deck syntax', path: '/v1/decks', body: '$MAIN NWT=1, WTL=135000., NHF=1, HFL=2500., IATM=9 $\n', headers: { 'Content-Type': 'text/plain' }, status: 422, slug: 'deck-syntax', line: 1 },
+  { name: 'deck physics', path: '/v1/decks', body: examples.deck.replace('WTL=135000.', 'WTL=-5.'), headers: { 'Content-Type': 'text/plain' }, status: 422, slug: 'invalid-field', line: 1, pointer: '/runs/0/weight_lb' },
+];
+
+describe('errors', () => {
+  for (const c of errorCases) {
+    test(`${c.status} ${c.slug}: ${c.name}`, async () => {
+      const template = c.path.startsWith('/v1/aircraft/') ? c.path.replace(/^\/v1\/aircraft\/[^/]+/, '/v1/aircraft/{id}') : c.path;
+      if (c.schema !== undefined) assertRequestSchema(template, 'post', c.json, !c.schema);
+      const headers = { ...(c.headers ?? {}) };
+      if (c.body !== undefined && !headers['Content-Type']) headers['Content-Type'] = 'application/json';
+      const r = await main.request('POST', c.path, { json: c.json, body: c.body, headers });
+      assertProblem(r, c.status, c.slug, c.pointer);
+      if (c.line !== undefined) assert.equal(r.body.line, c.line);
+    });
+  }
+
+  test('404 unknown-aircraft: GET an unknown id', async () => {
+    const r = await main.request('GET', '/v1/aircraft/0123456789abcdef0123456789abcdef');
+    assertProblem(r, 404, 'unknown-aircraft');
+    assert.match(r.body.detail, /POST its definition/);
+  });
+
+  test('404 not-found: an unknown route', async () => {
+    for (const p of ['/v2/takeoff', '/v1/aircraft/x/y/z', '/v1/takeoff/extra']) {
+      const r = await main.request('GET', p);
+      assertProblem(r, 404, 'not-found');
+    }
+    const posted = await main.request('POST', '/v1/nothing', { json: {} });
+    assertProblem(posted, 404, 'not-found');
+  });
+
+  test('405 method-not-allowed with Allow', async () => {
+    const cases = [
+      ['GET', '/v1/takeoff', 'POST'],
+      ['DELETE', '/v1/landing', 'POST'],
+      ['DELETE', '/v1/aircraft', 'GET, POST'],
+      ['POST', `/v1/aircraft/${SAMPLE}`, 'GET'],
+      ['GET', `/v1/aircraft/${SAMPLE}/matrix`, 'POST'],
+      ['POST', '/healthz', 'GET'],
+      ['PUT', '/v1/decks', 'POST'],
+    ];
+    for (const [method, p, allow] of cases) {
+      const init = method === 'POST' || method === 'PUT' ? { json: {} } : {};
+      const r = await main.request(method, p, init);
+      assertProblem(r, 405, 'method-not-allowed');
+      assert.equal(r.headers.get('allow'), allow, `${method} ${p}`);
+    }
+  });
+
+  test('414 http-414: a URI over 8 KiB', async () => {
+    const r = await main.request('GET', `/healthz?pad=${'a'.repeat(9000)}`);
+    assertProblem(r, 414, 'http-414');
+  });
+
+  test('400 http-400: a header over 8 KiB', async () => {
+    const r = await main.request('GET', '/v1/aircraft', { headers: { 'X-Padding': 'a'.repeat(9000) } });
+    assertProblem(r, 400, 'http-400');
+  });
+});
+
+// ------------------------------------------------------------------ limits
+
+describe('limits', () => {
+  const big = JSON.stringify({ ...examples.aircraft, name: 'x'.repeat(200000) });
+
+  test('413 body-too-large: 200 kB to a server with --max-body-bytes 100000', async () => {
+    const r = await smallBody.request('POST', '/v1/aircraft', { body: big, fresh: true, headers: { 'Content-Type': 'application/json' } });
+    assertProblem(r, 413, 'body-too-large');
+  });
+
+  test('413 body-too-large: the same, sent chunked', async () => {
+    const r = await smallBody.request('POST', '/v1/takeoff', { body: big, chunked: true, fresh: true, headers: { 'Content-Type': 'application/json' } });
+    assertProblem(r, 413, 'body-too-large');
+  });
+
+  test('413 body-too-large: a deck over the limit', async () => {
+    const deck = examples.deck + `C ${'x'.repeat(120)}\n`.repeat(1700);
+    const r = await smallBody.request('POST', '/v1/decks', { body: deck, fresh: true, headers: { 'Content-Type': 'text/plain' } });
+    assertProblem(r, 413, 'body-too-large');
+  });
+
+  test('after a 413 the connection is closed, or the next request on it is answered', async () => {
+    // A client with a pool of keep-alive connections sends its next request on
+    // the same connection: it must get that request's answer, not one to the
+    // rest of the refused body read as requests.
+    const socket = net.connect(smallBody.port, '127.0.0.1');
+    await new Promise((resolve, reject) => socket.once('connect', resolve).once('error', reject));
+    let received = '';
+    let closed = false;
+    socket.on('data', (d) => (received += d.toString('latin1')));
+    socket.on('close', () => (closed = true));
+    socket.on('error', () => (closed = true));
+    socket.write(`POST /v1/aircraft HTTP/1.1\r\nHost: test\r\nContent-Type: application/json\r\nContent-Length: ${big.length}\r\n\r\n`);
+    socket.write(big);
+    for (let i = 0; i < 100 && !received.includes('\r\n\r\n'); ++i) await sleep(10);
+    assert.match(received, /^HTTP\/1\.1 413 /);
+    if (!closed) socket.write('GET /healthz HTTP/1.1\r\nHost: test\r\n\r\n');
+    for (let i = 0; i < 100 && !closed && !received.includes('{"status":"ok"}'); ++i) await sleep(10);
+    socket.destroy();
+    const answers = received.match(/HTTP\/1\.1 \d{3}[^\r]*/g);
+    assert.ok(
+      closed ? answers.length === 1 : received.includes('{"status":"ok"}') && answers.length === 2,
+      `answers on the connection after the 413: ${answers.join(' | ')}`,
+    );
+  });
+
+  test('a body under the limit is served by that server', async () => {
+    const r = await smallBody.request('POST', '/v1/takeoff', { json: examples.takeoff });
+    assert.equal(r.status, 200, r.text);
+  });
+
+  test('503 overloaded with Retry-After past --max-in-flight; /healthz and /readyz are not shed', async () => {
+    const slowBody = {
+      ...S,
+      weights_lb: Array.from({ length: 400 }, (_, i) => 100000 + 100 * i),
+      runway_altitudes_ft: [0, 1000, 2000, 3000, 4000],
+      takeoff_rules: { vmcg_kt: 65 },
+    };
+    const slow = shed.request('POST', '/v1/performance/matrix', { json: slowBody });
+    let overloaded = null;
+    let healthDuringLoad = null;
+    const deadline = Date.now() + 20000;
+    let slowDone = false;
+    slow.then(() => (slowDone = true), () => (slowDone = true));
+    while (!overloaded && !slowDone && Date.now() < deadline) {
+      await sleep(25);
+      const r = await shed.request('GET', '/v1/aircraft');
+      if (r.status === 503) {
+        overloaded = r;
+        healthDuringLoad = [await shed.request('GET', '/healthz'), await shed.request('GET', '/readyz')];
+      }
+    }
+    const done = await slow;
+    assert.equal(done.status, 200, done.text);
+    assert.ok(overloaded, 'no 503 while a 2000-case matrix was running on a server with --max-in-flight 1');
+    assertProblem(overloaded, 503, 'overloaded');
+    assert.equal(overloaded.headers.get('retry-after'), '1');
+    assert.deepEqual(healthDuringLoad.map((r) => r.status), [200, 200]);
+  });
+});
+
+// ------------------------------------------------------------------ coverage
+
+describe('coverage', () => {
+  test('every operation was answered with a 2xx', (t) => {
+    // GET / may be a 404 when the binary was built without a web page.
+    const answered = (template, method) =>
+      [...seen].some((s) => s.startsWith(`${method.toUpperCase()} ${template} 2`)) ||
+      (template === '/' && seen.has('GET / 404'));
+    const unanswered = operations
+      .filter(({ template, method }) => !answered(template, method))
+      .map(({ template, method }) => `${method.toUpperCase()} ${template}`);
+    const declared = operations.flatMap(({ template, method, op }) =>
+      Object.keys(op.responses).map((status) => `${method.toUpperCase()} ${template} ${status}`),
+    );
+    const notExercised = declared.filter((d) => !seen.has(d));
+    t.diagnostic(`${seen.size} (operation, status) pairs exercised; declared but not exercised: ${notExercised.length}`);
+    assert.deepEqual(unanswered, []);
+  });
+});
+
+describe('shutdown', () => {
+  test('SIGTERM stops each server with exit code 0', async () => {
+    for (const s of servers) {
+      const { code, signal } = await s.stop();
+      assert.equal(signal, null, 'ended by a signal: it did not stop on its own after SIGTERM');
+      assert.equal(code, 0);
+      assert.ok(s.log.some((l) => l.event === 'stopped'), 'no "stopped" log line');
+    }
+  });
+});
