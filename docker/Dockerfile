@@ -17,7 +17,7 @@ RUN apt-get update \
       build-essential cmake pkg-config \
       libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev \
       nlohmann-json3-dev libcpp-httplib-dev libspdlog-dev libssl-dev \
- && rm -rf /var/lib/apt/lists/*
+ && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin
 WORKDIR /src
 COPY . .
 # Release, no tests; installs milstol-server and the milstol CLI, stripped,
@@ -37,9 +37,10 @@ ARG DEBIAN_FRONTEND=noninteractive
 RUN apt-get update \
  && apt-get install -y --no-install-recommends \
       libcpp-httplib0.11 libspdlog1.10 libfmt9 libssl3 zlib1g libbrotli1 busybox \
- && rm -rf /var/lib/apt/lists/* /var/cache/apt/archives/*.deb /var/log/apt /var/log/dpkg.log \
- && groupadd --system --gid 10001 milstol \
- && useradd --system --uid 10001 --gid milstol --no-create-home --home-dir /nonexistent \
+ && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin /var/cache/apt/archives/*.deb \
+      /var/log/apt /var/log/dpkg.log /var/cache/debconf/*-old \
+ && groupadd --gid 10001 milstol \
+ && useradd --uid 10001 --gid milstol --no-create-home --home-dir /nonexistent \
       --shell /usr/sbin/nologin milstol
 COPY --from=build /out/usr/local/bin/ /usr/local/bin/
 

@@ -16,6 +16,7 @@ add_executable(core_tests
   core/behaviour_test.cpp
   core/configurations_test.cpp
   core/invalid_input_test.cpp
+  core/property_test.cpp
 )
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(core_tests PRIVATE milstol_test_support GTest::gtest_main)
