@@ -26,3 +26,18 @@ if(MILSTOL_BUILD_SERVER)
   add_subdirectory(api)
   add_subdirectory(integration)
 endif()
+
+# The command-line program on the sample case.
+if(MILSTOL_BUILD_SERVER)
+  add_test(NAME cli_sample_takeoff COMMAND milstol-cli takeoff ${CMAKE_CURRENT_SOURCE_DIR}/data/sample-takeoff.json)
+  set_tests_properties(cli_sample_takeoff PROPERTIES
+    PASS_REGULAR_EXPRESSION "ENGINE FAILURE SPEED =   82\\.49 KTS.*BALANCED FIELD LENGTH =  2405\\.4")
+  add_test(NAME cli_sample_landing COMMAND milstol-cli landing ${CMAKE_CURRENT_SOURCE_DIR}/data/sample-landing.json)
+  set_tests_properties(cli_sample_landing PROPERTIES PASS_REGULAR_EXPRESSION "TOTAL DISTANCE  =   1293\\.6 FT")
+  add_test(NAME cli_sample_deck COMMAND milstol-cli deck ${CMAKE_CURRENT_SOURCE_DIR}/data/sample-deck.txt)
+  set_tests_properties(cli_sample_deck PROPERTIES PASS_REGULAR_EXPRESSION "ENGINE FAILURE SPEED =   82\\.49.*TOTAL DISTANCE  =   1293\\.6")
+  add_test(NAME cli_history_table COMMAND milstol-cli takeoff ${CMAKE_CURRENT_SOURCE_DIR}/data/sample-takeoff.json --history conditions)
+  set_tests_properties(cli_history_table PROPERTIES PASS_REGULAR_EXPRESSION "SEG IT +TIME\\(S\\).*\n +9  0 +11\\.150 +717\\.122")
+  add_test(NAME cli_bad_input COMMAND milstol-cli takeoff ${CMAKE_CURRENT_SOURCE_DIR}/data/sample-deck.txt)
+  set_tests_properties(cli_bad_input PROPERTIES WILL_FAIL TRUE)
+endif()

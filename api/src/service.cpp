@@ -24,16 +24,34 @@ Response json_response(int status, const json& body) {
   return r;
 }
 
-Problem unknown_aircraft(const std::string& id) {
+// `pointer` is the request field that named the id, empty when the path did.
+Problem unknown_aircraft(const std::string& id, const std::string& pointer = "/aircraft_id") {
   return Problem(404, "unknown-aircraft", "Unknown aircraft id",
-                 "/aircraft_id: aircraft " + id +
+                 (pointer.empty() ? "" : pointer + ": ") + "aircraft " + id +
                      " is not stored here (never sent, or evicted from the cache, or this replica restarted): "
                      "POST its definition to /v1/aircraft again, or send it inline as \"aircraft\"",
-                 "/aircraft_id");
+                 pointer);
 }
 
 // What a result depends on: the phase, the aircraft, the canonical
 // conditions, rules and options.
+// If-None-Match: "*" or a comma-separated list of entity tags, compared
+// weakly (W/"x" matches "x").
+bool etag_matches(std::string_view header, const std::string& id) {
+  size_t start = 0;
+  while (start < header.size()) {
+    size_t end = header.find(',', start);
+    if (end == std::string_view::npos) end = header.size();
+    std::string_view tag = header.substr(start, end - start);
+    while (!tag.empty() && tag.front() == ' ') tag.remove_prefix(1);
+    while (!tag.empty() && tag.back() == ' ') tag.remove_suffix(1);
+    if (tag.substr(0, 2) == "W/") tag.remove_prefix(2);
+    if (tag == "*" || tag == "\"" + id + "\"" || tag == id) return true;
+    start = end + 1;
+  }
+  return false;
+}
+
 std::string result_key(const char* phase, const std::string& aircraft, const std::string& conditions,
                        const std::string& rules, const std::string& options) {
   return sha256_hex(std::string(phase) + "\n" + aircraft + "\n" + conditions + "\n" + rules + "\n" + options);
@@ -46,7 +64,8 @@ struct Service::Impl {
 
   ServiceConfig config;
   LruCache<StoredAircraft> aircraft;
-  std::unordered_map<std::string, std::shared_ptr<const StoredAircraft>> builtins;
+  std::unordered_map<std::string, std::shared_ptr<const StoredAircraft>> builtins;  // by readable id and by hash
+  std::vector<std::string> builtin_ids;                                             // the readable ones, listed
   LruCache<std::string> results;
   std::atomic<unsigned long long> solves_takeoff{0}, solves_landing{0}, balance_iterations{0}, stall_iterations{0},
       not_converged{0};
@@ -104,7 +123,7 @@ struct Service::Impl {
       if (by_id && r.string("aircraft_id", "", 100) != path_id)
         throw invalid_field(r.pointer_of("aircraft_id"), "differs from the aircraft id in the path");
       auto found = find(path_id);
-      if (!found) throw unknown_aircraft(path_id);
+      if (!found) throw unknown_aircraft(path_id, "");
       return found;
     }
     if (inline_definition && by_id)
@@ -174,6 +193,11 @@ Service::Service(ServiceConfig config) : config_(config), impl_(std::make_shared
   stored->aircraft = Aircraft::build(std::move(sample));
   stored->builtin = true;
   impl_->builtins[stored->id] = stored;
+  impl_->builtin_ids.push_back(stored->id);
+  // The same definition posted by a client finds the built-in under its hash.
+  auto by_hash = std::make_shared<StoredAircraft>(*stored);
+  by_hash->id = aircraft_id(stored->aircraft->definition());
+  impl_->builtins[by_hash->id] = by_hash;
 }
 
 Response problem_response(const Problem& p) {
@@ -204,12 +228,12 @@ Response Service::post_aircraft(std::string_view body) {
 
 Response Service::get_aircraft(const std::string& id, std::string_view if_none_match) {
   const auto stored = impl_->find(id);
-  if (!stored) throw unknown_aircraft(id);
+  if (!stored) throw unknown_aircraft(id, "");
   const std::string etag = "\"" + stored->id + "\"";
   Response r;
   r.headers.emplace_back("ETag", etag);
   r.headers.emplace_back("Cache-Control", "public, max-age=31536000, immutable");
-  if (if_none_match == etag || if_none_match == "*" || if_none_match == stored->id) {
+  if (etag_matches(if_none_match, stored->id)) {
     r.status = 304;
     r.content_type.clear();
     return r;
@@ -220,8 +244,13 @@ Response Service::get_aircraft(const std::string& id, std::string_view if_none_m
 
 Response Service::list_aircraft() const {
   json builtins = json::array();
-  for (const auto& [id, a] : impl_->builtins)
-    builtins.push_back({{"id", id}, {"name", a->aircraft->definition().name}, {"href", "/v1/aircraft/" + id}});
+  for (const std::string& id : impl_->builtin_ids) {
+    const auto& a = impl_->builtins.at(id);
+    builtins.push_back({{"id", id},
+                        {"content_id", aircraft_id(a->aircraft->definition())},
+                        {"name", a->aircraft->definition().name},
+                        {"href", "/v1/aircraft/" + id}});
+  }
   json stored = json::array();
   for (const std::string& id : impl_->aircraft.keys()) stored.push_back(id);
   return json_response(200, json{{"builtin", builtins}, {"stored", stored}});

@@ -8,7 +8,13 @@
 namespace milstol::detail {
 
 void RunLog::row(const Model& m, const FlightState& s, int segment, bool integration_step) {
-  if (!options_.record_history) return;
+  if (!options_.record_history || history_truncated_) return;
+  if (history_.size() >= options_.limits.max_history_rows) {
+    history_truncated_ = true;
+    warn("HISTORY_TRUNCATED", Severity::warning,
+         "the time history stops after " + std::to_string(options_.limits.max_history_rows) + " rows");
+    return;
+  }
   using constants::degrees_per_radian;
   HistoryRow r;
   r.segment = segment;

@@ -28,7 +28,9 @@ class RunLog {
   }
   // Appends rows computed earlier, as the current iteration's.
   void replay(const std::vector<HistoryRow>& rows) {
+    if (!options_.record_history) return;
     for (HistoryRow r : rows) {
+      if (history_.size() >= options_.limits.max_history_rows) return;
       r.iteration = iteration_;
       history_.push_back(r);
     }
@@ -51,6 +53,7 @@ class RunLog {
   int iteration_ = 0;
   int steps_in_segment_ = 0;
   bool deadline_hit_ = false;
+  bool history_truncated_ = false;
 };
 
 std::string format_fixed(double value, int decimals);

@@ -46,13 +46,13 @@ struct RouteInfo {
 
 const std::vector<RouteInfo>& known_routes() {
   static const std::vector<RouteInfo> routes = {
-      {std::regex("/"), "GET"},
-      {std::regex("/healthz"), "GET"},
-      {std::regex("/readyz"), "GET"},
-      {std::regex("/metrics"), "GET"},
-      {std::regex("/openapi.yaml"), "GET"},
-      {std::regex("/v1/aircraft"), "GET, POST"},
-      {std::regex("/v1/aircraft/[^/]+"), "GET"},
+      {std::regex("/"), "GET, HEAD"},
+      {std::regex("/healthz"), "GET, HEAD"},
+      {std::regex("/readyz"), "GET, HEAD"},
+      {std::regex("/metrics"), "GET, HEAD"},
+      {std::regex("/[A-Za-z0-9_.-]+\\.(yaml|html|js|css|svg|png)"), "GET, HEAD"},
+      {std::regex("/v1/aircraft"), "GET, HEAD, POST"},
+      {std::regex("/v1/aircraft/[^/]+"), "GET, HEAD"},
       {std::regex("/v1/aircraft/[^/]+/(takeoff|landing|matrix)"), "POST"},
       {std::regex("/v1/(takeoff|landing|performance/matrix|decks)"), "POST"},
   };
@@ -127,6 +127,9 @@ HttpServer::~HttpServer() = default;
 
 void HttpServer::respond(httplib::Response& res, const api::Response& r) const {
   res.status = r.status;
+  // The rest of a refused body was never read: the connection cannot carry
+  // another request.
+  if (r.status == 413) res.set_header("Connection", "close");
   for (const auto& [name, value] : r.headers) res.set_header(name, value);
   if (!r.content_type.empty()) res.set_content(r.body, r.content_type.c_str());
 }
@@ -140,10 +143,13 @@ std::string HttpServer::read_body(const httplib::Request& req, const void* reade
     return api::Problem(413, "body-too-large", "The request body is larger than this service accepts",
                         "the body exceeds " + std::to_string(limit) + " bytes");
   };
+  const bool chunked = req.get_header_value("Transfer-Encoding").find("chunked") != std::string::npos;
+  if (!chunked && !req.has_header("Content-Length")) return {};  // no body at all
+  size_t declared = 0;
   if (req.has_header("Content-Length")) {
-    const std::string declared = req.get_header_value("Content-Length");
-    const bool digits = !declared.empty() && declared.find_first_not_of("0123456789") == std::string::npos;
-    if (!digits || declared.size() > 18 || std::stoull(declared) > limit) throw too_large_problem();
+    const std::string text = req.get_header_value("Content-Length");
+    const bool digits = !text.empty() && text.size() <= 18 && text.find_first_not_of("0123456789") == std::string::npos;
+    declared = digits ? std::stoull(text) : limit + 1;
   }
   const bool complete = content_reader([&](const char* data, size_t length) {
     if (body.size() + length > limit) {
@@ -153,7 +159,9 @@ std::string HttpServer::read_body(const httplib::Request& req, const void* reade
     body.append(data, length);
     return true;
   });
-  if (too_large) throw too_large_problem();
+  // Past the limit httplib skips the declared body itself, so the connection
+  // stays usable; a chunked body is cut off by the receiver above.
+  if (too_large || declared > limit) throw too_large_problem();
   if (!complete)
     throw api::Problem(400, "incomplete-body", "The request body could not be read",
                        "the connection ended before the body was complete (" + req.method + " " + req.path + ")");
@@ -200,7 +208,7 @@ void HttpServer::install_hooks() {
     if (!res.body.empty()) return;
     if (res.status == 404) {
       for (const RouteInfo& r : known_routes()) {
-        if (std::regex_match(req.path, r.pattern)) {
+        if (std::regex_match(req.path, r.pattern) && r.allow.find(req.method) == std::string::npos) {
           res.status = 405;
           res.set_header("Allow", r.allow);
           res.set_content(api::problem_response(api::Problem(405, "method-not-allowed", "Method not allowed",
@@ -229,8 +237,11 @@ void HttpServer::install_hooks() {
     }
     res.set_content(api::problem_response(api::Problem(res.status, "http-" + std::to_string(res.status),
                                                        "The request could not be handled",
-                                                       "HTTP status " + std::to_string(res.status) + " on " +
-                                                           req.method + " " + req.path))
+                                                       req.method.empty()
+                                                           ? "HTTP status " + std::to_string(res.status) +
+                                                                 " (the request line or headers were refused)"
+                                                           : "HTTP status " + std::to_string(res.status) + " on " +
+                                                                 req.method + " " + req.path))
                         .body,
                     "application/problem+json");
   });

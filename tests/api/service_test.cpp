@@ -22,7 +22,9 @@ json takeoff_request(double weight_lb) {
 
 TEST(Service, StoresOnceAndFindsById) {
   Service s;
-  const std::string body = to_json(reference::sample_aircraft()).dump();
+  json definition = to_json(reference::sample_aircraft());
+  definition["name"] = "a client's copy";
+  const std::string body = definition.dump();
   const Response first = s.post_aircraft(body);
   const Response second = s.post_aircraft(body);
   EXPECT_EQ(first.status, 201);
@@ -30,6 +32,27 @@ TEST(Service, StoresOnceAndFindsById) {
   const std::string id = json::parse(first.body)["id"];
   EXPECT_EQ(s.get_aircraft(id, "").status, 200);
   EXPECT_EQ(s.get_aircraft(id, "\"" + id + "\"").status, 304);
+}
+
+TEST(Service, TheBuiltInSampleIsFoundByItsContentHashToo) {
+  Service s;
+  const Response r = s.post_aircraft(to_json(reference::sample_aircraft()).dump());
+  EXPECT_EQ(r.status, 200);  // already known
+  const std::string id = json::parse(r.body)["id"];
+  EXPECT_EQ(id.size(), 32u);
+  EXPECT_EQ(s.get_aircraft(id, "").body, s.get_aircraft(Service::sample_aircraft_id, "").body);
+  const json list = json::parse(s.list_aircraft().body);
+  ASSERT_EQ(list["builtin"].size(), 1u);
+  EXPECT_EQ(list["builtin"][0]["content_id"], id);
+}
+
+TEST(Service, IfNoneMatchTakesListsAndWeakTags) {
+  Service s;
+  const std::string id = Service::sample_aircraft_id;
+  EXPECT_EQ(s.get_aircraft(id, "W/\"" + id + "\"").status, 304);
+  EXPECT_EQ(s.get_aircraft(id, "\"other\", \"" + id + "\"").status, 304);
+  EXPECT_EQ(s.get_aircraft(id, "*").status, 304);
+  EXPECT_EQ(s.get_aircraft(id, "\"other\"").status, 200);
 }
 
 TEST(Service, ResultCacheHitsAndTheLruBound) {
@@ -53,7 +76,9 @@ TEST(Service, EvictedAircraftIsA404ThatSaysWhatToDo) {
   ServiceConfig config;
   config.aircraft_cache_bytes = 1;  // nothing fits
   Service s(config);
-  const Response stored = s.post_aircraft(to_json(reference::sample_aircraft()).dump());
+  json definition = to_json(reference::sample_aircraft());
+  definition["name"] = "a client's copy";
+  const Response stored = s.post_aircraft(definition.dump());
   const std::string id = json::parse(stored.body)["id"];
   try {
     s.get_aircraft(id, "");

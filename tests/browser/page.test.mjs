@@ -27,6 +27,7 @@ const SAMPLE = {
   landing_rules: { flap_deg: 50, max_sink_rate_fps: 12 },
 };
 
+const T = { timeout: 90000 };
 let server;
 let base;
 let context;
@@ -38,10 +39,14 @@ const takeoffBodies = [];
 function startServer() {
   return new Promise((resolve, reject) => {
     if (!existsSync(binary)) return reject(new Error(`server binary not found: ${binary} (build it, or pass its path)`));
-    const child = spawn(binary, ['--host', '127.0.0.1', '--port', '0', '--log-level', 'warn'], { stdio: ['ignore', 'pipe', 'pipe'] });
+    const child = spawn(binary, ['--host', '127.0.0.1', '--port', '0'], { stdio: ['ignore', 'pipe', 'pipe'] });
+    server = child; // stopped in after(), whatever happens here
     let out = '';
     let err = '';
-    const timer = setTimeout(() => reject(new Error(`server did not start in 15 s\nstdout: ${out}\nstderr: ${err}`)), 15000);
+    const timer = setTimeout(() => {
+      child.kill('SIGKILL');
+      reject(new Error(`server did not start in 15 s\nstdout: ${out}\nstderr: ${err}`));
+    }, 15000);
     child.stdout.on('data', (chunk) => {
       out += chunk;
       for (const line of out.split('\n')) {
@@ -49,6 +54,8 @@ function startServer() {
         try {
           const event = JSON.parse(line);
           clearTimeout(timer);
+          child.stdout.removeAllListeners('data');
+          child.stdout.resume(); // keep draining the request log
           resolve({ child, port: event.port });
           return;
         } catch {
@@ -78,8 +85,6 @@ const shown = (testid) => page.getByTestId(testid).first().textContent();
 
 before(async () => {
   const started = await startServer();
-  server = started.child;
-  server.stdout.resume();
   base = `http://127.0.0.1:${started.port}`;
   assert.ok(existsSync(chromiumPath), `${chromiumPath} is missing: apt-get install -y chromium`);
   userDataDir = mkdtempSync(path.join(tmpdir(), 'milstol-chromium-'));
@@ -100,7 +105,7 @@ before(async () => {
   });
   await page.goto(base + '/');
   await page.waitForSelector('body[data-ready="true"]');
-});
+}, { timeout: 60000 });
 
 after(async () => {
   if (context) await context.close().catch(() => {});
@@ -111,9 +116,9 @@ after(async () => {
     if (server.exitCode === null) server.kill('SIGKILL');
   }
   if (userDataDir) rmSync(userDataDir, { recursive: true, force: true });
-});
+}, { timeout: 30000 });
 
-test('the page loads from the server with the built-in aircraft and the sample rules prefilled', async () => {
+test('the page loads from the server with the built-in aircraft and the sample rules prefilled', T, async () => {
   assert.match(await page.title(), /MILSTOL/);
   assert.equal(await page.locator('#aircraft').inputValue(), 'milstol-1973-sample');
   assert.equal(await page.locator('#t-vmcg_kt').inputValue(), '65');
@@ -124,7 +129,7 @@ test('the page loads from the server with the built-in aircraft and the sample r
   assert.equal(await page.locator('#t-rotation_rate_dps').getAttribute('placeholder'), '8', 'listing default shown');
 });
 
-test('the sample case shows the API answer for the same request', async () => {
+test('the sample case shows the API answer for the same request', T, async () => {
   await page.getByTestId('sample-case').click();
   await page.waitForSelector('body[data-state="done"]');
   await page.waitForSelector('[data-testid="weight-chart"][data-state="done"]');
@@ -163,7 +168,7 @@ async function plotted(testid) {
     paths.map((p) => ({ series: p.dataset.series, points: (p.getAttribute('d').match(/[ML]/g) || []).length })));
 }
 
-test('the takeoff history, landing history and weight charts are drawn with data', async () => {
+test('the takeoff history, landing history and weight charts are drawn with data', T, async () => {
   const takeoff = await plotted('takeoff-history-chart');
   assert.ok(takeoff.length >= 8, `takeoff chart paths: ${JSON.stringify(takeoff)}`);
   for (const name of ['All engines', 'Continued', 'Aborted'])
@@ -197,7 +202,7 @@ test('the takeoff history, landing history and weight charts are drawn with data
   assert.ok(readFileSync(screenshot).length > 10000);
 });
 
-test('a negative weight shows the server\'s problem detail on the weight input', async () => {
+test('a negative weight shows the server\'s problem detail on the weight input', T, async () => {
   await page.locator('#c-weight_lb').fill('-1000');
   await page.getByTestId('run').click();
   const problem = page.locator('[data-testid="problem"][data-kind="takeoff"]');
@@ -225,7 +230,7 @@ test('a negative weight shows the server\'s problem detail on the weight input',
   assert.equal(number(await shown('v1-kt')), 82.49);
 });
 
-test('an uploaded JSON aircraft and an original deck become selectable aircraft', async () => {
+test('an uploaded JSON aircraft and an original deck become selectable aircraft', T, async () => {
   await page.locator('#aircraft-file').setInputFiles(path.join(repo, 'docs/examples/sample-aircraft.json'));
   await page.waitForFunction(() => /stored as/.test(document.getElementById('aircraft-note').textContent));
   const uploaded = await page.locator('#aircraft').inputValue();
@@ -252,6 +257,6 @@ test('an uploaded JSON aircraft and an original deck become selectable aircraft'
   assert.match(await problem.textContent(), /line 1/);
 });
 
-test('the page raised no script errors', () => {
+test('the page raised no script errors', T, () => {
   assert.deepEqual(pageErrors, []);
 });

@@ -242,15 +242,19 @@ describe('operations', () => {
 
   test('POST /v1/aircraft: 201 new, 200 known; the id is the hash of the canonical JSON', async () => {
     assertRequestSchema('/v1/aircraft', 'post', examples.aircraft, true);
-    const first = await main.request('POST', '/v1/aircraft', { json: examples.aircraft });
+    // The sample's own definition is known already: the built-in, under its content hash.
+    const sample = await main.request('POST', '/v1/aircraft', { json: examples.aircraft });
+    assert.equal(sample.status, 200, sample.text);
+    assert.equal(sample.body.created, false);
+    const copy = { ...examples.aircraft, name: 'a client copy of the sample' };
+    const first = await main.request('POST', '/v1/aircraft', { json: copy });
     assert.equal(first.status, 201, first.text);
     const { id } = first.body;
     assert.deepEqual(first.body, { id, created: true, href: `/v1/aircraft/${id}` });
     assert.equal(first.headers.get('location'), `/v1/aircraft/${id}`);
     assert.equal(first.headers.get('etag'), `"${id}"`);
-    assert.deepEqual(first.body, exampleValue(pointerOf('paths', '/v1/aircraft', 'post', 'responses', '201', 'content', 'application/json', 'examples', 'created')));
 
-    const again = await main.request('POST', '/v1/aircraft', { json: examples.aircraft });
+    const again = await main.request('POST', '/v1/aircraft', { json: copy });
     assert.equal(again.status, 200);
     assert.deepEqual(again.body, { id, created: false, href: `/v1/aircraft/${id}` });
     assert.equal(again.headers.get('etag'), `"${id}"`);
@@ -513,10 +517,10 @@ describe('errors', () => {
     const cases = [
       ['GET', '/v1/takeoff', 'POST'],
       ['DELETE', '/v1/landing', 'POST'],
-      ['DELETE', '/v1/aircraft', 'GET, POST'],
-      ['POST', `/v1/aircraft/${SAMPLE}`, 'GET'],
+      ['DELETE', '/v1/aircraft', 'GET, HEAD, POST'],
+      ['POST', `/v1/aircraft/${SAMPLE}`, 'GET, HEAD'],
       ['GET', `/v1/aircraft/${SAMPLE}/matrix`, 'POST'],
-      ['POST', '/healthz', 'GET'],
+      ['POST', '/healthz', 'GET, HEAD'],
       ['PUT', '/v1/decks', 'POST'],
     ];
     for (const [method, p, allow] of cases) {

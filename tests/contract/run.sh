@@ -5,6 +5,8 @@
 # Installs the pinned npm packages (package-lock.json) on first use.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
+# The binary's path is taken relative to where the script was called from.
+[[ "${1:-}" == test && $# -eq 2 ]] && binary="$(realpath -e "$2" 2>/dev/null || true)"
 cd "$here"
 
 usage() {
@@ -30,8 +32,7 @@ case "${1:-}" in
     ;;
   test)
     [[ $# -eq 2 ]] || usage
-    binary="$(realpath "$2")"
-    [[ -x "$binary" ]] || { echo "$0: $2 is not an executable" >&2; exit 2; }
+    [[ -n "${binary:-}" && -x "$binary" ]] || { echo "$0: $2 is not an executable" >&2; exit 2; }
     install
     # The test stops its servers itself; this trap catches any it left behind
     # (a crash, a timeout), by the pids it recorded.

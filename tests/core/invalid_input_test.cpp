@@ -109,3 +109,20 @@ TEST(Unsolvable, DeadlineEndsTheRunWithAStatus) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Limits, HistoryIsCutAtItsCapWithAWarning) {
+  const auto aircraft = Aircraft::build(reference::sample_aircraft());
+  SolveOptions o;
+  o.record_history = true;
+  o.limits.max_history_rows = 50;
+  const TakeoffResult r = solve_takeoff(*aircraft, reference::sample_conditions(), reference::sample_takeoff_rules(), o);
+  EXPECT_EQ(r.history.size(), 50u);
+  EXPECT_EQ(r.status, TakeoffStatus::balanced);  // the answer itself is whole
+  bool warned = false;
+  for (const Warning& w : r.warnings) warned = warned || w.code == "HISTORY_TRUNCATED";
+  EXPECT_TRUE(warned);
+}
+
+}  // namespace

@@ -185,7 +185,7 @@ TEST_F(Errors, UnknownRouteAndMethod) {
   EXPECT_EQ(missing->get_header_value("Content-Type"), "application/problem+json");
   auto wrong = c.Delete("/v1/aircraft");
   EXPECT_EQ(wrong->status, 405);
-  EXPECT_EQ(wrong->get_header_value("Allow"), "GET, POST");
+  EXPECT_EQ(wrong->get_header_value("Allow"), "GET, HEAD, POST");
   auto get_takeoff = c.Get("/v1/takeoff");
   EXPECT_EQ(get_takeoff->status, 405);
   EXPECT_EQ(get_takeoff->get_header_value("Allow"), "POST");

@@ -20,6 +20,7 @@ struct SolverLimits {
   int max_liftoff_speed_raises = 200;
   int max_rotation_speed_corrections = 100;
   int max_approach_speed_raises = 200;
+  size_t max_history_rows = 50000;  // beyond it the history is cut, with a warning
 };
 
 struct SolveOptions {
