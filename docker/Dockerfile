@@ -20,20 +20,22 @@ RUN apt-get update \
  && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin
 WORKDIR /src
 COPY . .
-# Release, no tests; installs milstol-server and the milstol CLI, stripped,
-# into /out/usr/local/bin.
+# Release; only the server target (no tests, benchmarks, fuzzers or CLI),
+# installed stripped into /out/usr/local/bin.
 RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DMILSTOL_BUILD_TESTS=OFF \
- && cmake --build /build -j"$(nproc)" \
- && DESTDIR=/out cmake --install /build --prefix /usr/local --strip \
+      -DMILSTOL_BUILD_BENCHMARKS=OFF -DMILSTOL_BUILD_FUZZERS=OFF \
+ && cmake --build /build -j"$(nproc)" --target milstol-server \
+ && install -D -s -m 0755 /build/server/milstol-server /out/usr/local/bin/milstol-server \
  && /out/usr/local/bin/milstol-server --help >/dev/null
 
-# ---- runtime stage: the binaries and the shared libraries they load --------
+# ---- runtime stage: the binary and the shared libraries it loads ----------
 FROM ${BASE}
 ARG DEBIAN_FRONTEND=noninteractive
 # ldd milstol-server: libcpp-httplib.so.0.11, libspdlog.so.1.10, libfmt.so.9,
 # libssl.so.3/libcrypto.so.3, libz.so.1, libbrotli{dec,enc,common}.so.1 and
 # libstdc++/libgcc_s/libc (already in the base). busybox (0.8 MB, libc only)
 # gives the HEALTHCHECK its `wget`; curl would pull ~5 MB of libraries.
+# Only milstol-server is installed: -e MILSTOL_...=... or flags configure it.
 RUN apt-get update \
  && apt-get install -y --no-install-recommends \
       libcpp-httplib0.11 libspdlog1.10 libfmt9 libssl3 zlib1g libbrotli1 busybox \

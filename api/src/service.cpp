@@ -70,11 +70,9 @@ struct Service::Impl {
   std::atomic<unsigned long long> solves_takeoff{0}, solves_landing{0}, balance_iterations{0}, stall_iterations{0},
       not_converged{0};
 
-  SolveOptions solve_options(bool history) const {
-    SolveOptions o;
-    o.record_history = history;
-    o.deadline = std::chrono::steady_clock::now() + config.compute_deadline;
-    return o;
+  // The deadline of the request being served (every case of a grid shares it).
+  std::chrono::steady_clock::time_point deadline() const {
+    return std::chrono::steady_clock::now() + config.compute_deadline;
   }
 
   // Validates, builds and stores a definition; `created` says whether it was new.
@@ -148,7 +146,9 @@ struct Service::Impl {
     if (l.status != LandingStatus::ok) ++not_converged;
   }
 
-  // The result JSON for one case, from the cache or solved now by `solve`.
+  // The result JSON for one case, from the cache or solved now by `solve`,
+  // which returns the JSON and whether it may be cached (a run cut short by
+  // the deadline says nothing about its inputs and is not kept).
   template <typename Solve>
   std::shared_ptr<const std::string> cached(const char* phase, const StoredAircraft& a, const Conditions& c,
                                             const std::string& rules_json, const HistoryOptions& h, bool* hit,
@@ -159,28 +159,39 @@ struct Service::Impl {
       return found;
     }
     *hit = false;
-    auto body = std::make_shared<const std::string>(solve());
-    results.insert(key, body, body->size() + key.size() + 64);
+    auto [text, cacheable] = solve();
+    auto body = std::make_shared<const std::string>(std::move(text));
+    if (cacheable) results.insert(key, body, body->size() + key.size() + 64);
     return body;
   }
 
-  std::shared_ptr<const std::string> takeoff_result(const StoredAircraft& a, const Conditions& c,
-                                                    const TakeoffRules& rules, const std::string& rules_json,
-                                                    const HistoryOptions& h, bool* hit) {
-    return cached("takeoff", a, c, rules_json, h, hit, [&] {
-      const TakeoffResult r = solve_takeoff(*a.aircraft, c, rules, solve_options(h.detail != HistoryDetail::none));
+  struct Request {
+    const StoredAircraft& aircraft;
+    const HistoryOptions& history;
+    std::chrono::steady_clock::time_point deadline;
+    SolveOptions options() const {
+      SolveOptions o;
+      o.record_history = history.detail != HistoryDetail::none;
+      o.deadline = deadline;
+      return o;
+    }
+  };
+
+  std::shared_ptr<const std::string> takeoff_result(const Request& q, const Conditions& c, const TakeoffRules& rules,
+                                                    const std::string& rules_json, bool* hit) {
+    return cached("takeoff", q.aircraft, c, rules_json, q.history, hit, [&] {
+      const TakeoffResult r = solve_takeoff(*q.aircraft.aircraft, c, rules, q.options());
       count(r);
-      return to_json(r, h).dump();
+      return std::pair(to_json(r, q.history).dump(), r.status != TakeoffStatus::deadline_exceeded);
     });
   }
 
-  std::shared_ptr<const std::string> landing_result(const StoredAircraft& a, const Conditions& c,
-                                                    const LandingRules& rules, const std::string& rules_json,
-                                                    const HistoryOptions& h, bool* hit) {
-    return cached("landing", a, c, rules_json, h, hit, [&] {
-      const LandingResult r = solve_landing(*a.aircraft, c, rules, solve_options(h.detail != HistoryDetail::none));
+  std::shared_ptr<const std::string> landing_result(const Request& q, const Conditions& c, const LandingRules& rules,
+                                                    const std::string& rules_json, bool* hit) {
+    return cached("landing", q.aircraft, c, rules_json, q.history, hit, [&] {
+      const LandingResult r = solve_landing(*q.aircraft.aircraft, c, rules, q.options());
       count(r);
-      return to_json(r, h).dump();
+      return std::pair(to_json(r, q.history).dump(), r.status != LandingStatus::deadline_exceeded);
     });
   }
 };
@@ -295,7 +306,8 @@ Response Service::takeoff(std::string_view body, const std::string& path_id) {
   r.finish();
   bool hit = false;
   const json rules_json = to_json(rules);
-  const auto result = impl_->takeoff_result(*p.aircraft, p.conditions, rules, rules_json.dump(), p.history, &hit);
+  const Impl::Request q{*p.aircraft, p.history, impl_->deadline()};
+  const auto result = impl_->takeoff_result(q, p.conditions, rules, rules_json.dump(), &hit);
   return phase_response(p, rules_json, *result, hit);
 }
 
@@ -307,7 +319,8 @@ Response Service::landing(std::string_view body, const std::string& path_id) {
   r.finish();
   bool hit = false;
   const json rules_json = to_json(rules);
-  const auto result = impl_->landing_result(*p.aircraft, p.conditions, rules, rules_json.dump(), p.history, &hit);
+  const Impl::Request q{*p.aircraft, p.history, impl_->deadline()};
+  const auto result = impl_->landing_result(q, p.conditions, rules, rules_json.dump(), &hit);
   return phase_response(p, rules_json, *result, hit);
 }
 
@@ -420,14 +433,16 @@ std::string solve_grid(Service::Impl& impl, const StoredAircraft& a, const Grid&
   const std::string takeoff_rules = g.takeoff ? to_json(*g.takeoff).dump() : "";
   const std::string landing_rules = g.landing ? to_json(*g.landing).dump() : "";
   std::atomic<size_t> hit_count{0};
+  const HistoryOptions no_history;
+  const Service::Impl::Request q{a, no_history, impl.deadline()};
   parallel_for(cases.size(), threads, [&](size_t i) {
     bool hit = false;
     if (g.takeoff) {
-      cases[i].takeoff = impl.takeoff_result(a, cases[i].conditions, *g.takeoff, takeoff_rules, {}, &hit);
+      cases[i].takeoff = impl.takeoff_result(q, cases[i].conditions, *g.takeoff, takeoff_rules, &hit);
       hit_count += hit;
     }
     if (g.landing) {
-      cases[i].landing = impl.landing_result(a, cases[i].conditions, *g.landing, landing_rules, {}, &hit);
+      cases[i].landing = impl.landing_result(q, cases[i].conditions, *g.landing, landing_rules, &hit);
       hit_count += hit;
     }
   });

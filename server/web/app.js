@@ -81,6 +81,7 @@ function buildFields(containerId, prefix, defs) {
     } else {
       input = document.createElement('input');
       input.type = key === 'altitudes' ? 'text' : 'number';
+      if (key === 'altitudes') row.classList.add('text');
       if (input.type === 'number') input.step = 'any';
       input.inputMode = 'decimal';
       input.placeholder = typeof def === 'number' ? String(def) : def;
@@ -230,7 +231,18 @@ function openSection(input) {
 
 // Shows a problem+json body (or a local complaint) verbatim, and marks the input it names.
 function showProblem(kind, problem) {
+  const signature = JSON.stringify([problem.status, problem.title, problem.detail, problem.pointer, problem.line]);
+  const same = [...$('problems').children].find((b) => b.dataset.signature === signature);
+  if (same) {
+    // The same complaint about the same input from another request: say so once.
+    same.dataset.kinds += ` ${kind}`;
+    const names = same.dataset.kinds.split(' ').map((k, i) => (i ? (KIND_NAMES[k] || k).toLowerCase() : KIND_NAMES[k] || k));
+    same.querySelector('.problem-head').textContent = `${names.join(' and ')}: ${problem.status ? problem.status + ' ' : ''}${problem.title || 'request failed'}`;
+    return;
+  }
   const box = document.createElement('div');
+  box.dataset.signature = signature;
+  box.dataset.kinds = kind;
   box.className = 'problem';
   box.setAttribute('role', 'alert');
   box.dataset.testid = 'problem';
@@ -264,6 +276,7 @@ function showProblem(kind, problem) {
     const msg = $(`${inputId}-error`) || input.closest('.field, .upload')?.querySelector('.field-error');
     if (msg) msg.textContent = problem.detail || problem.title || '';
     openSection(input);
+    if (document.querySelectorAll('.invalid').length === 1) input.scrollIntoView({ block: 'nearest' });
   }
 }
 
@@ -519,8 +532,16 @@ function clearLanding() {
   $('landing-warnings').replaceChildren();
 }
 
+// A run that ended without an answer reports zeros: show those as dashes.
+function figures(status) {
+  if (STATUS_OK.has(status)) return { kt, ft, sec, deg };
+  const dash = (f) => (v) => (v === 0 ? '—' : f(v));
+  return { kt: dash(kt), ft: dash(ft), sec: dash(sec), deg: dash(deg) };
+}
+
 function renderTakeoff(resp) {
   const r = resp.result;
+  const { kt, ft, sec, deg } = figures(r.status);
   setStatus('takeoff-status', r.status);
   setText('v1-kt', kt(r.v1_kt));
   setText('vr-kt', kt(r.vr_kt));
@@ -542,7 +563,8 @@ function renderTakeoff(resp) {
   setText('seg-stop-ft', ft(s.stop_from_v1_ft));
   setText('seg-stop-s', sec(s.stop_from_v1_s));
   const lo = r.liftoff || {};
-  setText('takeoff-facts',
+  if (!r.vlof_kt) setText('takeoff-facts', '');
+  else setText('takeoff-facts',
     `Liftoff at ${fmt(lo.speed_factor, 2)} × ${lo.speed_reference === 'vstall' ? 'Vstall' : 'VMCA'}, alpha ${deg(lo.alpha_deg)} deg, ` +
     `CL ${fmt(lo.cl, 3)}; engine-out climb rate available ${fmt(lo.climb_rate_available_fpm, 0)} ft/min. ` +
     `VMCG ${kt(r.vmcg_kt)} kt, VMCA ${kt(r.vmca_kt)} kt.`);
@@ -551,6 +573,7 @@ function renderTakeoff(resp) {
 
 function renderLanding(resp) {
   const r = resp.result;
+  const { kt, ft, sec, deg } = figures(r.status);
   setStatus('landing-status', r.status);
   setText('approach-speed-kt', kt(r.approach_speed_kt));
   setText('landing-stall-kt', kt(r.stall_speed_kt));
@@ -568,7 +591,8 @@ function renderLanding(resp) {
   setText('braking-s', sec(s.braking_time_s));
   setText('obstacle-note', `over a ${fmt(resp.rules?.obstacle_height_ft ?? 50, 0)} ft obstacle`);
   const td = r.touchdown || {};
-  setText('landing-facts',
+  if (!r.approach_speed_kt) setText('landing-facts', '');
+  else setText('landing-facts',
     `Approach at ${fmt(r.approach_speed_factor, 3)} × Vstall. Touchdown alpha ${deg(td.alpha_deg)} deg, attitude ${deg(td.theta_deg)} deg, ` +
     `sink rate ${fmt(td.sink_rate_fpm, 0)} ft/min, throttle ${fmt(td.throttle, 3)}; engine-out climb rate available ` +
     `${fmt(td.climb_rate_available_fpm, 0)} ft/min at touchdown.`);
@@ -623,13 +647,20 @@ function takeoffTimeline(resp) {
   return { run, engineOut: [...continued, ...rotation.slice(1)], aborted, t1, tr: t1 + t3, tlof: t1 + t3 + s.rotation_s, tstop: t1 + s.stop_from_v1_s };
 }
 
+function resetPlot(figId, text) {
+  const plot = $(figId).querySelector('.plot');
+  plot.classList.add('empty');
+  plot.textContent = text;
+}
+
 const C = { run: '#1d5fb4', out: '#d4691c', abort: '#b3261e', ink: '#333', grey: '#6b7280' };
 
 function renderTakeoffChart(resp) {
   const fig = $('takeoff-chart');
   const plot = fig.querySelector('.plot');
   const r = resp.result;
-  if (!r.history) return;
+  if (!r.history || !(r.continued_time_s > 0 || r.aborted_time_s > 0))
+    return resetPlot('takeoff-chart', `No time history: the takeoff ended with status ${r.status.replaceAll('_', ' ')}.`);
   const tl = takeoffTimeline(resp);
   const P = (pts, key) => pts.map((p) => [p.t, p[key]]);
   const svg = lineChart({
@@ -706,7 +737,8 @@ function renderLandingChart(resp) {
   const fig = $('landing-chart');
   const plot = fig.querySelector('.plot');
   const r = resp.result;
-  if (!r.history) return;
+  if (!r.history || !(r.total_time_s > 0))
+    return resetPlot('landing-chart', `No time history: the landing ended with status ${r.status.replaceAll('_', ' ')}.`);
   const tl = landingTimeline(resp);
   const P = (pts, key) => pts.map((p) => [p.t, p[key]]);
   const ground = [...tl.nose, ...tl.brake.slice(1)];
@@ -867,6 +899,7 @@ async function runAll() {
   } else {
     failed = true;
     clearTakeoff();
+    resetPlot('takeoff-chart', 'No time history: the takeoff request failed.');
     setStatus('takeoff-status', 'error');
     if (to.reason instanceof ApiProblem) showProblem('takeoff', to.reason.problem);
     else throw to.reason;
@@ -877,12 +910,15 @@ async function runAll() {
   } else {
     failed = true;
     clearLanding();
+    resetPlot('landing-chart', 'No time history: the landing request failed.');
     setStatus('landing-status', 'error');
     if (ld.reason instanceof ApiProblem) showProblem('landing', ld.reason.problem);
     else throw ld.reason;
   }
   if (failed) {
-    progress(0, 0, 'not run: fix the inputs above');
+    progress(0, 0, '');
+    resetPlot('weight-chart', 'Weight sweep not run: fix the inputs named above first.');
+    $('sweep-note').textContent = '';
     $('weight-chart').dataset.state = 'skipped';
   } else {
     try {
@@ -893,6 +929,7 @@ async function runAll() {
       showProblem('matrix', e.problem);
       $('weight-chart').dataset.state = 'error';
       progress(0, 0, 'failed');
+      if (!$('weight-chart').querySelector('svg')) resetPlot('weight-chart', 'The weight sweep failed: see the message above.');
     }
   }
   if (current === controller) {

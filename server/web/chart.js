@@ -61,24 +61,10 @@ function yAt(points, x) {
  */
 export function lineChart(spec) {
   const width = spec.width || 760;
-  const margin = { left: 70, right: 18, top: 34, bottom: 46 };
+  const margin = { left: 70, right: 30, top: 34, bottom: 46 };
   const gap = 22;
   const events = spec.events || [];
-  const eventLevels = layoutEventLabels(events, spec);
-  const eventBand = events.length ? 14 * eventLevels.levels + 4 : 0;
-  const top = margin.top + eventBand;
-  const heights = spec.panels.map((p) => p.height || 150);
-  const height = top + heights.reduce((a, b) => a + b, 0) + gap * (heights.length - 1) + margin.bottom;
   const plotW = width - margin.left - margin.right;
-
-  const svg = el('svg', {
-    viewBox: `0 0 ${width} ${height}`,
-    width: '100%',
-    class: 'chart',
-    role: 'img',
-    'aria-label': spec.title || 'chart',
-  });
-  if (spec.title) svg.appendChild(el('title', {}, spec.title));
 
   // x scale over all series and events
   const allX = [];
@@ -88,8 +74,22 @@ export function lineChart(spec) {
   if (spec.x.min !== undefined) xlo = spec.x.min;
   if (spec.x.max !== undefined) xhi = spec.x.max;
   const xt = niceTicks(xlo, xhi, Math.max(4, Math.round(plotW / 80)));
-  if (spec.x.tight) { xt.lo = xlo; xt.hi = xhi; xt.ticks = xt.ticks.filter((t) => t >= xlo - 1e-9 && t <= xhi + 1e-9); }
   const sx = (x) => margin.left + ((x - xt.lo) / (xt.hi - xt.lo)) * plotW;
+
+  const labels = layoutEventLabels(events, sx, margin.left, margin.left + plotW);
+  const eventBand = events.length ? 14 * labels.levels + 4 : 0;
+  const top = margin.top + eventBand;
+  const heights = spec.panels.map((p) => p.height || 150);
+  const height = top + heights.reduce((a, b) => a + b, 0) + gap * (heights.length - 1) + margin.bottom;
+
+  const svg = el('svg', {
+    viewBox: `0 0 ${width} ${height}`,
+    width: '100%',
+    class: 'chart',
+    role: 'img',
+    'aria-label': spec.title || 'chart',
+  });
+  if (spec.title) svg.appendChild(el('title', {}, spec.title));
 
   // legend
   const legend = el('g', { class: 'legend' });
@@ -176,10 +176,10 @@ export function lineChart(spec) {
   // event labels above the first panel
   events.forEach((e, i) => {
     const x = sx(e.x);
-    const level = eventLevels.level[i];
-    const y = top - 6 - 14 * (eventLevels.levels - 1 - level);
-    svg.appendChild(el('line', { x1: x, x2: x, y1: y + 3, y2: top, class: 'event', stroke: e.color || '#555' }));
-    svg.appendChild(el('text', { x: x + 3, y, class: 'event-label', fill: e.color || '#333' }, e.label));
+    const { level, anchor } = labels.place[i];
+    const y = top - 6 - 14 * level;
+    svg.appendChild(el('line', { x1: x, x2: x, y1: y - 9, y2: top, class: 'event', stroke: e.color || '#555' }));
+    svg.appendChild(el('text', { x: anchor === 'end' ? x - 3 : x + 3, y, 'text-anchor': anchor, class: 'event-label', fill: e.color || '#333' }, e.label));
   });
 
   addReadout(svg, spec, panels, sx, xt, margin, plotW, top, height - margin.bottom);
@@ -196,25 +196,23 @@ function fmt(v) {
   return v.toLocaleString('en-US', { minimumFractionDigits: d, maximumFractionDigits: d });
 }
 
-// Staggers event labels on as many rows as needed so they do not overlap.
-function layoutEventLabels(events, spec) {
-  if (!events.length) return { levels: 0, level: [] };
-  const width = spec.width || 760;
-  const plotW = width - 88;
-  const xs = events.map((e) => e.x);
-  const [lo, hi] = extent([...xs, ...spec.panels.flatMap((p) => p.series.flatMap((s) => s.points.map((q) => q[0])))]);
-  const px = (x) => ((x - lo) / (hi - lo || 1)) * plotW;
-  const order = events.map((_, i) => i).sort((a, b) => xs[a] - xs[b]);
-  const ends = [];
-  const level = [];
+// Staggers event labels on as many rows as needed so they do not overlap;
+// a label that would run past the right edge is written leftwards of its line.
+function layoutEventLabels(events, sx, left, right) {
+  const place = [];
+  const rows = [];
+  const order = events.map((_, i) => i).sort((a, b) => events[a].x - events[b].x);
   for (const i of order) {
-    const start = px(xs[i]);
-    let l = 0;
-    while (ends[l] !== undefined && ends[l] > start - 4) l++;
-    ends[l] = start + events[i].label.length * 6.2 + 6;
-    level[i] = l;
+    const x = sx(events[i].x);
+    const w = events[i].label.length * 6.3 + 6;
+    const anchor = x + w > right + 24 ? 'end' : 'start';
+    const span = anchor === 'end' ? [x - w, x] : [x, x + w];
+    let level = 0;
+    while (rows[level] && rows[level].some(([a, b]) => span[0] < b + 4 && span[1] > a - 4)) level++;
+    (rows[level] = rows[level] || []).push(span);
+    place[i] = { level, anchor };
   }
-  return { levels: ends.length, level };
+  return { levels: rows.length, place };
 }
 
 // A crosshair that follows the pointer and lists each series' value there.

@@ -99,7 +99,11 @@ before(async () => {
   page = context.pages()[0] || (await context.newPage());
   page.setDefaultTimeout(20000);
   page.on('pageerror', (e) => pageErrors.push(String(e)));
-  page.on('console', (m) => m.type() === 'error' && pageErrors.push(`console: ${m.text()}`));
+  // The browser logs each 4xx answer as a failed resource: those are the error tests' own.
+  page.on('console', (m) => {
+    if (m.type() === 'error' && !/Failed to load resource: the server responded with a status of 4\d\d/.test(m.text()))
+      pageErrors.push(`console: ${m.text()}`);
+  });
   page.on('request', (r) => {
     if (r.method() === 'POST' && new URL(r.url()).pathname === '/v1/takeoff') takeoffBodies.push(r.postData());
   });
@@ -205,7 +209,7 @@ test('the takeoff history, landing history and weight charts are drawn with data
 test('a negative weight shows the server\'s problem detail on the weight input', T, async () => {
   await page.locator('#c-weight_lb').fill('-1000');
   await page.getByTestId('run').click();
-  const problem = page.locator('[data-testid="problem"][data-kind="takeoff"]');
+  const problem = page.locator('[data-testid="problem"][data-kinds~="takeoff"]');
   await problem.waitFor();
   const api = await post('/v1/takeoff', {
     aircraft_id: SAMPLE.aircraft_id,
@@ -252,7 +256,7 @@ test('an uploaded JSON aircraft and an original deck become selectable aircraft'
 
   // A broken deck shows the reader's complaint and its line.
   await page.locator('#deck-file').setInputFiles({ name: 'bad.txt', mimeType: 'text/plain', buffer: Buffer.from('$MAIN NOSUCH=1 $\n') });
-  const problem = page.locator('[data-testid="problem"][data-kind="deck"]');
+  const problem = page.locator('[data-testid="problem"][data-kinds~="deck"]');
   await problem.waitFor();
   assert.match(await problem.textContent(), /line 1/);
 });

@@ -280,18 +280,22 @@ while ! all_done; do
 done
 for p in "${client_pids[@]}"; do wait "$p" || true; done
 
-# ---- the survivor stops cleanly, then nginx -----------------------------------
+# ---- nginx stops, then the survivor, cleanly ----------------------------------
+# nginx first: an idle keep-alive connection holds the server's graceful stop
+# for up to its keep-alive timeout (5 s).
+kill -QUIT "$nginx_pid" 2>/dev/null || true
+wait "$nginx_pid" 2>/dev/null || true
 survivor_pid=$([ "$survivor" = r1 ] && echo "$r1_pid" || echo "$r2_pid")
+stop_t=$EPOCHREALTIME
 kill -TERM "$survivor_pid"
 survivor_rc=0
 wait "$survivor_pid" || survivor_rc=$?
-kill -QUIT "$nginx_pid" 2>/dev/null || true
-wait "$nginx_pid" 2>/dev/null || true
+stop_s=$(awk -v a="$stop_t" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.2f", b - a }')
 
 # ---- summary and checks -------------------------------------------------------
 cat "$tmp"/clients/*.log >"$tmp/all.log"
 awk -v kill_t="$kill_t" -v victim="$victim" -v survivor="$survivor" -v total="$total" \
-    -v survivor_rc="$survivor_rc" -v spread="r1 $spread_r1, r2 $spread_r2" '
+    -v survivor_rc="$survivor_rc" -v stop_s="$stop_s" -v spread="r1 $spread_r1, r2 $spread_r2" '
   $1 == "post"   { posts++; if ($6 != 200 && $6 != 201) post_fail++ }
   $1 == "resend" { resends++; if ($2 > kill_t) resends_after++; if ($6 != 200 && $6 != 201) resend_fail++ }
   $1 == "try"    { tries++; st[$7]++; if ($7 == 404) { n404++; if ($2 > kill_t) n404_after++ } }
@@ -322,7 +326,7 @@ awk -v kill_t="$kill_t" -v victim="$victim" -v survivor="$survivor" -v total="$t
       if (b == victim) on_victim++
     }
     printf "  ids on %s (killed): %d, moved to %s; ids on %s: %d, stayed\n", victim, on_victim, survivor, survivor, stayed
-    printf "  %s stopped on SIGTERM with exit code %d\n", survivor, survivor_rc
+    printf "  %s stopped on SIGTERM in %s s with exit code %d\n", survivor, stop_s, survivor_rc
     err = 0
     if (failed > 0)       { print "scaling: FAILED: " failed " takeoffs finally failed"; err = 1 }
     if (ok != total)      { print "scaling: FAILED: " ok " of " total " takeoffs succeeded"; err = 1 }
