@@ -46,6 +46,8 @@ int main(int argc, char** argv) {
   log->set_level(spdlog::level::from_str(config.log_level));
   log->flush_on(spdlog::level::info);
 
+  // A client that goes away mid-response must not kill the server.
+  std::signal(SIGPIPE, SIG_IGN);
   const sigset_t signals = stop_signals();
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 

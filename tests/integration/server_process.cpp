@@ -11,6 +11,8 @@
 namespace milstol::testing_support {
 
 ServerProcess::ServerProcess(std::vector<std::string> extra_args) {
+  // A server that closes a connection mid-upload must fail the request, not the test.
+  signal(SIGPIPE, SIG_IGN);
   int pipe_fds[2];
   if (pipe(pipe_fds) != 0) throw std::runtime_error("pipe failed");
   std::vector<std::string> args = {MILSTOL_SERVER_BINARY, "--port", "0", "--host", "127.0.0.1"};
