@@ -16,7 +16,9 @@ import { chromium } from 'playwright-core';
 const here = path.dirname(fileURLToPath(import.meta.url));
 const repo = path.resolve(here, '..', '..');
 const argBinary = process.argv.slice(2).find((a) => !a.startsWith('-') && !a.endsWith('.mjs'));
-const binary = path.resolve(repo, argBinary || process.env.MILSTOL_SERVER_BINARY || 'build/server/milstol-server');
+// A path given is taken from the current folder; the default from the repository root.
+const given = argBinary || process.env.MILSTOL_SERVER_BINARY;
+const binary = given ? path.resolve(given) : path.join(repo, 'build/server/milstol-server');
 const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
 const screenshot = path.join(repo, 'artifacts', 'page.png');
 
