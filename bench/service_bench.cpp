@@ -3,16 +3,19 @@
 // each time so every case is solved.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "milstol/api/service.hpp"
 
 namespace {
 
-std::string matrix_request() {
+// `cases` weights x altitudes (10 altitudes, cases / 10 weights).
+std::string matrix_request(int cases) {
   nlohmann::json weights = nlohmann::json::array(), altitudes = nlohmann::json::array();
-  for (int i = 0; i < 10; ++i) weights.push_back(110000 + 4000 * i);
-  for (int i = 0; i < 10; ++i) altitudes.push_back(800 * i);
+  const int n_weights = std::max(1, cases / 10);
+  for (int i = 0; i < n_weights; ++i) weights.push_back(110000 + 40000.0 * i / n_weights);
+  for (int i = 0; i < std::min(cases, 10); ++i) altitudes.push_back(800 * i);
   return nlohmann::json{{"aircraft_id", milstol::api::Service::sample_aircraft_id},
                         {"weights_lb", weights},
                         {"runway_altitudes_ft", altitudes},
@@ -22,16 +25,20 @@ std::string matrix_request() {
       .dump();
 }
 
-void Matrix100(benchmark::State& state) {
-  const std::string body = matrix_request();
+// Arguments: threads, cases (takeoff and landing each).
+void Matrix(benchmark::State& state) {
+  const std::string body = matrix_request(static_cast<int>(state.range(1)));
   milstol::api::ServiceConfig config;
   config.matrix_threads = static_cast<unsigned>(state.range(0));
+  config.max_grid_cases = 100000;
   for (auto _ : state) {
     milstol::api::Service service(config);
     benchmark::DoNotOptimize(service.matrix(body).body.size());
   }
+  state.SetItemsProcessed(state.iterations() * state.range(1));
 }
-BENCHMARK(Matrix100)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(Matrix)->ArgsProduct({{1, 2}, {10, 100, 1000}})->ArgNames({"threads", "cases"})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void CachedTakeoffThroughTheService(benchmark::State& state) {
   milstol::api::Service service;

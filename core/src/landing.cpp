@@ -3,11 +3,8 @@
 #include <cmath>
 
 #include "equations_of_motion.hpp"
-#include "executive.hpp"
-#include "integration.hpp"
 #include "milstol/constants.hpp"
-#include "milstol/solver.hpp"
-#include "run_log.hpp"
+#include "phase_run.hpp"
 #include "stall_speed.hpp"
 
 namespace milstol {
@@ -25,34 +22,18 @@ constexpr int max_glide_slope_resets = 20;
 
 enum class Next { go_on, retry, stop };
 
-class LandingRun {
+class LandingRun : PhaseRun<LandingResult, LandingStatus> {
  public:
   LandingRun(const Aircraft& aircraft, const Conditions& c, const LandingRules& r, const SolveOptions& o)
-      : rules_(r),
-        model_(aircraft, aircraft.definition().landing_limits, r.flap_deg, c.atmosphere),
-        s_(start_run(model_, c)),
-        log_(o, out_.warnings, out_.history) {
-    runway_ft_ = c.runway_altitude_ft;
-    if (c.headwind_kt < 0.0)
-      log_.warn("TAILWIND", Severity::warning,
-                "a tailwind makes the airspeed negative at the end of the roll; the 1973 equations treat "
-                "it as positive there");
-  }
+      : PhaseRun(aircraft, aircraft.definition().landing_limits, r.flap_deg, c, o,
+                 "a tailwind makes the airspeed negative at the end of the roll; the 1973 equations treat "
+                 "it as positive there"),
+        rules_(r) {}
 
   LandingResult run();
 
  private:
-  void fail(LandingStatus status, const char* code, std::string message) {
-    out_.status = log_.deadline_hit() ? LandingStatus::deadline_exceeded : status;
-    log_.warn(log_.deadline_hit() ? "DEADLINE_EXCEEDED" : code, Severity::error,
-              log_.deadline_hit() ? "the compute deadline passed before the run finished" : std::move(message));
-  }
-  bool step(int segment) {
-    if (!log_.count_step()) return false;
-    integration_step(model_, s_, EomMode::ground);
-    log_.row(model_, s_, segment, true);
-    return true;
-  }
+  bool step(int segment) { return PhaseRun::step(EomMode::ground, segment); }
   void at_height(double height_ft) {
     set_altitude(model_, s_, runway_ft_ + model_.quarter_chord_height_ft + height_ft);
     s_.qs_lb = half_rho_s(model_, s_) * s_.airspeed_fps * s_.airspeed_fps;
@@ -67,7 +48,6 @@ class LandingRun {
   // R/C available at full thrust with the critical engine out (125, 175).
   double climb_available(int segment);
   void report_throttle(int segment);
-  bool check_trim(const char* where);
 
   void approach_speed();
   Next touchdown();
@@ -79,11 +59,6 @@ class LandingRun {
   void raise_approach_speed();
 
   const LandingRules& rules_;
-  Model model_;
-  FlightState s_;
-  LandingResult out_;
-  RunLog log_;
-  double runway_ft_ = 0;
   double approach_fps_ = 0;     // VAPF
   double approach_factor_ = 0;  // APV
   int raises_ = 0;              // IAPV
@@ -93,20 +68,6 @@ class LandingRun {
   double nosedown_time_s_ = 0, nosedown_distance_ft_ = 0;  // TIME2, DIST2
   bool dumpers_reported_ = false, brakes_reported_ = false, reverse_reported_ = false;
 };
-
-bool LandingRun::check_trim(const char* where) {
-  if (s_.trim_singular) {
-    fail(LandingStatus::trim_failed, "TRIM_SINGULAR",
-         std::string("the trim at ") + where + " has no solution (its derivatives vanish)");
-    return false;
-  }
-  if (s_.trim_failures > 0) {
-    log_.warn("TRIM_NOT_CONVERGED", Severity::warning,
-              std::string("the trim at ") + where + " did not converge in 33 evaluations");
-    s_.trim_failures = 0;
-  }
-  return true;
-}
 
 // The output block's throttle checks. The listing's test is always true-skipped
 // (ISEG.NE.1 .OR. ISEG.NE.3 ...), so the 1973 program never printed these.

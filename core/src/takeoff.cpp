@@ -3,11 +3,8 @@
 #include <cmath>
 
 #include "equations_of_motion.hpp"
-#include "executive.hpp"
-#include "integration.hpp"
 #include "milstol/constants.hpp"
-#include "milstol/solver.hpp"
-#include "run_log.hpp"
+#include "phase_run.hpp"
 #include "stall_speed.hpp"
 
 namespace milstol {
@@ -28,34 +25,17 @@ constexpr int max_balance_iterations = 20;
 
 enum class Next { go_on, retry, stop };
 
-class TakeoffRun {
+class TakeoffRun : PhaseRun<TakeoffResult, TakeoffStatus> {
  public:
   TakeoffRun(const Aircraft& aircraft, const Conditions& c, const TakeoffRules& r, const SolveOptions& o)
-      : rules_(r),
-        model_(aircraft, aircraft.definition().takeoff_limits, r.flap_deg, c.atmosphere),
-        s_(start_run(model_, c)),
-        log_(o, out_.warnings, out_.history) {
-    runway_ft_ = c.runway_altitude_ft;
-    if (c.headwind_kt < 0.0)
-      log_.warn("TAILWIND", Severity::warning,
-                "a tailwind makes the airspeed negative at the start of the run; the 1973 equations "
-                "treat it as positive there");
-  }
+      : PhaseRun(aircraft, aircraft.definition().takeoff_limits, r.flap_deg, c, o,
+                 "a tailwind makes the airspeed negative at the start of the run; the 1973 equations "
+                 "treat it as positive there"),
+        rules_(r) {}
 
   TakeoffResult run();
 
  private:
-  void fail(TakeoffStatus status, const char* code, std::string message) {
-    out_.status = log_.deadline_hit() ? TakeoffStatus::deadline_exceeded : status;
-    log_.warn(log_.deadline_hit() ? "DEADLINE_EXCEEDED" : code, Severity::error,
-              log_.deadline_hit() ? "the compute deadline passed before the run finished" : std::move(message));
-  }
-  bool step(EomMode mode, int segment) {
-    if (!log_.count_step()) return false;
-    integration_step(model_, s_, mode);
-    log_.row(model_, s_, segment, true);
-    return true;
-  }
   void condition_row(int segment) {
     s_.qs_lb = half_rho_s(model_, s_) * s_.airspeed_fps * s_.airspeed_fps;
     equations_of_motion(model_, s_, EomMode::ground);
@@ -74,14 +54,8 @@ class TakeoffRun {
   Next balance();
   Next ground_run_to_v1();
   void summarize();
-  bool check_trim(const char* where);
 
   const TakeoffRules& rules_;
-  Model model_;
-  FlightState s_;
-  TakeoffResult out_;
-  RunLog log_;
-  double runway_ft_ = 0;
   double vmca_fps_ = 0, vmcg_fps_ = 0, v1_fps_ = 0, vlof_fps_ = 0, vr_fps_ = 0;
   double liftoff_alpha_rad_ = 0;  // ALFLO
   int raises_ = 0;                // IVSC
@@ -116,20 +90,6 @@ void TakeoffRun::set_liftoff_speed() {
     stall_governs_ = true;
     vlof_fps_ = stall_floor;
   }
-}
-
-bool TakeoffRun::check_trim(const char* where) {
-  if (s_.trim_singular) {
-    fail(TakeoffStatus::trim_failed, "TRIM_SINGULAR",
-         std::string("the trim at ") + where + " has no solution (its derivatives vanish)");
-    return false;
-  }
-  if (s_.trim_failures > 0) {
-    log_.warn("TRIM_NOT_CONVERGED", Severity::warning,
-              std::string("the trim at ") + where + " did not converge in 33 evaluations");
-    s_.trim_failures = 0;
-  }
-  return true;
 }
 
 // 190-211: liftoff alpha with an engine out; raise VLO by 1% until the alpha

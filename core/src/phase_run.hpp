@@ -1,0 +1,64 @@
+#pragma once
+// What the takeoff and the landing runs share: the model and state of one
+// run, its log, and the way a run fails, steps and checks its trims.
+#include <string>
+
+#include "executive.hpp"
+#include "integration.hpp"
+#include "milstol/solver.hpp"
+#include "run_log.hpp"
+
+namespace milstol::detail {
+
+template <typename Result, typename Status>
+class PhaseRun {
+ protected:
+  PhaseRun(const Aircraft& aircraft, const AlphaLimits& limits, double flap_deg, const Conditions& c,
+           const SolveOptions& o, const char* tailwind_note)
+      : model_(aircraft, limits, flap_deg, c.atmosphere),
+        s_(start_run(model_, c)),
+        log_(o, out_.warnings, out_.history),
+        runway_ft_(c.runway_altitude_ft) {
+    if (c.headwind_kt < 0.0) log_.warn("TAILWIND", Severity::warning, tailwind_note);
+  }
+
+  // Ends the run with `status`, or with deadline_exceeded when that is why.
+  void fail(Status status, const char* code, std::string message) {
+    const bool late = log_.deadline_hit() || log_.past_deadline();
+    out_.status = late ? Status::deadline_exceeded : status;
+    log_.warn(late ? "DEADLINE_EXCEEDED" : code, Severity::error,
+              late ? "the compute deadline passed before the run finished" : std::move(message));
+  }
+
+  // One integration step of `segment`, logged; false past the step cap or deadline.
+  bool step(EomMode mode, int segment) {
+    if (!log_.count_step()) return false;
+    integration_step(model_, s_, mode);
+    log_.row(model_, s_, segment, true);
+    return true;
+  }
+
+  // After a trim: a singular one ends the run, one that ran out of
+  // evaluations is reported and the run goes on (as the listing did).
+  bool check_trim(const char* where) {
+    if (s_.trim_singular) {
+      fail(Status::trim_failed, "TRIM_SINGULAR",
+           std::string("the trim at ") + where + " has no solution (its derivatives vanish)");
+      return false;
+    }
+    if (s_.trim_failures > 0) {
+      log_.warn("TRIM_NOT_CONVERGED", Severity::warning,
+                std::string("the trim at ") + where + " did not converge in 33 evaluations");
+      s_.trim_failures = 0;
+    }
+    return true;
+  }
+
+  Model model_;
+  FlightState s_;
+  Result out_;
+  RunLog log_;
+  double runway_ft_;
+};
+
+}  // namespace milstol::detail
