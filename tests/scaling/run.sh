@@ -18,14 +18,15 @@
 #   - no request finally failed.
 # Prints a summary; exits non-zero on any failure. Bounded: about 10 s, at
 # most 60 s. Environment: SCALING_CLIENTS (4), SCALING_AIRCRAFT_PER_CLIENT (2),
-# SCALING_ROUNDS (25), SCALING_KEEP=1 keeps the temp folder.
+# SCALING_ROUNDS (25), SCALING_KEEP=1 keeps the temp folder, SCALING_NGINX_CONF
+# another nginx.conf to generate from (docker/nginx.conf).
 set -euo pipefail
 
 server=${1:?usage: tests/scaling/run.sh path/to/milstol-server}
 [ -x "$server" ] || { echo "scaling: $server is not an executable" >&2; exit 2; }
 server=$(cd "$(dirname "$server")" && pwd)/$(basename "$server")
 root=$(cd "$(dirname "$0")/../.." && pwd)
-conf_src=$root/docker/nginx.conf
+conf_src=${SCALING_NGINX_CONF:-$root/docker/nginx.conf}
 nginx_bin=$(command -v nginx || echo /usr/sbin/nginx)
 [ -x "$nginx_bin" ] || { echo "scaling: nginx is not installed (.ci/scaling installs it)" >&2; exit 2; }
 
