@@ -2,6 +2,8 @@
 -- one is solved (a cache miss).
 local counter = 0
 local threads = 0
+-- OFFSET (lb) moves the weights, so that successive runs never repeat one.
+local offset = tonumber(os.getenv("OFFSET") or "0")
 
 function setup(thread)
   threads = threads + 1
@@ -10,7 +12,7 @@ end
 
 function request()
   counter = counter + 1
-  local weight = 100000 + counter * 0.01 + (id or 0) * 0.001
+  local weight = 100000 + offset + counter * 0.01 + (id or 0) * 0.001
   local body = string.format(
     '{"aircraft_id":"milstol-1973-sample","conditions":{"weight_lb":%.3f,"runway_altitude_ft":2500,' ..
     '"atmosphere":{"day":"hot"}},"rules":{"vmcg_kt":65,"vmca_kt":85}}', weight)
