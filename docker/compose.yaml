@@ -21,7 +21,6 @@ services:
       MILSTOL_HOST: 0.0.0.0
       MILSTOL_PORT: "8080"
       MILSTOL_THREADS: "64"
-      MILSTOL_COMPUTE_SLOTS: "0"              # 0 = one solve at a time per core
       MILSTOL_MAX_BODY_BYTES: "8388608"
       MILSTOL_MAX_IN_FLIGHT: "512"
       MILSTOL_AIRCRAFT_CACHE_BYTES: "67108864"

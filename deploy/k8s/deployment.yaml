@@ -59,10 +59,6 @@ spec:
               value: "8080"
             - name: MILSTOL_THREADS
               value: "64"
-            # "0 = one per core" counts the node's cores, not the CPU limit:
-            # set it to the limit.
-            - name: MILSTOL_COMPUTE_SLOTS
-              value: "2"
             - name: MILSTOL_MAX_IN_FLIGHT
               value: "512"
             - name: MILSTOL_MAX_BODY_BYTES

@@ -39,7 +39,7 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/milstol-scaling.XXXXXX")
 mkdir -p "$tmp/nginx/logs" "$tmp/nginx/temp" "$tmp/clients" "$tmp/defs"
 
 pids=()          # every process started here, stopped by id at the end
-r1_pid= r2_pid= nginx_pid=
+r1_pid='' r2_pid='' r1_port='' r2_port='' nginx_pid=''
 cleanup() {
   local rc=$?
   for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
@@ -181,7 +181,7 @@ done
 #   ok     t0 t1 client round id replica attempts    a takeoff that succeeded
 #   fail   t0 t1 client round id last-status         a takeoff that finally failed
 post_definition() {  # kind client file [id hint] -> prints the id
-  local kind=$1 c=$2 file=$3 hint=${4:-} t0=$EPOCHREALTIME out code up id= body= rep
+  local kind=$1 c=$2 file=$3 hint=${4:-} t0=$EPOCHREALTIME out code up id='' body='' rep
   local headers=(-H 'Content-Type: application/json')
   [ -n "$hint" ] && headers+=(-H "X-Aircraft-Id: $hint")
   out=$(curl -sS -o "$tmp/clients/$c.post" -w '%{http_code} %header{x-upstream}' --max-time 5 \
