@@ -59,6 +59,11 @@ std::string result_key(const char* phase, const std::string& aircraft, const std
 
 }  // namespace
 
+// The allocations around one cache entry besides its text: a hash node, a
+// list node, a shared_ptr control block, with malloc's headers (an estimate;
+// docs/performance.md compares the accounted bytes with the RSS).
+constexpr size_t entry_overhead_bytes = 192;
+
 struct Service::Impl {
   explicit Impl(const ServiceConfig& c) : config(c), aircraft(c.aircraft_cache_bytes), results(c.result_cache_bytes) {}
 
@@ -160,8 +165,11 @@ struct Service::Impl {
     }
     *hit = false;
     auto [text, cacheable] = solve();
+    text.shrink_to_fit();  // dump() leaves up to twice the capacity it needs
     auto body = std::make_shared<const std::string>(std::move(text));
-    if (cacheable) results.insert(key, body, body->size() + key.size() + 64);
+    // What the entry holds: the text, the key in the index and in the list,
+    // and the nodes and control block around them.
+    if (cacheable) results.insert(key, body, body->capacity() + 2 * key.capacity() + entry_overhead_bytes);
     return body;
   }
 
