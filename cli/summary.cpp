@@ -1,5 +1,6 @@
 #include "summary.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 namespace milstol::cli {
@@ -66,13 +67,14 @@ std::string history_table(const nlohmann::json& h) {
   std::string out =
       "SEG IT    TIME(S)  DISTANCE(FT)  SPEED(KT)  ALPHA(DEG)  THETA(DEG)  AT(F/S/S)        CL        CD"
       "     LIFT(LB)     DRAG(LB)   THRUST(LB)\n";
+  auto value = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); };
   for (const auto& r : h.at("rows")) {
     char buffer[256];
     std::snprintf(buffer, sizeof buffer,
                   "%3d %2d %10.3f %13.3f %10.3f %11.3f %11.3f %10.5f %9.5f %9.5f %12.3f %12.3f %12.3f\n",
-                  r[seg].get<int>(), r[it].get<int>(), r[t].get<double>(), r[x].get<double>(), r[v].get<double>(),
-                  r[alpha].get<double>(), r[theta].get<double>(), r[at].get<double>(), r[cl].get<double>(),
-                  r[cd].get<double>(), r[lift].get<double>(), r[drag].get<double>(), r[thrust].get<double>());
+                  r[seg].get<int>(), r[it].get<int>(), value(r[t]), value(r[x]), value(r[v]), value(r[alpha]),
+                  value(r[theta]), value(r[at]), value(r[cl]), value(r[cd]), value(r[lift]), value(r[drag]),
+                  value(r[thrust]));
     out += buffer;
   }
   return out;

@@ -322,8 +322,9 @@ json warnings_json(const std::vector<Warning>& warnings) {
   return out;
 }
 
-// Finite or null: a NaN would otherwise be written as null silently.
-double finite_or_zero(double v) { return std::isfinite(v) ? v : 0.0; }
+// A number, or null where the solver has no finite value (written on
+// purpose: nlohmann would write a NaN as null anyway, and 0 would be a lie).
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 json history_json(const std::vector<HistoryRow>& rows, const HistoryOptions& options, const json& segment_names) {
   static const json columns = {"segment", "iteration", "integration_step", "time_s", "distance_ft", "height_ft",
@@ -344,11 +345,13 @@ json history_json(const std::vector<HistoryRow>& rows, const HistoryOptions& opt
     } else {
       last_segment = -1;
     }
-    out_rows.push_back({r.segment, r.iteration, r.integration_step, r.time_s, r.distance_ft, r.height_ft,
-                        r.airspeed_kt, r.rate_of_climb_fpm, r.theta_deg, r.alpha_deg, r.gamma_deg, r.theta_dot_dps,
-                        r.normal_accel_fps2, r.tangential_accel_fps2, finite_or_zero(r.cl), finite_or_zero(r.cd),
-                        r.lift_lb, r.drag_lb, r.thrust_lb, r.thrust_alpha_deg, r.throttle, r.altitude_ft,
-                        r.flap_deg, r.weight_lb});
+    json row = {r.segment, r.iteration, r.integration_step};
+    for (double v : {r.time_s, r.distance_ft, r.height_ft, r.airspeed_kt, r.rate_of_climb_fpm, r.theta_deg,
+                     r.alpha_deg, r.gamma_deg, r.theta_dot_dps, r.normal_accel_fps2, r.tangential_accel_fps2, r.cl,
+                     r.cd, r.lift_lb, r.drag_lb, r.thrust_lb, r.thrust_alpha_deg, r.throttle, r.altitude_ft,
+                     r.flap_deg, r.weight_lb})
+      row.push_back(number(v));
+    out_rows.push_back(std::move(row));
   }
   return {{"columns", columns}, {"segments", segment_names}, {"rows", std::move(out_rows)}};
 }

@@ -56,6 +56,11 @@ class LandingRun : PhaseRun<LandingResult, LandingStatus> {
   Next touchdown_to_nosedown();
   Next nosedown_to_stop();
   void summarize();
+  void report_speeds();
+  LandingResult stopped() {
+    report_speeds();
+    return out_;
+  }
   void raise_approach_speed();
 
   const LandingRules& rules_;
@@ -329,12 +334,17 @@ Next LandingRun::nosedown_to_stop() {
   return Next::go_on;
 }
 
-// 350: the summary.
-void LandingRun::summarize() {
+// What is known of the approach, also when a run ends early.
+void LandingRun::report_speeds() {
   out_.approach_speed_kt = approach_fps_ * knots_per_fps;
   out_.stall_speed_kt = s_.stall_speed_fps * knots_per_fps;
-  out_.approach_speed_factor = approach_fps_ / s_.stall_speed_fps;
+  out_.approach_speed_factor = s_.stall_speed_fps > 0.0 ? approach_fps_ / s_.stall_speed_fps : 0.0;
   out_.glide_slope_deg = touchdown_gamma_rad_ * degrees_per_radian;
+}
+
+// 350: the summary.
+void LandingRun::summarize() {
+  report_speeds();
   out_.air_distance_ft = air_distance_ft_;
   out_.air_time_s = air_time_s_;
   out_.nosedown_distance_ft = nosedown_distance_ft_;
@@ -350,16 +360,16 @@ void LandingRun::summarize() {
 LandingResult LandingRun::run() {
   approach_speed();
   for (;;) {
-    if (touchdown() == Next::stop) return out_;
+    if (touchdown() == Next::stop) return stopped();
     out_.climb_rate_available_touchdown_fpm = climb_available(2);
-    if (!check_trim("the touchdown climb")) return out_;
+    if (!check_trim("the touchdown climb")) return stopped();
     const Next next = obstacle();
-    if (next == Next::stop) return out_;
+    if (next == Next::stop) return stopped();
     if (next == Next::go_on) break;
   }
-  if (air_distance() == Next::stop) return out_;
-  if (touchdown_to_nosedown() == Next::stop) return out_;
-  if (nosedown_to_stop() == Next::stop) return out_;
+  if (air_distance() == Next::stop) return stopped();
+  if (touchdown_to_nosedown() == Next::stop) return stopped();
+  if (nosedown_to_stop() == Next::stop) return stopped();
   summarize();
   return out_;
 }

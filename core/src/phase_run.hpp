@@ -1,6 +1,7 @@
 #pragma once
 // What the takeoff and the landing runs share: the model and state of one
 // run, its log, and the way a run fails, steps and checks its trims.
+#include <cmath>
 #include <string>
 
 #include "executive.hpp"
@@ -23,17 +24,27 @@ class PhaseRun {
   }
 
   // Ends the run with `status`, or with deadline_exceeded when that is why.
+  // Only the first failure of a run is reported.
   void fail(Status status, const char* code, std::string message) {
+    if (failed_) return;
+    failed_ = true;
     const bool late = log_.deadline_hit() || log_.past_deadline();
     out_.status = late ? Status::deadline_exceeded : status;
     log_.warn(late ? "DEADLINE_EXCEEDED" : code, Severity::error,
               late ? "the compute deadline passed before the run finished" : std::move(message));
   }
 
-  // One integration step of `segment`, logged; false past the step cap or deadline.
+  // One integration step of `segment`, logged; false past the step cap or
+  // the deadline, or when the state stops being finite numbers (an aircraft
+  // pushed outside anything its tables can say).
   bool step(EomMode mode, int segment) {
     if (!log_.count_step()) return false;
     integration_step(model_, s_, mode);
+    if (!std::isfinite(s_.airspeed_fps) || !std::isfinite(s_.xe_ft) || !std::isfinite(s_.theta_rad)) {
+      fail(Status::integration_limit, "NON_FINITE_STATE",
+           "segment " + std::to_string(segment) + " produced a speed or distance that is not a finite number");
+      return false;
+    }
     log_.row(model_, s_, segment, true);
     return true;
   }
@@ -59,6 +70,7 @@ class PhaseRun {
   Result out_;
   RunLog log_;
   double runway_ft_;
+  bool failed_ = false;
 };
 
 }  // namespace milstol::detail

@@ -54,6 +54,11 @@ class TakeoffRun : PhaseRun<TakeoffResult, TakeoffStatus> {
   Next balance();
   Next ground_run_to_v1();
   void summarize();
+  void report_speeds();
+  TakeoffResult stopped() {
+    report_speeds();
+    return out_;
+  }
 
   const TakeoffRules& rules_;
   double vmca_fps_ = 0, vmcg_fps_ = 0, v1_fps_ = 0, vlof_fps_ = 0, vr_fps_ = 0;
@@ -274,7 +279,7 @@ Next TakeoffRun::acceleration_vr_to_v1() {
            "integrating back from VR never reached V1 (the engine-out aircraft does not accelerate)");
       return Next::stop;
     }
-  } while (s_.airspeed_fps > v1_fps_);
+  } while (s_.airspeed_fps > v1_fps_);  // step() has stopped any non-finite speed
   if (s_.airspeed_fps < v1_fps_) {
     const double dt = s_.step_s * ((s_.airspeed_fps - v1_fps_) / (s_.airspeed_fps - previous_fps));
     s_.time_s -= dt;
@@ -414,14 +419,19 @@ Next TakeoffRun::ground_run_to_v1() {
   return Next::go_on;
 }
 
-// 950: the summary.
-void TakeoffRun::summarize() {
+// What is known of the speeds, also when a run ends early.
+void TakeoffRun::report_speeds() {
   out_.v1_kt = v1_fps_ * knots_per_fps;
   out_.vr_kt = vr_fps_ * knots_per_fps;
   out_.vlof_kt = vlof_fps_ * knots_per_fps;
   out_.vstall_kt = s_.stall_speed_fps * knots_per_fps;
   out_.vmcg_kt = rules_.vmcg_kt;
   out_.vmca_kt = rules_.vmca_kt;
+}
+
+// 950: the summary.
+void TakeoffRun::summarize() {
+  report_speeds();
   out_.continued_distance_ft = seg1_ + seg2_ + seg3_;
   out_.continued_time_s = time1_ + time2_ + time3_;
   out_.aborted_distance_ft = seg1_ + seg5_;
@@ -453,19 +463,19 @@ TakeoffResult TakeoffRun::run() {
     if (log_.past_deadline()) {
       out_.status = TakeoffStatus::deadline_exceeded;
       log_.warn("DEADLINE_EXCEEDED", Severity::error, "the compute deadline passed before the run finished");
-      return out_;
+      return stopped();
     }
-    if (liftoff_to_rotation() == Next::stop) return out_;
+    if (liftoff_to_rotation() == Next::stop) return stopped();
     const Next rotation = finish_rotation();
-    if (rotation == Next::stop) return out_;
+    if (rotation == Next::stop) return stopped();
     if (rotation == Next::retry) continue;
-    if (acceleration_vr_to_v1() == Next::stop) return out_;
-    if (abort_to_stop() == Next::stop) return out_;
+    if (acceleration_vr_to_v1() == Next::stop) return stopped();
+    if (abort_to_stop() == Next::stop) return stopped();
     const Next balanced = balance();
-    if (balanced == Next::stop) return out_;
+    if (balanced == Next::stop) return stopped();
     if (balanced == Next::go_on) break;
   }
-  if (ground_run_to_v1() == Next::stop) return out_;
+  if (ground_run_to_v1() == Next::stop) return stopped();
   summarize();
   return out_;
 }

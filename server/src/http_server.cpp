@@ -114,6 +114,12 @@ HttpServer::HttpServer(const ServerConfig& config, api::Service& service, std::s
   const size_t threads = static_cast<size_t>(config.threads);
   http_->new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
   http_->set_tcp_nodelay(true);
+  // cpp-httplib's default also sets SO_REUSEPORT, which lets a second server
+  // bind the same port and silently take half its connections.
+  http_->set_socket_options([](int sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   http_->set_payload_max_length(config.max_body_bytes);
   http_->set_read_timeout(config.read_timeout);
   http_->set_write_timeout(config.write_timeout);

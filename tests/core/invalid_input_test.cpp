@@ -126,3 +126,21 @@ TEST(Limits, HistoryIsCutAtItsCapWithAWarning) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Unsolvable, AnEngineOutAircraftThatCannotAccelerateEndsWithAStatusAndItsSpeeds) {
+  AircraftDefinition d = reference::sample_aircraft();
+  d.propulsion.scale = 0.7;  // too little thrust with one engine out
+  const auto aircraft = Aircraft::build(d);
+  SolveOptions o;
+  o.record_history = true;
+  const TakeoffResult r = solve_takeoff(*aircraft, reference::sample_conditions(), reference::sample_takeoff_rules(), o);
+  EXPECT_EQ(r.status, TakeoffStatus::integration_limit);
+  EXPECT_EQ(r.warnings.back().code, "NON_FINITE_STATE");
+  EXPECT_EQ(r.vmcg_kt, 65.0);  // what is known is still reported
+  EXPECT_GT(r.vstall_kt, 0.0);
+  for (const HistoryRow& row : r.history) ASSERT_TRUE(std::isfinite(row.airspeed_kt) && std::isfinite(row.distance_ft));
+}
+
+}  // namespace

@@ -17,7 +17,7 @@ struct Warning {
 // One row of Tables 4-8/4-9: a reported condition or an integration step.
 struct HistoryRow {
   int segment = 0;          // the listing's ISEG
-  int iteration = 0;        // balancing iteration (takeoff), approach try (landing)
+  int iteration = 0;        // balancing iteration (takeoff); 0 for the landing
   bool integration_step = false;
   double altitude_ft = 0, flap_deg = 0, weight_lb = 0, airspeed_kt = 0;
   double rate_of_climb_fpm = 0, theta_deg = 0, normal_accel_fps2 = 0, cl = 0;
@@ -29,7 +29,7 @@ struct HistoryRow {
 enum class TakeoffStatus {
   balanced,                   // continued and aborted within 2 ft
   balanced_at_vmcg,           // aborted <= continued at V1 = VMCG: balanced by definition
-  not_balanced,               // 20 balancing iterations without closing to 2 ft
+  not_balanced,               // 21 V1 corrections without closing to 2 ft (the listing's IBAL > 20)
   liftoff_attitude_negative,  // liftoff alpha below wing incidence: no solution
   liftoff_speed_not_found,    // ground contact or VR >= V1 could not be met
   trim_failed,                // a trim could not be solved (singular derivatives)

@@ -17,7 +17,7 @@ struct Problem : std::runtime_error {
         pointer(std::move(json_pointer)) {}
 
   int status;
-  std::string type;     // a slug; the body's "type" is docs/errors.md#<slug>
+  std::string type;     // a slug; the body's "type" is urn:milstol:problem:<slug> (docs/troubleshooting.md)
   std::string title;
   std::string detail;
   std::string pointer;  // "/conditions/weight_lb", empty when not about a field

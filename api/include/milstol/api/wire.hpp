@@ -14,8 +14,8 @@ namespace milstol::api {
 
 using nlohmann::json;
 
-// Each parse_* throws Problem (422, or 400 for a wrong JSON type) naming the
-// field by its JSON pointer under `pointer`.
+// Each parse_* throws Problem (422; 413 for a table longer than the service
+// takes) naming the field by its JSON pointer under `pointer`.
 AircraftDefinition parse_aircraft(const json& j, const std::string& pointer);
 Conditions parse_conditions(const json& j, const std::string& pointer);
 AtmosphereSpec parse_atmosphere(const json& j, const std::string& pointer);
