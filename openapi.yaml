@@ -1891,8 +1891,8 @@ components:
     BadRequestJson:
       description: |
         The body is not JSON (`malformed-json`, also for an empty body), nests
-        deeper than 32 levels (`too-deep`), or ended early or was sent without
-        Content-Length or chunked encoding (`incomplete-body`); or
+        deeper than 32 levels (`too-deep`), or ended before its declared length
+        (`incomplete-body`; a POST with no body at all is `malformed-json`); or
         the HTTP layer refused the request (`http-400`, without `X-Request-Id`).
       headers:
         X-Request-Id:
