@@ -497,6 +497,8 @@ paths:
           $ref: '#/components/responses/InternalError'
         '503':
           $ref: '#/components/responses/Overloaded'
+        '507':
+          $ref: '#/components/responses/StoreTooSmall'
 
   /v1/aircraft/{id}:
     parameters:
@@ -2245,6 +2247,21 @@ components:
                 status: 422
                 title: The input deck could not be read
                 type: urn:milstol:problem:deck-syntax
+    StoreTooSmall:
+      description: The definition is larger than this replica's whole aircraft store (`--aircraft-cache-bytes`), so it could not be kept; send it inline instead, or give the store more room.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    const: urn:milstol:problem:store-too-small
+                  status:
+                    const: 507
     InternalError:
       description: The server failed on this request (a bug); it has been logged with the request id.
       headers:

@@ -64,6 +64,10 @@ std::string result_key(const char* phase, const std::string& aircraft, const std
 // docs/performance.md compares the accounted bytes with the RSS).
 constexpr size_t entry_overhead_bytes = 192;
 
+// What a stored aircraft is charged in its store: its canonical JSON and the
+// tables built from it (about twice the JSON), plus the entry itself.
+size_t footprint_bytes(const StoredAircraft& a) { return a.canonical.size() * 3 + 1024; }
+
 struct Service::Impl {
   explicit Impl(const ServiceConfig& c) : config(c), aircraft(c.aircraft_cache_bytes), results(c.result_cache_bytes) {}
 
@@ -100,7 +104,7 @@ struct Service::Impl {
     } catch (const InvalidInput& e) {
       throw invalid_field(pointer + "/" + e.field(), e.rule());
     }
-    const size_t bytes = stored->canonical.size() * 3 + 1024;  // JSON plus the built tables
+    const size_t bytes = footprint_bytes(*stored);
     const bool inserted = aircraft.insert(id, stored, bytes);
     if (created) *created = inserted;
     return stored;
@@ -237,6 +241,12 @@ Response Service::post_aircraft(std::string_view body) {
   const json j = parse_request_body(body, config_.max_json_depth);
   bool created = false;
   const auto stored = impl_->store(parse_aircraft(j, ""), "", &created);
+  if (!stored->builtin && !impl_->aircraft.contains(stored->id))
+    throw Problem(507, "store-too-small", "The aircraft store cannot hold this definition",
+                  "the definition needs about " + std::to_string(footprint_bytes(*stored)) +
+                      " bytes; this replica's aircraft store holds " +
+                      std::to_string(config_.aircraft_cache_bytes) +
+                      " (MILSTOL_AIRCRAFT_CACHE_BYTES): send it inline with each request instead");
   Response r = json_response(created ? 201 : 200, json{{"id", stored->id},
                                                        {"created", created},
                                                        {"href", "/v1/aircraft/" + stored->id}});

@@ -72,14 +72,37 @@ TEST(Service, ResultCacheHitsAndTheLruBound) {
   EXPECT_EQ(s.takeoff(takeoff_request(130000).dump()).headers.back().second, "miss");  // evicted
 }
 
-TEST(Service, EvictedAircraftIsA404ThatSaysWhatToDo) {
+TEST(Service, AStoreTooSmallForTheDefinitionSaysSo) {
   ServiceConfig config;
   config.aircraft_cache_bytes = 1;  // nothing fits
   Service s(config);
   json definition = to_json(reference::sample_aircraft());
   definition["name"] = "a client's copy";
+  try {
+    s.post_aircraft(definition.dump());
+    FAIL();
+  } catch (const Problem& p) {
+    EXPECT_EQ(p.status, 507);
+    EXPECT_NE(p.detail.find("send it inline"), std::string::npos);
+  }
+  // Inline, the same definition still works.
+  json request = {{"aircraft", definition}, {"conditions", {{"weight_lb", 130000}}}, {"rules", json::object()}};
+  EXPECT_EQ(s.landing(request.dump()).status, 200);
+}
+
+TEST(Service, EvictedAircraftIsA404ThatSaysWhatToDo) {
+  ServiceConfig config;
+  config.aircraft_cache_bytes = 40000;  // about three definitions
+  Service s(config);
+  json definition = to_json(reference::sample_aircraft());
+  definition["name"] = "a client's copy";
   const Response stored = s.post_aircraft(definition.dump());
   const std::string id = json::parse(stored.body)["id"];
+  for (int i = 0; i < 4; ++i) {  // push it out
+    json other = definition;
+    other["name"] = "another " + std::to_string(i);
+    s.post_aircraft(other.dump());
+  }
   try {
     s.get_aircraft(id, "");
     FAIL();
