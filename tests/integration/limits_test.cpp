@@ -3,7 +3,9 @@
 // are in errors_test.cpp and the bad-input catalogue.)
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <future>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "server_process.hpp"
@@ -74,6 +76,35 @@ TEST(Limits, ComputeDeadlineEndsASolveWithAStatusNotAStuckWorker) {
   for (const json& c : answer["cases"]) stopped += c["takeoff"]["status"] == "deadline_exceeded";
   EXPECT_GT(stopped, 0) << "with a 1 ms deadline some solves must be cut short";
   EXPECT_EQ(server.client().Get("/healthz")->status, 200);
+  EXPECT_EQ(server.stop(), 0);
+}
+
+}  // namespace
+
+namespace {
+
+// Connections beyond the worker pool wait their turn (in the listen backlog,
+// until a worker's keep-alive connection closes); none is refused.
+TEST(Limits, ConnectionsBeyondTheWorkerPoolWaitAndAreAllServed) {
+  ServerProcess server({"--threads", "2", "--keep-alive-timeout-s", "1"});
+  // Two clients take both workers and keep their connections open, idle.
+  std::vector<httplib::Client> holders;
+  for (int i = 0; i < 2; ++i) {
+    holders.push_back(server.client());
+    holders.back().set_keep_alive(true);
+    auto r = holders.back().Post("/v1/takeoff", sample_takeoff, "application/json");
+    ASSERT_TRUE(r);
+    ASSERT_EQ(r->status, 200);
+  }
+  // A third connection is served once a worker's keep-alive (1 s) runs out.
+  const auto start = std::chrono::steady_clock::now();
+  auto third = server.client().Post("/v1/takeoff", sample_takeoff, "application/json");
+  const double waited_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_TRUE(third);
+  EXPECT_EQ(third->status, 200);
+  EXPECT_GE(waited_s, 0.5) << "with both workers held, the third connection must wait";
+  EXPECT_LT(waited_s, 5.0);
+  holders.clear();
   EXPECT_EQ(server.stop(), 0);
 }
 
