@@ -241,7 +241,10 @@ Response Service::post_aircraft(std::string_view body) {
   const json j = parse_request_body(body, config_.max_json_depth);
   bool created = false;
   const auto stored = impl_->store(parse_aircraft(j, ""), "", &created);
-  if (!stored->builtin && !impl_->aircraft.contains(stored->id))
+  // Larger than the whole store: it was not kept, and its id would be
+  // unknown on the next request. (Being evicted later by other aircraft is
+  // the normal 404 case.)
+  if (!stored->builtin && footprint_bytes(*stored) > config_.aircraft_cache_bytes)
     throw Problem(507, "store-too-small", "The aircraft store cannot hold this definition",
                   "the definition needs about " + std::to_string(footprint_bytes(*stored)) +
                       " bytes; this replica's aircraft store holds " +

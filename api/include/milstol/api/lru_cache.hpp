@@ -31,11 +31,6 @@ class LruCache {
     return it->second->value;
   }
 
-  bool contains(const std::string& key) const {
-    std::lock_guard lock(mutex_);
-    return index_.count(key) > 0;
-  }
-
   // Inserts or refreshes; returns false when the key was already present.
   // An entry larger than the whole capacity is not kept.
   bool insert(const std::string& key, Pointer value, size_t bytes) {
