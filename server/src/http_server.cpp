@@ -7,6 +7,7 @@
 
 #include <sys/socket.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <random>
@@ -157,16 +158,23 @@ std::string HttpServer::read_body(const httplib::Request& req, const void* reade
     const bool digits = !text.empty() && text.size() <= 18 && text.find_first_not_of("0123456789") == std::string::npos;
     declared = digits ? std::stoull(text) : limit + 1;
   }
+  // A refused chunked body is still read and discarded, up to a bound, before
+  // the 413 goes out: closing with unread data makes the kernel send a reset,
+  // and a client still writing would lose the answer (a lingering close, as
+  // nginx does). Beyond the bound the connection is simply cut.
+  const size_t drain_limit = std::max<size_t>(limit, size_t{1} << 20);
+  size_t drained = 0;
   const bool complete = content_reader([&](const char* data, size_t length) {
-    if (body.size() + length > limit) {
+    if (too_large || body.size() + length > limit) {
       too_large = true;
-      return false;
+      drained += length;
+      return drained <= drain_limit;
     }
     body.append(data, length);
     return true;
   });
-  // Past the limit httplib skips the declared body itself, so the connection
-  // stays usable; a chunked body is cut off by the receiver above.
+  // Past the limit httplib skips a declared body itself, so the connection
+  // stays usable.
   if (too_large || declared > limit) throw too_large_problem();
   if (!complete)
     throw api::Problem(400, "incomplete-body", "The request body could not be read",

@@ -2,6 +2,9 @@
 // the field and the rule.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include <nlohmann/json.hpp>
 
 #include "milstol/api/wire.hpp"
@@ -139,25 +142,32 @@ TEST_F(Errors, UnknownAircraftId) {
 TEST_F(Errors, OversizedBodyWithLengthAndChunked) {
   const std::string big(300000, ' ');
   expect_problem("/v1/takeoff", "{" + big + "}", 413, "");
-  // Chunked: no Content-Length, the server stops reading at its limit.
-  auto c = server_->client();
-  size_t sent = 0;
-  auto r = c.Post(
-      "/v1/takeoff",
-      [&](size_t, httplib::DataSink& sink) {
-        if (sent == 0) sink.write("{", 1);
-        if (sent < 400000) {
-          sink.write(big.data(), 10000);
-          sent += 10000;
-        } else {
-          sink.write("}", 1);
-          sink.done();
-        }
-        return true;
-      },
-      "application/json");
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->status, 413);
+  // Chunked: no Content-Length. The server keeps the body only up to its
+  // limit but drains the rest, so a client still writing reads the 413 rather
+  // than a reset.
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    auto c = server_->client();
+    size_t sent = 0;
+    auto r = c.Post(
+        "/v1/takeoff",
+        [&](size_t, httplib::DataSink& sink) {
+          if (sent == 0) sink.write("{", 1);
+          // A pause past the limit gives a server that stopped reading time
+          // to close, which makes the race a certainty.
+          if (sent == 250000) std::this_thread::sleep_for(std::chrono::milliseconds(30));
+          if (sent < 400000) {
+            sink.write(big.data(), 10000);
+            sent += 10000;
+          } else {
+            sink.write("}", 1);
+            sink.done();
+          }
+          return true;
+        },
+        "application/json");
+    ASSERT_TRUE(r) << "attempt " << attempt << ": " << httplib::to_string(r.error());
+    EXPECT_EQ(r->status, 413);
+  }
 }
 
 TEST_F(Errors, GridTooLarge) {
