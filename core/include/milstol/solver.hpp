@@ -23,10 +23,26 @@ struct SolverLimits {
   size_t max_history_rows = 50000;  // beyond it the history is cut, with a warning
 };
 
+// How the equations are integrated. `faithful` is the 1973 program: Gill's
+// method at the listing's fixed steps, events by linear interpolation, the
+// balance closed to 2 ft. `converged` integrates the same equations with an
+// adaptive, error-controlled Dormand-Prince 5(4) method, finds every event
+// (V1, VR, liftoff, nosedown, stop and the timed switches) by root finding on
+// the integrated state, tightens the trims, and closes the balance to 0.01 ft
+// (docs/method.md, "Converged accuracy").
+enum class Accuracy { faithful, converged };
+
+struct AccuracyOptions {
+  Accuracy mode = Accuracy::faithful;
+  double tolerance = 1e-8;  // converged only: relative local error per step
+  bool operator==(const AccuracyOptions&) const = default;
+};
+
 struct SolveOptions {
   bool record_history = false;
   SolverLimits limits;
   std::optional<std::chrono::steady_clock::time_point> deadline;
+  AccuracyOptions accuracy;
 };
 
 TakeoffResult solve_takeoff(const Aircraft& aircraft, const Conditions& conditions,

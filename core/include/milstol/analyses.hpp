@@ -1,0 +1,163 @@
+#pragma once
+// Planner analyses built on the solver: the heaviest weight a runway takes,
+// how the field length moves with each condition, and chart curves. Every
+// figure comes from solver runs (no formula stands in for the solver); each
+// call is self-contained like the solver's.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "milstol/solver.hpp"
+
+namespace milstol {
+
+// ---- Field-length-limited weight ------------------------------------------
+
+// What a candidate weight must satisfy. A takeoff fits when the run balances
+// (balanced or balanced_at_vmcg), its balanced field length is within the
+// runway available and, when given, its engine-out climb rate at liftoff is
+// at least min_climb_rate_fpm. A landing fits when the run ends `ok` and its
+// total distance is within the landing distance available.
+struct WeightLimitQuery {
+  Conditions conditions;           // weight_lb is ignored: it is what is sought
+  double distance_available_ft = 0;  // takeoff run available, or landing distance available
+  double min_weight_lb = 0, max_weight_lb = 0;  // the aircraft's valid range, searched
+  std::optional<double> min_climb_rate_fpm;      // takeoff only
+  double weight_tolerance_lb = 1.0;              // the search stops when the bracket is this narrow
+};
+
+enum class WeightLimitStatus {
+  found,              // the limit lies inside the range: `binding` says what limits it
+  max_weight_fits,    // the whole range fits: the range's upper end binds
+  none_fits,          // not even min_weight_lb fits: `binding` says why
+  deadline_exceeded,  // the compute deadline ended the search: weight_lb is the best known so far
+};
+
+// What stops a heavier weight. `field_length` and `climb_rate` are the
+// query's limits; the others name the solver status that the next heavier
+// weight ran into (a solver limit such as the liftoff alpha or the balance).
+enum class BindingConstraint {
+  field_length,          // balanced field (or landing distance) reaches the distance available
+  climb_rate,            // engine-out climb rate at liftoff falls below the minimum
+  max_weight,            // the top of the searched range
+  solver_status,         // the heavier weight has no valid solution: see binding_status
+};
+
+struct TakeoffWeightLimit {
+  WeightLimitStatus status = WeightLimitStatus::found;
+  BindingConstraint binding = BindingConstraint::field_length;
+  std::string binding_status;   // with solver_status (or none_fits): the status that stopped it
+  double weight_lb = 0;          // the heaviest weight that fits (0 with none_fits)
+  double next_weight_lb = 0;     // the lightest weight known not to fit (bracket's other end)
+  double next_distance_ft = 0;   // its balanced field length (0 when it had no solution)
+  // True when the field length jumps between the two ends of the final
+  // bracket by more than `jump_threshold_ft` (a 1% raise of the liftoff speed,
+  // or a change of balancing iteration count), so no weight puts the field
+  // within a foot of the runway.
+  bool distance_jumps = false;
+  int solver_runs = 0;
+  std::optional<TakeoffResult> result;  // the run at weight_lb (absent with none_fits)
+};
+
+struct LandingWeightLimit {
+  WeightLimitStatus status = WeightLimitStatus::found;
+  BindingConstraint binding = BindingConstraint::field_length;
+  std::string binding_status;
+  double weight_lb = 0;
+  double next_weight_lb = 0;
+  double next_distance_ft = 0;
+  bool distance_jumps = false;
+  int solver_runs = 0;
+  std::optional<LandingResult> result;
+};
+
+inline constexpr double jump_threshold_ft = 5.0;
+
+// Throws InvalidInput for a bad query (range empty, distance not positive).
+TakeoffWeightLimit takeoff_weight_limit(const Aircraft& aircraft, const WeightLimitQuery& query,
+                                        const TakeoffRules& rules, const SolveOptions& options = {});
+LandingWeightLimit landing_weight_limit(const Aircraft& aircraft, const WeightLimitQuery& query,
+                                        const LandingRules& rules, const SolveOptions& options = {});
+
+// ---- Sensitivities ---------------------------------------------------------
+
+// The steps of the central differences (docs/method.md justifies them: large
+// against the solver's own noise, small against the curvature).
+struct SensitivitySteps {
+  double weight_lb = 1000.0;
+  double altitude_ft = 500.0;
+  double temperature_F = 5.0;
+  double headwind_kt = 2.0;
+};
+
+enum class DifferenceScheme { central, forward };  // forward: second-order one-sided (near a zero headwind)
+
+struct Sensitivity {
+  std::string variable;            // "weight", "runway_altitude", "temperature", "headwind"
+  std::string unit;                // "ft per 1000 lb", "ft per 1000 ft", "ft per deg F", "ft per kt"
+  double value = 0;                // in `unit`
+  double step = 0;                 // in the variable's own unit (lb, ft, deg F, kt)
+  DifferenceScheme scheme = DifferenceScheme::central;
+  bool valid = false;              // every run it needed gave a solution
+  // The runs either side differ in a discrete choice (liftoff speed raises,
+  // the stall or VMCA setting VLOF, balance status): the difference spans a
+  // jump, not a slope.
+  bool spans_jump = false;
+  std::string note;                // why it is not valid, or what jump it spans
+};
+
+struct SensitivityReport {
+  double base_value_ft = 0;        // balanced field length, or total landing distance
+  bool base_valid = false;
+  std::string base_status;
+  std::vector<Sensitivity> sensitivities;  // weight, runway_altitude, temperature, headwind
+  int solver_runs = 0;
+};
+
+// Temperature: the runs use a user temperature of the day's temperature at
+// the runway altitude plus and minus the step (the day's own temperature is
+// the base point; a standard or MIL day is held at its lapse otherwise).
+SensitivityReport takeoff_sensitivities(const Aircraft& aircraft, const Conditions& conditions,
+                                        const TakeoffRules& rules, const SolveOptions& options = {},
+                                        const SensitivitySteps& steps = {});
+SensitivityReport landing_sensitivities(const Aircraft& aircraft, const Conditions& conditions,
+                                        const LandingRules& rules, const SolveOptions& options = {},
+                                        const SensitivitySteps& steps = {});
+
+// ---- Chart data ------------------------------------------------------------
+
+struct ChartRequest {
+  std::vector<double> weights_lb;
+  std::vector<double> runway_altitudes_ft;
+  std::vector<AtmosphereSpec> atmospheres;  // the "temperatures" of the chart
+  double headwind_kt = 0;
+  // When given: the field-limited weight at every altitude x atmosphere.
+  std::optional<double> takeoff_distance_available_ft, landing_distance_available_ft;
+  double min_weight_lb = 0, max_weight_lb = 0;  // the weight-limit search range
+};
+
+struct ChartPoint {
+  double weight_lb = 0;
+  std::optional<TakeoffResult> takeoff;  // summary only (no history)
+  std::optional<LandingResult> landing;
+};
+
+struct ChartCurve {
+  double runway_altitude_ft = 0;
+  AtmosphereSpec atmosphere;
+  std::vector<ChartPoint> points;                      // one per weight, in request order
+  std::optional<TakeoffWeightLimit> takeoff_limit;     // when a distance available was given
+  std::optional<LandingWeightLimit> landing_limit;
+};
+
+// Curves for every altitude x atmosphere (altitude outer), takeoff and/or
+// landing as the rules given say.
+std::vector<ChartCurve> chart_curves(const Aircraft& aircraft, const ChartRequest& request,
+                                     const TakeoffRules* takeoff_rules, const LandingRules* landing_rules,
+                                     const SolveOptions& options = {});
+
+const char* to_string(WeightLimitStatus s);
+const char* to_string(BindingConstraint b);
+const char* to_string(DifferenceScheme s);
+
+}  // namespace milstol
