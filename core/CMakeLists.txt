@@ -1,8 +1,13 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(milstol_core
+  src/adaptive.cpp
   src/aerodynamics.cpp
   src/aircraft.cpp
+  src/analyses/chart.cpp
+  src/analyses/names.cpp
+  src/analyses/sensitivities.cpp
+  src/analyses/weight_limit.cpp
   src/atmosphere.cpp
   src/conditions.cpp
   src/equations_of_motion.cpp

@@ -17,6 +17,8 @@ add_executable(core_tests
   core/configurations_test.cpp
   core/invalid_input_test.cpp
   core/property_test.cpp
+  core/converged_test.cpp
+  core/analyses_test.cpp
 )
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(core_tests PRIVATE milstol_test_support GTest::gtest_main)

@@ -1,4 +1,5 @@
 #include "milstol/conditions.hpp"
+#include "milstol/solver.hpp"
 
 #include "validation.hpp"
 
@@ -50,6 +51,12 @@ void validate(const LandingRules& r) {
   check::within(r.max_sink_rate_fps, 0.0, 100.0, "max_sink_rate_fps");
   check::within(r.vmcg_kt, 0.0, 400.0, "vmcg_kt");
   check::within(r.vmca_kt, 0.0, 400.0, "vmca_kt");
+}
+
+void validate(const AccuracyOptions& a) {
+  if (a.mode != Accuracy::converged) return;
+  check::finite(a.tolerance, "tolerance");
+  if (a.tolerance < 1e-12 || a.tolerance > 1e-3) throw InvalidInput("tolerance", "must be between 1e-12 and 1e-3");
 }
 
 }  // namespace milstol

@@ -71,8 +71,9 @@ void equations_of_motion(const Model& m, FlightState& s, EomMode mode) {
   const bool two_unknowns = mode == EomMode::solve_alpha_throttle;
   const int n = two_unknowns ? 2 : 1;
   const double perturbation[2] = {alpha_perturbation_rad, throttle_perturbation};
-  double tolerance[2] = {normal_tolerance_g, tangential_tolerance_g};
-  if (mode == EomMode::solve_alpha_normal) tolerance[0] = tangential_tolerance_g;
+  const double scale = m.numerics.trim_tolerance_scale;
+  double tolerance[2] = {normal_tolerance_g * scale, tangential_tolerance_g * scale};
+  if (mode == EomMode::solve_alpha_normal) tolerance[0] = tangential_tolerance_g * scale;
   Trim trim;
   for (int evaluations = 0;; ++evaluations) {
     const Residuals r = evaluate(m, s, mode, target_gt, target_gn);

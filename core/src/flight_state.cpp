@@ -20,6 +20,21 @@ Model::Model(const Aircraft& a, const AlphaLimits& limits, double flap, const At
       flap_stencil(a.aero_table().flap_stencil(flap)),
       atmosphere(atm) {}
 
+Numerics Numerics::for_accuracy(const AccuracyOptions& accuracy) {
+  Numerics n;
+  if (accuracy.mode != Accuracy::converged) return n;
+  n.converged = true;
+  n.tolerance = accuracy.tolerance;
+  // Tight enough that the trims and the stall speed contribute nothing the
+  // integration tolerance could see; both iterations converge superlinearly.
+  n.trim_tolerance_scale = 1e-5;
+  n.stall_speed_tolerance = 1e-10;
+  n.min_stall_steps = 40;
+  n.balance_tolerance_ft = 0.01;
+  n.max_balance_iterations = 50;
+  return n;
+}
+
 void set_altitude(const Model& m, FlightState& s, double altitude_ft) {
   s.altitude_ft = altitude_ft;
   if (altitude_ft == s.air_altitude_ft) return;

@@ -6,9 +6,24 @@
 
 #include "milstol/aircraft.hpp"
 #include "milstol/atmosphere.hpp"
+#include "milstol/solver.hpp"
 #include "milstol/tables.hpp"
 
 namespace milstol::detail {
+
+// The numerical settings of a run: the listing's, or tightened for the
+// converged-accuracy mode (docs/method.md, "Converged accuracy").
+struct Numerics {
+  bool converged = false;
+  double tolerance = 0;                // converged: relative local error per step
+  double trim_tolerance_scale = 1.0;   // times AEQFM's 0.0002 g
+  double stall_speed_tolerance = 1e-4;  // TAKEOFF/LANDING's YVTF test
+  int min_stall_steps = 0;             // at least this many Mach iterations allowed
+  double balance_tolerance_ft = 2.0;
+  int max_balance_iterations = 20;
+
+  static Numerics for_accuracy(const AccuracyOptions& accuracy);
+};
 
 // Everything about the aircraft and the phase that stays fixed during a run.
 struct Model {
@@ -26,6 +41,7 @@ struct Model {
   double flap_deg;                  // DFLP
   Stencil flap_stencil;             // LOOK's flap-axis points for DFLP
   AtmosphereSpec atmosphere;        // IATM, TEMF
+  Numerics numerics;
 
   Model(const Aircraft& a, const AlphaLimits& limits, double flap, const AtmosphereSpec& atm);
 };

@@ -1,6 +1,8 @@
 // LANDING: the no-flare landing of section 2.2.2, steps 1-6, following the
 // listing's labels (given in the comments) and its step sizes.
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "equations_of_motion.hpp"
 #include "milstol/constants.hpp"
@@ -54,7 +56,12 @@ class LandingRun : PhaseRun<LandingResult, LandingStatus> {
   Next obstacle();
   Next air_distance();
   Next touchdown_to_nosedown();
+  Next nose_down();
   Next nosedown_to_stop();
+  Next converged_nosedown_to_stop();
+  Next stopped_on_runway();
+  template <typename Passed>
+  void switch_rollout_aids(Passed passed);
   void summarize();
   void report_speeds();
   LandingResult stopped() {
@@ -258,6 +265,14 @@ Next LandingRun::touchdown_to_nosedown() {
   s_.gill_pass = 1;
   s_.airspeed_fps = s_.xe_dot;
   log_.start_segment();
+  if (converged()) {
+    if (advance({Event::Kind::attitude_falls_to_zero}, no_time_limit(), 6) != Advance::event) {
+      fail(LandingStatus::integration_limit, "INTEGRATION_LIMIT", "the nose never came down");
+      return Next::stop;
+    }
+    s_.alpha_rad = model_.wing_incidence_rad;
+    return nose_down();
+  }
   double previous_fps;
   do {
     previous_fps = s_.airspeed_fps;
@@ -275,6 +290,10 @@ Next LandingRun::touchdown_to_nosedown() {
     s_.airspeed_fps = nosedown_fps;
     s_.time_s += dt;
   }
+  return nose_down();
+}
+
+Next LandingRun::nose_down() {
   nosedown_time_s_ = s_.time_s;
   nosedown_distance_ft_ = s_.xe_ft;
   out_.nosedown_speed_kt = s_.airspeed_fps * knots_per_fps;
@@ -297,26 +316,12 @@ Next LandingRun::nosedown_to_stop() {
   s_.xe_dot = s_.airspeed_fps;
   s_.gill_pass = 1;
   log_.start_segment();
+  if (converged()) return converged_nosedown_to_stop();
   double previous_fps;
   do {
     previous_fps = s_.airspeed_fps;
     const double since_touchdown_s = s_.time_s + nosedown_time_s_;
-    if (since_touchdown_s >= rules_.dumper_delay_s) s_.dumpers_on = true;
-    if (since_touchdown_s >= rules_.brake_delay_s) s_.friction = rules_.braking_friction;
-    if (since_touchdown_s >= rules_.reverse_delay_s) s_.reverse_on = true;
-    if (s_.dumpers_on && !dumpers_reported_) {
-      dumpers_reported_ = true;
-      log_.warn("LIFT_DUMPERS_DEPLOYED", Severity::info, "LIFT DUMPERS DEPLOYED");
-    }
-    if (s_.friction == rules_.braking_friction && !brakes_reported_) {
-      brakes_reported_ = true;
-      log_.warn("BRAKES_ON", Severity::info, "BRAKES ON");
-    }
-    if (s_.reverse_on && !reverse_reported_) {
-      reverse_reported_ = true;
-      s_.engine_mode = 1;
-      log_.warn("REVERSE_THRUST_ON", Severity::info, "REVERSE THRUST ON");
-    }
+    switch_rollout_aids([&](double delay_s) { return since_touchdown_s >= delay_s; });
     if (!step(8)) {
       fail(LandingStatus::integration_limit, "INTEGRATION_LIMIT", "the landing roll never stopped");
       return Next::stop;
@@ -327,6 +332,56 @@ Next LandingRun::nosedown_to_stop() {
     s_.xe_ft += (0.5 * (s_.headwind_fps + s_.xe_dot) - s_.headwind_fps) * dt;
     s_.time_s -= dt;
   }
+  return stopped_on_runway();
+}
+
+// Dumpers, brakes and reverse thrust, each once its delay from touchdown has
+// passed (`passed(delay_s)`), reported the first time.
+template <typename Passed>
+void LandingRun::switch_rollout_aids(Passed passed) {
+  if (passed(rules_.dumper_delay_s)) s_.dumpers_on = true;
+  if (passed(rules_.brake_delay_s)) s_.friction = rules_.braking_friction;
+  if (passed(rules_.reverse_delay_s)) s_.reverse_on = true;
+  if (s_.dumpers_on && !dumpers_reported_) {
+    dumpers_reported_ = true;
+    log_.warn("LIFT_DUMPERS_DEPLOYED", Severity::info, "LIFT DUMPERS DEPLOYED");
+  }
+  if (s_.friction == rules_.braking_friction && !brakes_reported_) {
+    brakes_reported_ = true;
+    log_.warn("BRAKES_ON", Severity::info, "BRAKES ON");
+  }
+  if (s_.reverse_on && !reverse_reported_) {
+    reverse_reported_ = true;
+    s_.engine_mode = 1;
+    log_.warn("REVERSE_THRUST_ON", Severity::info, "REVERSE THRUST ON");
+  }
+}
+
+// The same roll with each aid switched at its exact time (segment time
+// delay - nosedown time), the stop found by root finding.
+Next LandingRun::converged_nosedown_to_stop() {
+  const auto passed = [&](double delay_s) { return s_.time_s >= delay_s - nosedown_time_s_; };
+  std::vector<double> switch_times_s;
+  for (double delay_s : {rules_.dumper_delay_s, rules_.brake_delay_s, rules_.reverse_delay_s})
+    if (!passed(delay_s)) switch_times_s.push_back(delay_s - nosedown_time_s_);
+  std::sort(switch_times_s.begin(), switch_times_s.end());
+  const Event stop{Event::Kind::ground_speed_falls_to_zero};
+  switch_rollout_aids(passed);
+  Advance a = Advance::time_limit;
+  for (double at_s : switch_times_s) {
+    if (at_s > s_.time_s) a = advance(stop, at_s, 8);
+    if (a != Advance::time_limit) break;
+    switch_rollout_aids(passed);
+  }
+  if (a == Advance::time_limit) a = advance(stop, no_time_limit(), 8);
+  if (a != Advance::event) {
+    fail(LandingStatus::integration_limit, "INTEGRATION_LIMIT", "the landing roll never stopped");
+    return Next::stop;
+  }
+  return stopped_on_runway();
+}
+
+Next LandingRun::stopped_on_runway() {
   s_.airspeed_fps = s_.headwind_fps;
   s_.qs_lb = half_rho_s(model_, s_) * s_.airspeed_fps * s_.airspeed_fps;
   equations_of_motion(model_, s_, EomMode::ground);
@@ -380,6 +435,7 @@ LandingResult solve_landing(const Aircraft& aircraft, const Conditions& conditio
                             const SolveOptions& options) {
   validate(conditions);
   validate(rules);
+  validate(options.accuracy);
   return LandingRun(aircraft, conditions, rules, options).run();
 }
 

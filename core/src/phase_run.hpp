@@ -2,8 +2,10 @@
 // What the takeoff and the landing runs share: the model and state of one
 // run, its log, and the way a run fails, steps and checks its trims.
 #include <cmath>
+#include <limits>
 #include <string>
 
+#include "adaptive.hpp"
 #include "executive.hpp"
 #include "integration.hpp"
 #include "milstol/solver.hpp"
@@ -20,6 +22,7 @@ class PhaseRun {
         s_(start_run(model_, c)),
         log_(o, out_.warnings, out_.history),
         runway_ft_(c.runway_altitude_ft) {
+    model_.numerics = Numerics::for_accuracy(o.accuracy);
     if (c.headwind_kt < 0.0) log_.warn("TAILWIND", Severity::warning, tailwind_note);
   }
 
@@ -48,6 +51,31 @@ class PhaseRun {
     log_.row(model_, s_, segment, true);
     return true;
   }
+
+  // Converged mode: advance `segment` to the event or the time limit, each
+  // accepted step logged and counted against the step cap and deadline.
+  Advance advance(const Event& event, double time_limit_s, int segment) {
+    struct Observer final : StepObserver {
+      PhaseRun& run;
+      int segment;
+      Observer(PhaseRun& r, int seg) : run(r), segment(seg) {}
+      bool accepted_step() override {
+        if (!run.log_.count_step()) return false;
+        run.log_.row(run.model_, run.s_, segment, true);
+        return true;
+      }
+    } observer(*this, segment);
+    const Advance a = advance_adaptive(model_, s_, event, time_limit_s, observer);
+    if (a == Advance::non_finite)
+      fail(Status::integration_limit, "NON_FINITE_STATE",
+           "segment " + std::to_string(segment) + " produced a speed or distance that is not a finite number");
+    return a;
+  }
+  // The time limit that never comes, in the direction of the current step.
+  double no_time_limit() const {
+    return s_.step_s < 0.0 ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+  }
+  bool converged() const { return model_.numerics.converged; }
 
   // After a trim: a singular one ends the run, one that ran out of
   // evaluations is reported and the run goes on (as the listing did).

@@ -1,5 +1,6 @@
 #include "stall_speed.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "aerodynamics.hpp"
@@ -51,14 +52,14 @@ StallSpeed engine_out_stall_speed(const Model& m, FlightState& s, const StallIte
     s.airspeed_fps = std::sqrt((s.weight_lb - s.gross_thrust_lb * std::sin(stall_thrust_angle)) / (rhos * s.clmax));
     const double error = (guess - s.airspeed_fps) / s.airspeed_fps;  // YVTF
     out.iterations = step;
-    if (std::abs(error) <= 0.0001) {
+    if (std::abs(error) <= m.numerics.stall_speed_tolerance) {
       out.converged = true;
       break;
     }
     if (!std::isfinite(error)) break;
     if (step == 0) dmach = mach - s.airspeed_fps / sound;
     secant.step(dmach, error, mach);
-    if (step + 1 > rules.max_steps) {
+    if (step + 1 > std::max(rules.max_steps, m.numerics.min_stall_steps)) {
       s.airspeed_fps = mach * sound;
       out.iterations = step + 1;
       break;

@@ -20,8 +20,6 @@ constexpr double rotation_step_s = -0.2;      // VLO to VR, backwards
 constexpr double acceleration_step_s = -0.2;  // VR to V1, backwards
 constexpr double abort_step_s = 0.5;          // V1 to stop
 constexpr double ground_run_step_s = 1.0;     // V = 0 to V1
-constexpr double balance_tolerance_ft = 2.0;
-constexpr int max_balance_iterations = 20;
 
 enum class Next { go_on, retry, stop };
 
@@ -51,8 +49,18 @@ class TakeoffRun : PhaseRun<TakeoffResult, TakeoffStatus> {
   Next finish_rotation();
   Next acceleration_vr_to_v1();
   Next abort_to_stop();
+  Next converged_abort_to_stop();
+  Next stopped_after_abort();
+  void idle_after_reaction() { s_.throttle = 0.0; }
+  void brake_after_delay() {
+    s_.friction = rules_.braking_friction;
+    s_.reverse_on = true;
+    s_.engine_mode = 2;
+    s_.dumpers_on = true;
+  }
   Next balance();
   Next ground_run_to_v1();
+  Next reached_v1();
   void summarize();
   void report_speeds();
   TakeoffResult stopped() {
@@ -180,6 +188,17 @@ Next TakeoffRun::integrate_rotation() {
   s_.step_s = rotation_step_s;
   s_.gill_pass = 1;
   log_.start_segment();
+  if (converged()) {
+    if (advance({Event::Kind::attitude_falls_to_zero}, no_time_limit(), 4) != Advance::event) {
+      fail(TakeoffStatus::integration_limit, "INTEGRATION_LIMIT", "the rotation segment did not end");
+      return Next::stop;
+    }
+    rotation_back_s_ = 0.0;
+    vr_fps_ = s_.airspeed_fps;
+    s_.alpha_rad = model_.wing_incidence_rad;
+    s_.theta_rad = 0.0;
+    return Next::go_on;
+  }
   double previous_fps;
   for (;;) {
     previous_fps = s_.airspeed_fps;
@@ -257,7 +276,7 @@ Next TakeoffRun::finish_rotation() {
 
 // 670-690: from VR backwards to the engine failure speed V1, engine out.
 Next TakeoffRun::acceleration_vr_to_v1() {
-  if (std::abs(vr_fps_ - v1_fps_) <= 1.0) {
+  if (converged() ? vr_fps_ <= v1_fps_ : std::abs(vr_fps_ - v1_fps_) <= 1.0) {
     seg3_ = time3_ = 0.0;  // the listing skips the segment (docs/method.md)
     return Next::go_on;
   }
@@ -271,6 +290,18 @@ Next TakeoffRun::acceleration_vr_to_v1() {
   s_.gill_pass = 1;
   s_.airspeed_fps = vr_fps_;
   log_.start_segment();
+  if (converged()) {
+    if (advance({Event::Kind::airspeed_falls_to, v1_fps_}, no_time_limit(), 6) != Advance::event) {
+      fail(TakeoffStatus::integration_limit, "INTEGRATION_LIMIT",
+           "integrating back from VR never reached V1 (the engine-out aircraft does not accelerate)");
+      return Next::stop;
+    }
+    s_.airspeed_fps = v1_fps_;
+    seg3_ = -s_.xe_ft;
+    time3_ = -s_.time_s;
+    condition_row(7);
+    return Next::go_on;
+  }
   double previous_fps;
   do {
     previous_fps = s_.airspeed_fps;
@@ -306,16 +337,12 @@ Next TakeoffRun::abort_to_stop() {
   s_.gill_pass = 1;
   s_.airspeed_fps = v1_fps_;
   log_.start_segment();
+  if (converged()) return converged_abort_to_stop();
   double previous_fps;
   do {
     previous_fps = s_.airspeed_fps;
-    if (s_.time_s + 0.1 * s_.step_s >= rules_.reaction_time_s) s_.throttle = 0.0;
-    if (s_.time_s + 0.1 * s_.step_s >= rules_.reaction_time_s + rules_.braking_delay_s) {
-      s_.friction = rules_.braking_friction;
-      s_.reverse_on = true;
-      s_.engine_mode = 2;
-      s_.dumpers_on = true;
-    }
+    if (s_.time_s + 0.1 * s_.step_s >= rules_.reaction_time_s) idle_after_reaction();
+    if (s_.time_s + 0.1 * s_.step_s >= rules_.reaction_time_s + rules_.braking_delay_s) brake_after_delay();
     if (!step(EomMode::ground, 8)) {
       fail(TakeoffStatus::integration_limit, "INTEGRATION_LIMIT", "the aborted takeoff never stopped");
       return Next::stop;
@@ -326,11 +353,38 @@ Next TakeoffRun::abort_to_stop() {
     s_.xe_ft += (0.5 * (s_.headwind_fps + s_.xe_dot) - s_.headwind_fps) * dt;
     s_.time_s -= dt;
   }
+  return stopped_after_abort();
+}
+
+Next TakeoffRun::stopped_after_abort() {
   s_.airspeed_fps = s_.headwind_fps;
   seg5_ = s_.xe_ft;
   time5_ = s_.time_s;
   condition_row(9);
   return Next::go_on;
+}
+
+// The same run with the switches at their exact times: full thrust until the
+// reaction time, idle until the braking delay has passed, then brakes.
+Next TakeoffRun::converged_abort_to_stop() {
+  const Event stop{Event::Kind::ground_speed_falls_to_zero};
+  const double idle_at_s = rules_.reaction_time_s;
+  const double brakes_at_s = rules_.reaction_time_s + rules_.braking_delay_s;
+  Advance a = Advance::time_limit;
+  if (idle_at_s > 0.0) a = advance(stop, idle_at_s, 8);
+  if (a == Advance::time_limit) {
+    idle_after_reaction();
+    if (brakes_at_s > s_.time_s) a = advance(stop, brakes_at_s, 8);
+  }
+  if (a == Advance::time_limit) {
+    brake_after_delay();
+    a = advance(stop, no_time_limit(), 8);
+  }
+  if (a != Advance::event) {
+    fail(TakeoffStatus::integration_limit, "INTEGRATION_LIMIT", "the aborted takeoff never stopped");
+    return Next::stop;
+  }
+  return stopped_after_abort();
 }
 
 // 750-795: balance the continued (VLO to V1) and aborted (V1 to stop)
@@ -339,9 +393,9 @@ Next TakeoffRun::balance() {
   const double continued = seg2_ + seg3_;
   if (continued <= seg5_ && ibal_ == 0) {
     out_.status = TakeoffStatus::balanced_at_vmcg;
-  } else if (std::abs(continued - seg5_) <= balance_tolerance_ft) {
+  } else if (std::abs(continued - seg5_) <= model_.numerics.balance_tolerance_ft) {
     out_.status = TakeoffStatus::balanced;
-  } else if (ibal_ > max_balance_iterations) {
+  } else if (ibal_ > model_.numerics.max_balance_iterations) {
     out_.status = TakeoffStatus::not_balanced;
     log_.warn("FIELD_NOT_BALANCED", Severity::error,
               "FIELD NOT BALANCED after " + std::to_string(ibal_) + " iterations: continued and aborted differ by " +
@@ -399,6 +453,14 @@ Next TakeoffRun::ground_run_to_v1() {
   s_.pitch_rate_rps = 0.0;
   s_.gill_pass = 1;
   log_.start_segment();
+  if (converged()) {
+    if (advance({Event::Kind::airspeed_rises_to, v1_fps_}, no_time_limit(), 10) != Advance::event) {
+      fail(TakeoffStatus::integration_limit, "INTEGRATION_LIMIT", "the ground run never reached V1");
+      return Next::stop;
+    }
+    s_.airspeed_fps = v1_fps_;
+    return reached_v1();
+  }
   double previous_fps;
   do {
     previous_fps = s_.airspeed_fps;
@@ -413,6 +475,10 @@ Next TakeoffRun::ground_run_to_v1() {
     s_.time_s += dt;
     s_.airspeed_fps = v1_fps_;
   }
+  return reached_v1();
+}
+
+Next TakeoffRun::reached_v1() {
   seg1_ = s_.xe_ft;
   time1_ = s_.time_s;
   condition_row(11);
@@ -486,6 +552,7 @@ TakeoffResult solve_takeoff(const Aircraft& aircraft, const Conditions& conditio
                             const SolveOptions& options) {
   validate(conditions);
   validate(rules);
+  validate(options.accuracy);
   return TakeoffRun(aircraft, conditions, rules, options).run();
 }
 

@@ -96,7 +96,8 @@ struct Sensitivity {
   std::string variable;            // "weight", "runway_altitude", "temperature", "headwind"
   std::string unit;                // "ft per 1000 lb", "ft per 1000 ft", "ft per deg F", "ft per kt"
   double value = 0;                // in `unit`
-  double step = 0;                 // in the variable's own unit (lb, ft, deg F, kt)
+  double step = 0;                 // in the variable's own unit (lb, ft, deg F, kt); negative when
+                                   // a one-sided difference looks down (at the top of the valid range)
   DifferenceScheme scheme = DifferenceScheme::central;
   bool valid = false;              // every run it needed gave a solution
   // The runs either side differ in a discrete choice (liftoff speed raises,

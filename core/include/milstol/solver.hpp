@@ -38,6 +38,9 @@ struct AccuracyOptions {
   bool operator==(const AccuracyOptions&) const = default;
 };
 
+// Throws InvalidInput ("tolerance") unless 1e-12 <= tolerance <= 1e-3.
+void validate(const AccuracyOptions& accuracy);
+
 struct SolveOptions {
   bool record_history = false;
   SolverLimits limits;

@@ -1,0 +1,33 @@
+#include "milstol/analyses.hpp"
+
+namespace milstol {
+
+const char* to_string(WeightLimitStatus s) {
+  switch (s) {
+    case WeightLimitStatus::found: return "found";
+    case WeightLimitStatus::max_weight_fits: return "max_weight_fits";
+    case WeightLimitStatus::none_fits: return "none_fits";
+    case WeightLimitStatus::deadline_exceeded: return "deadline_exceeded";
+  }
+  return "unknown";
+}
+
+const char* to_string(BindingConstraint b) {
+  switch (b) {
+    case BindingConstraint::field_length: return "field_length";
+    case BindingConstraint::climb_rate: return "climb_rate";
+    case BindingConstraint::max_weight: return "max_weight";
+    case BindingConstraint::solver_status: return "solver_status";
+  }
+  return "unknown";
+}
+
+const char* to_string(DifferenceScheme s) {
+  switch (s) {
+    case DifferenceScheme::central: return "central";
+    case DifferenceScheme::forward: return "forward";
+  }
+  return "unknown";
+}
+
+}  // namespace milstol
