@@ -41,6 +41,28 @@ void SampleLanding(benchmark::State& state) {
 }
 BENCHMARK(SampleLanding)->Unit(benchmark::kMicrosecond);
 
+SolveOptions converged() {
+  SolveOptions o;
+  o.accuracy.mode = Accuracy::converged;  // the default tolerance, 1e-8
+  return o;
+}
+
+void SampleTakeoffConverged(benchmark::State& state) {
+  const Conditions c = reference::sample_conditions();
+  const TakeoffRules r = reference::sample_takeoff_rules();
+  const SolveOptions o = converged();
+  for (auto _ : state) benchmark::DoNotOptimize(solve_takeoff(sample(), c, r, o).balanced_field_length_ft);
+}
+BENCHMARK(SampleTakeoffConverged)->Unit(benchmark::kMicrosecond);
+
+void SampleLandingConverged(benchmark::State& state) {
+  const Conditions c = reference::sample_conditions();
+  const LandingRules r = reference::sample_landing_rules();
+  const SolveOptions o = converged();
+  for (auto _ : state) benchmark::DoNotOptimize(solve_landing(sample(), c, r, o).total_distance_ft);
+}
+BENCHMARK(SampleLandingConverged)->Unit(benchmark::kMicrosecond);
+
 void EquationsOfMotionOnTheGround(benchmark::State& state) {
   const detail::Model m(sample(), sample().definition().takeoff_limits, 25.0, {DayType::hot});
   detail::FlightState s;
