@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "equations_of_motion.hpp"
+#include "integration.hpp"
 
 namespace milstol::detail {
 namespace {
@@ -44,13 +44,7 @@ Vec rates(const Model& m, FlightState& s, const Vec& y, double t) {
   s.ze_dot = y[3];
   s.theta_rad = y[4];
   s.time_s = t;
-  s.gamma_rad = (s.xe_dot == 0.0) ? 0.0 : std::atan(s.ze_dot / s.xe_dot);
-  const double v_squared = s.xe_dot * s.xe_dot + s.ze_dot * s.ze_dot;
-  s.airspeed_fps = std::sqrt(v_squared);
-  s.alpha_rad = s.theta_rad - s.gamma_rad + m.wing_incidence_rad;
-  set_altitude(m, s, s.altitude_ft);
-  s.qs_lb = half_rho_s(m, s) * v_squared;
-  equations_of_motion(m, s, EomMode::ground);
+  evaluate_at_state(m, s, EomMode::ground);
   const bool height = s.integrate == Integrate::with_height;
   const bool attitude = s.integrate != Integrate::speed_distance;
   return {s.xe_dot - s.headwind_fps, s.ax_fps2, height ? s.ze_dot : 0.0, height ? s.az_fps2 : 0.0,

@@ -7,16 +7,20 @@
 
 namespace milstol::detail {
 
+void evaluate_at_state(const Model& m, FlightState& s, EomMode mode) {
+  s.gamma_rad = (s.xe_dot == 0.0) ? 0.0 : std::atan(s.ze_dot / s.xe_dot);
+  const double v_squared = s.xe_dot * s.xe_dot + s.ze_dot * s.ze_dot;
+  s.airspeed_fps = std::sqrt(v_squared);
+  s.alpha_rad = s.theta_rad - s.gamma_rad + m.wing_incidence_rad;
+  set_altitude(m, s, s.altitude_ft);
+  s.qs_lb = half_rho_s(m, s) * v_squared;
+  equations_of_motion(m, s, mode);
+}
+
 void integration_step(const Model& m, FlightState& s, EomMode mode) {
   for (;;) {
     const int pass = s.gill_pass;
-    s.gamma_rad = (s.xe_dot == 0.0) ? 0.0 : std::atan(s.ze_dot / s.xe_dot);
-    const double v_squared = s.xe_dot * s.xe_dot + s.ze_dot * s.ze_dot;
-    s.airspeed_fps = std::sqrt(v_squared);
-    s.alpha_rad = s.theta_rad - s.gamma_rad + m.wing_incidence_rad;
-    set_altitude(m, s, s.altitude_ft);
-    s.qs_lb = half_rho_s(m, s) * v_squared;
-    equations_of_motion(m, s, mode);
+    evaluate_at_state(m, s, mode);
     const double xe_accel = s.ax_fps2, ze_accel = s.az_fps2;
     if (pass == 1 || pass == 2 || pass == 4) s.time_s += 0.5 * s.step_s;
     const double ground_speed = s.xe_dot - s.headwind_fps;
