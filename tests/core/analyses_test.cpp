@@ -11,47 +11,22 @@
 #include "milstol/analyses.hpp"
 #include "milstol/errors.hpp"
 #include "milstol/reference_case.hpp"
+#include "random_cases.hpp"
 
 using namespace milstol;
+using fixtures::balanced;
+using fixtures::Draw;
+using fixtures::random_conditions;
 
 namespace {
-
-// Uniform in [lo, hi) from mt19937's own output, the same on every platform.
-class Draw {
- public:
-  explicit Draw(uint32_t seed) : rng_(seed) {}
-  double operator()(double lo, double hi) { return lo + (hi - lo) * (rng_() / 4294967296.0); }
-
- private:
-  std::mt19937 rng_;
-};
-
-Conditions random_conditions(Draw& d) {
-  Conditions c;
-  c.weight_lb = d(105000, 150000);
-  c.runway_altitude_ft = d(0, 8000);
-  c.headwind_kt = d(0, 20);
-  c.atmosphere = {DayType::user_temperature, d(40, 110)};
-  return c;
-}
-
-bool balanced(const TakeoffResult& r) {
-  return r.status == TakeoffStatus::balanced || r.status == TakeoffStatus::balanced_at_vmcg;
-}
 
 class AnalysesFixture : public ::testing::Test {
  protected:
   std::shared_ptr<const Aircraft> aircraft = Aircraft::build(reference::sample_aircraft());
   TakeoffRules takeoff_rules = reference::sample_takeoff_rules();
   LandingRules landing_rules = reference::sample_landing_rules();
-  // As in property_test.cpp: with VMCA out of the way the liftoff speed
-  // follows the stall speed, and the field grows with altitude and heat.
-  TakeoffRules stall_rules = [] {
-    TakeoffRules r = reference::sample_takeoff_rules();
-    r.vmca_kt = 0;
-    r.vmcg_kt = 40;
-    return r;
-  }();
+  // The liftoff speed set by the stall: the field grows with altitude and heat.
+  TakeoffRules stall_rules = fixtures::stall_set_liftoff_rules();
 
   static WeightLimitQuery query(double altitude_ft, DayType day, double available_ft) {
     WeightLimitQuery q;
@@ -251,7 +226,8 @@ TEST_F(AnalysesWeightLimit, InvalidQueriesNameTheField) {
   EXPECT_THROW(landing_weight_limit(*aircraft, q, landing_rules), InvalidInput);
 }
 
-const Sensitivity& find(const SensitivityReport& report, const std::string& variable) {
+// By value: several tests look up a sensitivity of a temporary report.
+Sensitivity find(const SensitivityReport& report, const std::string& variable) {
   for (const Sensitivity& s : report.sensitivities)
     if (s.variable == variable) return s;
   throw std::logic_error("no sensitivity " + variable);
@@ -272,22 +248,40 @@ TEST_F(AnalysesSensitivities, ReportsTheFourVariablesInOrderWithUnits) {
   EXPECT_EQ(r.base_status, "balanced");
   EXPECT_EQ(r.base_value_ft, solve_takeoff(*aircraft, reference::sample_conditions(), takeoff_rules)
                                  .balanced_field_length_ft);
-  EXPECT_EQ(r.solver_runs, 9);  // base, 2 x 3 central, 2 forward (the base serves as f0)
+  // base, 2 x 3 central, the temperature's own base (a MIL hot day lapses,
+  // the temperature is held), 2 forward (the base serves as f0)
+  EXPECT_EQ(r.solver_runs, 10);
 }
 
-// The signs of property_test.cpp, over seeded random conditions; points
-// whose difference spans a discrete jump are skipped, and must be few.
+// The signs of property_test.cpp, over seeded random conditions. A central
+// difference that spans a discrete jump gives way to the one-sided one on
+// the side clear of it, which must agree in sign too; only differences with
+// changes on both sides (not valid) and second-order one-sided ones that span
+// a jump (flagged) are skipped, and must be few.
 TEST_F(AnalysesSensitivities, AgreeInSignWithTheProperties) {
   Draw d(21);
   constexpr int cases = 30;
-  int jumps = 0, checked = 0;
+  int skipped = 0, one_sided = 0, checked = 0;
   auto expect_sign = [&](const Sensitivity& s, int sign, int i) {
     ++checked;
-    EXPECT_TRUE(s.valid) << s.variable << " " << i << ": " << s.note;
-    if (s.spans_jump) {
-      ++jumps;
-      EXPECT_FALSE(s.note.empty());
+    SCOPED_TRACE(::testing::Message() << s.variable << " " << i << ": " << s.note);
+    if (s.spans_jump && !s.valid) {
+      ++skipped;
+      EXPECT_EQ(s.note, "discrete changes on both sides within the step: use a smaller step");
+      EXPECT_EQ(s.value, 0);
       return;
+    }
+    EXPECT_TRUE(s.valid);
+    if (s.spans_jump) {
+      EXPECT_FALSE(s.note.empty());
+      EXPECT_NE(s.scheme, DifferenceScheme::central);
+      if (s.jump_ft == 0) {  // a second-order forward difference across a jump: only flagged
+        ++skipped;
+        return;
+      }
+      ++one_sided;
+      EXPECT_NE(s.note.find("the slope is the " + std::string(to_string(s.scheme)) + " difference"),
+                std::string::npos);
     }
     EXPECT_GT(sign * s.value, 0) << s.variable << " " << i;
   };
@@ -303,7 +297,137 @@ TEST_F(AnalysesSensitivities, AgreeInSignWithTheProperties) {
     expect_sign(find(landing, "weight"), +1, i);
     expect_sign(find(landing, "headwind"), -1, i);
   }
-  EXPECT_LT(jumps, checked / 5) << jumps << " of " << checked;
+  EXPECT_GE(one_sided, 1);
+  EXPECT_LT(skipped, checked / 10) << skipped << " of " << checked;
+}
+
+// In faithful mode the sample case sits just above two 1% raises of the
+// liftoff speed (one by weight, one by altitude and temperature). Each
+// central difference spans one: the slope is the one-sided difference on the
+// side clear of it, the solver's own figures differenced by hand, and the
+// jump is told apart. While VMCA sets the liftoff speed, thinner air shortens
+// the field between the raises (docs/method.md, "What the 1973 model leaves
+// out").
+TEST_F(AnalysesSensitivities, AtTheSampleCaseTheSlopesLookAwayFromTheLiftoffSpeedRaises) {
+  const Conditions c = reference::sample_conditions();
+  auto field = [&](auto change) {
+    Conditions x = c;
+    change(x);
+    return solve_takeoff(*aircraft, x, takeoff_rules).balanced_field_length_ft;
+  };
+  auto weight = [&](double lb) { return field([&](Conditions& x) { x.weight_lb = lb; }); };
+  auto altitude = [&](double ft) { return field([&](Conditions& x) { x.runway_altitude_ft = ft; }); };
+  const double t0 = atmosphere(c.runway_altitude_ft, c.atmosphere).temperature_F;
+  auto temperature = [&](double F) {
+    return field([&](Conditions& x) { x.atmosphere = {DayType::user_temperature, F}; });
+  };
+  const double f0 = weight(c.weight_lb);
+  const SensitivityReport r = takeoff_sensitivities(*aircraft, c, takeoff_rules);
+  EXPECT_EQ(r.base_value_ft, f0);
+
+  // Weight: the raise lies between 134,000 and 135,000 lb.
+  const Sensitivity& w = find(r, "weight");
+  EXPECT_TRUE(w.valid);
+  EXPECT_TRUE(w.spans_jump);
+  EXPECT_EQ(w.scheme, DifferenceScheme::forward);
+  EXPECT_EQ(w.step, 1000);
+  const double w_rise = weight(136000) - f0;
+  EXPECT_EQ(w.value, w_rise / 1000 * 1000);
+  EXPECT_GT(w.value, 0);
+  EXPECT_EQ(w.jump_ft, (f0 - weight(134000)) - w_rise);
+  EXPECT_GT(w.jump_ft, 20);
+  EXPECT_EQ(w.note.rfind("a 1% raise of the liftoff speed lies between 134000 and 135000 lb (+", 0), 0u) << w.note;
+  EXPECT_NE(w.note.find("the slope is the forward difference"), std::string::npos) << w.note;
+
+  // Temperature about the day's 2,500 ft temperature, held: the raise lies
+  // below it.
+  const Sensitivity& t = find(r, "temperature");
+  EXPECT_TRUE(t.valid);
+  EXPECT_TRUE(t.spans_jump);
+  EXPECT_EQ(t.scheme, DifferenceScheme::forward);
+  const double t_base = temperature(t0), t_rise = temperature(t0 + 5) - t_base;
+  EXPECT_EQ(t.value, t_rise / 5 * 1);
+  EXPECT_LT(t.value, 0);
+  EXPECT_EQ(t.jump_ft, (t_base - temperature(t0 - 5)) - t_rise);
+  EXPECT_GT(t.jump_ft, 20);
+  EXPECT_EQ(t.note.rfind("a 1% raise of the liftoff speed lies between ", 0), 0u) << t.note;
+  EXPECT_NE(t.note.find(" deg F (+"), std::string::npos) << t.note;
+
+  // Altitude: a raise lies on each side of 2,500 ft within 500 ft (2,000 and
+  // 3,000 ft took one raise fewer and one more), so no slope at that step...
+  const Sensitivity& a = find(r, "runway_altitude");
+  EXPECT_FALSE(a.valid);
+  EXPECT_TRUE(a.spans_jump);
+  EXPECT_EQ(a.value, 0);
+  EXPECT_EQ(a.jump_ft, 0);
+  EXPECT_EQ(a.note, "discrete changes on both sides within the step: use a smaller step");
+
+  // ... and at 250 ft the raise below 2,500 ft is told apart and the slope
+  // above it is negative.
+  SensitivitySteps fine;
+  fine.altitude_ft = 250;
+  const Sensitivity& a250 = find(takeoff_sensitivities(*aircraft, c, takeoff_rules, {}, fine), "runway_altitude");
+  EXPECT_TRUE(a250.valid);
+  EXPECT_TRUE(a250.spans_jump);
+  EXPECT_EQ(a250.scheme, DifferenceScheme::forward);
+  EXPECT_EQ(a250.step, 250);
+  const double a_rise = altitude(2750) - f0;
+  EXPECT_EQ(a250.value, a_rise / 250 * 1000);
+  EXPECT_LT(a250.value, 0);
+  EXPECT_EQ(a250.jump_ft, (f0 - altitude(2250)) - a_rise);
+  EXPECT_GT(a250.jump_ft, 20);
+  EXPECT_EQ(a250.note.rfind("a 1% raise of the liftoff speed lies between 2250 and 2500 ft (+", 0), 0u)
+      << a250.note;
+
+  // The headwind keeps its second-order forward difference from zero.
+  const Sensitivity& hw = find(r, "headwind");
+  EXPECT_TRUE(hw.valid);
+  EXPECT_FALSE(hw.spans_jump);
+  EXPECT_EQ(hw.jump_ft, 0);
+}
+
+// With the raise above the point the slope is the backward difference.
+TEST_F(AnalysesSensitivities, ARaiseAboveThePointGivesTheBackwardDifference) {
+  Conditions c = reference::sample_conditions();
+  auto weight = [&](double lb) {
+    Conditions x = c;
+    x.weight_lb = lb;
+    return solve_takeoff(*aircraft, x, takeoff_rules).balanced_field_length_ft;
+  };
+  c.weight_lb = 136000;  // the next raise lies between 136,000 and 137,000 lb
+  const Sensitivity& w = find(takeoff_sensitivities(*aircraft, c, takeoff_rules), "weight");
+  EXPECT_TRUE(w.valid);
+  EXPECT_TRUE(w.spans_jump);
+  EXPECT_EQ(w.scheme, DifferenceScheme::backward);
+  EXPECT_STREQ(to_string(w.scheme), "backward");
+  EXPECT_EQ(w.step, 1000);
+  const double f0 = weight(136000), rise = f0 - weight(135000);
+  EXPECT_EQ(w.value, rise / 1000 * 1000);
+  EXPECT_GT(w.value, 0);
+  EXPECT_EQ(w.jump_ft, weight(137000) - (f0 + rise));
+  EXPECT_GT(w.jump_ft, 20);
+  EXPECT_EQ(w.note.rfind("a 1% raise of the liftoff speed lies between 136000 and 137000 lb (+", 0), 0u) << w.note;
+  EXPECT_NE(w.note.find("the slope is the backward difference"), std::string::npos) << w.note;
+}
+
+// Clear of the raises the central difference stands, with no jump.
+TEST_F(AnalysesSensitivities, ClearOfTheRaisesTheDifferenceIsCentral) {
+  Conditions c = reference::sample_conditions();
+  c.weight_lb = 135500;  // 134,500 to 136,500 lb would span two raises; 134,500 to 136,000 none
+  SensitivitySteps steps;
+  steps.weight_lb = 500;
+  const Sensitivity& w = find(takeoff_sensitivities(*aircraft, c, takeoff_rules, {}, steps), "weight");
+  EXPECT_TRUE(w.valid);
+  EXPECT_FALSE(w.spans_jump);
+  EXPECT_EQ(w.scheme, DifferenceScheme::central);
+  EXPECT_EQ(w.jump_ft, 0);
+  EXPECT_TRUE(w.note.empty());
+  auto weight = [&](double lb) {
+    Conditions x = c;
+    x.weight_lb = lb;
+    return solve_takeoff(*aircraft, x, takeoff_rules).balanced_field_length_ft;
+  };
+  EXPECT_EQ(w.value, (weight(136000) - weight(135000)) / 1000 * 1000);
 }
 
 // The central differences are the solver's own figures: a matrix over the

@@ -3,15 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdint>
-#include <random>
 
 #include "milstol/errors.hpp"
 #include "milstol/reference_case.hpp"
 #include "milstol/solver.hpp"
+#include "random_cases.hpp"
 #include "test_aircraft.hpp"
 
 using namespace milstol;
+using fixtures::balanced;
 
 namespace {
 
@@ -20,10 +20,6 @@ SolveOptions converged(double tolerance, bool history = false) {
   o.accuracy = {Accuracy::converged, tolerance};
   o.record_history = history;
   return o;
-}
-
-bool balanced(const TakeoffResult& r) {
-  return r.status == TakeoffStatus::balanced || r.status == TakeoffStatus::balanced_at_vmcg;
 }
 
 class Converged : public ::testing::Test {
@@ -54,20 +50,15 @@ TEST_F(Converged, TighteningTheToleranceTenfoldMovesTheSampleByLessThanATenthOfA
   }
 }
 
-// Uniform in [lo, hi) from mt19937's own output, the same on every platform.
-double draw(std::mt19937& rng, double lo, double hi) { return lo + (hi - lo) * (rng() / 4294967296.0); }
-
 TEST_F(Converged, TighteningTenfoldMovesLessThanATenthOfAFootOverRandomCases) {
-  std::mt19937 rng(11);
-  TakeoffRules stall_rules = takeoff_rules;  // the liftoff speed set by the stall speed
-  stall_rules.vmca_kt = 0;
-  stall_rules.vmcg_kt = 40;
+  fixtures::Draw draw(11);
+  const TakeoffRules stall_rules = fixtures::stall_set_liftoff_rules();
   for (int i = 0; i < 24; ++i) {
     Conditions c;
-    c.weight_lb = draw(rng, 100000, 160000);
-    c.runway_altitude_ft = draw(rng, 0, 8000);
-    c.headwind_kt = draw(rng, 0, 20);
-    c.atmosphere = {DayType::user_temperature, draw(rng, 30, 115)};
+    c.weight_lb = draw(100000, 160000);
+    c.runway_altitude_ft = draw(0, 8000);
+    c.headwind_kt = draw(0, 20);
+    c.atmosphere = {DayType::user_temperature, draw(30, 115)};
     const TakeoffRules& rules = i % 2 ? stall_rules : takeoff_rules;
     const TakeoffResult t = solve_takeoff(*aircraft, c, rules, converged(1e-8));
     const TakeoffResult tight = solve_takeoff(*aircraft, c, rules, converged(1e-9));

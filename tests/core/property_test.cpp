@@ -8,49 +8,21 @@
 
 #include "milstol/reference_case.hpp"
 #include "milstol/solver.hpp"
+#include "random_cases.hpp"
 
 using namespace milstol;
+using fixtures::balanced;
+using fixtures::Draw;
+using fixtures::random_conditions;
 
 namespace {
-
-// Uniform in [lo, hi) from mt19937's own output, the same on every platform.
-class Draw {
- public:
-  explicit Draw(uint32_t seed) : rng_(seed) {}
-  double operator()(double lo, double hi) { return lo + (hi - lo) * (rng_() / 4294967296.0); }
-
- private:
-  std::mt19937 rng_;
-};
-
-Conditions random_conditions(Draw& d) {
-  Conditions c;
-  c.weight_lb = d(105000, 150000);
-  c.runway_altitude_ft = d(0, 8000);
-  c.headwind_kt = d(0, 20);
-  c.atmosphere = {DayType::user_temperature, d(40, 110)};
-  return c;
-}
-
-bool balanced(const TakeoffResult& r) {
-  return r.status == TakeoffStatus::balanced || r.status == TakeoffStatus::balanced_at_vmcg;
-}
 
 class Properties : public ::testing::Test {
  protected:
   std::shared_ptr<const Aircraft> aircraft = Aircraft::build(reference::sample_aircraft());
   TakeoffRules sample_rules = reference::sample_takeoff_rules();
   LandingRules landing_rules = reference::sample_landing_rules();
-  // With VMCA out of the way the liftoff speed follows the stall speed, which
-  // scales with density as a real aircraft's does. Under the sample's VMCA
-  // (a true airspeed, and thrust tables that do not lapse) thinner air only
-  // removes drag: docs/method.md, "What the 1973 model leaves out".
-  TakeoffRules stall_rules = [] {
-    TakeoffRules r = reference::sample_takeoff_rules();
-    r.vmca_kt = 0;
-    r.vmcg_kt = 40;
-    return r;
-  }();
+  TakeoffRules stall_rules = fixtures::stall_set_liftoff_rules();
   double field(const Conditions& c, const TakeoffRules& r) {
     const TakeoffResult t = solve_takeoff(*aircraft, c, r);
     EXPECT_TRUE(balanced(t)) << to_string(t.status);

@@ -90,20 +90,39 @@ struct SensitivitySteps {
   double headwind_kt = 2.0;
 };
 
-enum class DifferenceScheme { central, forward };  // forward: second-order one-sided (near a zero headwind)
+// central:  (f(x+h) - f(x-h)) / 2h, the default.
+// forward:  one-sided, looking up from x. Second order, (-3f(x) + 4f(x+h) -
+//           f(x+2h)) / 2h, near a zero headwind or at the bottom of the valid
+//           range (looking down, with a negative step, at its top); first
+//           order, (f(x+h) - f(x)) / h, when a discrete change lies between
+//           x-h and x (spans_jump, jump_ft and note say so).
+// backward: first order, (f(x) - f(x-h)) / h, when a discrete change lies
+//           between x and x+h.
+enum class DifferenceScheme { central, forward, backward };
 
 struct Sensitivity {
   std::string variable;            // "weight", "runway_altitude", "temperature", "headwind"
   std::string unit;                // "ft per 1000 lb", "ft per 1000 ft", "ft per deg F", "ft per kt"
   double value = 0;                // in `unit`
   double step = 0;                 // in the variable's own unit (lb, ft, deg F, kt); negative when
-                                   // a one-sided difference looks down (at the top of the valid range)
+                                   // the second-order forward difference looks down (at the top
+                                   // of the valid range); positive with the backward scheme
   DifferenceScheme scheme = DifferenceScheme::central;
   bool valid = false;              // every run it needed gave a solution
-  // The runs either side differ in a discrete choice (liftoff speed raises,
-  // the stall or VMCA setting VLOF, balance status): the difference spans a
-  // jump, not a slope.
+  // The runs within the step differ in a discrete choice (liftoff or
+  // approach speed raises, the stall or VMCA setting VLOF, balance status,
+  // glide slope reset). When the central difference spans one and exactly
+  // one side shares the base run's choices, `value` is the first-order
+  // difference on that side (scheme forward or backward) and `jump_ft` the
+  // size of the change; when both sides differ, `valid` is false. When a
+  // second-order forward difference spans one it is only flagged (its value
+  // spans the jump, and jump_ft stays 0).
   bool spans_jump = false;
+  // The field length's change across the located discrete change, in the
+  // direction of increasing variable, beyond what the reported slope
+  // accounts for: f(x+h) - (f(x) + slope h) for a change above x,
+  // f(x) - (f(x-h) + slope h) for one below. 0 when none was located.
+  double jump_ft = 0;
   std::string note;                // why it is not valid, or what jump it spans
 };
 

@@ -26,6 +26,7 @@ const char* to_string(DifferenceScheme s) {
   switch (s) {
     case DifferenceScheme::central: return "central";
     case DifferenceScheme::forward: return "forward";
+    case DifferenceScheme::backward: return "backward";
   }
   return "unknown";
 }

@@ -4,6 +4,7 @@
 // landing.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 
@@ -43,18 +44,37 @@ inline Reading read(const LandingResult& r) {
 // took a different number of raises.
 inline constexpr double speed_raise_gap = 0.005;
 
-// The discrete choice two runs differ in ("" when none): a difference across
-// it measures a jump, not a slope.
+inline std::string fixed3(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", x);
+  return buf;
+}
+
+// How a speed factor moves from the lower run to the upper one: "a 1% raise
+// of the liftoff speed", "2 1% raises ...", "a 1% lowering ..." (a change that
+// is not whole percents, as the VR correction makes, gives the factors).
+inline std::string speed_change(double lower, double upper, const char* speed) {
+  const double d = upper - lower;
+  const long n = std::lround(std::abs(d) * 100.0);
+  const char* way = d > 0 ? "raise" : "lowering";
+  if (n >= 1 && std::abs(std::abs(d) - n / 100.0) < 0.001)
+    return (n == 1 ? std::string("a 1% ") + way : std::to_string(n) + " 1% " + way + "s") + " of the " + speed;
+  return std::string("a ") + way + " of the " + speed + " (factor " + fixed3(lower) + " to " + fixed3(upper) + ")";
+}
+
+// The discrete choice the run at the lower value `a` and the one at the
+// upper value `b` differ in, worded from `a` to `b` ("" when none): a
+// difference across it measures a jump, not a slope.
 inline std::string discrete_change(const TakeoffResult& a, const TakeoffResult& b) {
   if (a.status != b.status)
-    return std::string("status ") + to_string(a.status) + " vs " + to_string(b.status);
+    return std::string("a change of status from ") + to_string(a.status) + " to " + to_string(b.status);
   if (a.liftoff_speed_set_by_stall != b.liftoff_speed_set_by_stall)
-    return "liftoff speed set by the stall speed on one side, by VMCA on the other";
+    return a.liftoff_speed_set_by_stall ? "a switch of the liftoff speed from the stall speed to VMCA"
+                                        : "a switch of the liftoff speed from VMCA to the stall speed";
   if (std::abs(a.liftoff_speed_factor - b.liftoff_speed_factor) >= speed_raise_gap)
-    return "liftoff speed factor " + std::to_string(a.liftoff_speed_factor) + " vs " +
-           std::to_string(b.liftoff_speed_factor);
+    return speed_change(a.liftoff_speed_factor, b.liftoff_speed_factor, "liftoff speed");
   if (std::abs(a.balance_iterations - b.balance_iterations) > 1)
-    return "balance iterations " + std::to_string(a.balance_iterations) + " vs " +
+    return "a change of the balance iterations from " + std::to_string(a.balance_iterations) + " to " +
            std::to_string(b.balance_iterations);
   return "";
 }
@@ -65,11 +85,11 @@ inline bool glide_slope_reset(const LandingResult& r) {
 
 inline std::string discrete_change(const LandingResult& a, const LandingResult& b) {
   if (a.status != b.status)
-    return std::string("status ") + to_string(a.status) + " vs " + to_string(b.status);
+    return std::string("a change of status from ") + to_string(a.status) + " to " + to_string(b.status);
   if (std::abs(a.approach_speed_factor - b.approach_speed_factor) >= speed_raise_gap)
-    return "approach speed factor " + std::to_string(a.approach_speed_factor) + " vs " +
-           std::to_string(b.approach_speed_factor);
-  if (glide_slope_reset(a) != glide_slope_reset(b)) return "glide slope reset on one side only";
+    return speed_change(a.approach_speed_factor, b.approach_speed_factor, "approach speed");
+  if (glide_slope_reset(a) != glide_slope_reset(b))
+    return glide_slope_reset(b) ? "the onset of the glide slope reset" : "the end of the glide slope reset";
   return "";
 }
 

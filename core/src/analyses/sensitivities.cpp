@@ -1,5 +1,6 @@
 // Sensitivities by differences of solver runs, written once for both phases.
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@ namespace {
 struct Axis {
   const char* variable;
   const char* unit;
+  const char* own_unit;  // the variable's own unit, for the notes
   double per_unit;  // the derivative is reported per this many of the variable's units
   double step;
   Conditions base;  // the point differenced about
@@ -34,11 +36,23 @@ bool admissible(const Conditions& c) {
   }
 }
 
-std::string text(double x) {
-  std::string s = std::to_string(x);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') s.pop_back();
+// Up to `decimals` decimals, trailing zeros dropped.
+std::string text(double x, int decimals = 2) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+  std::string s = buf;
+  if (s.find('.') != std::string::npos) {
+    s.erase(s.find_last_not_of('0') + 1);
+    if (s.back() == '.') s.pop_back();
+  }
+  if (s == "-0") s = "0";
   return s;
+}
+
+std::string signed_ft(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%+.1f ft", x);
+  return buf;
 }
 
 void append(std::string& note, const std::string& more) {
@@ -81,13 +95,13 @@ SensitivityReport sensitivities(const Aircraft& aircraft, const Conditions& cond
   constexpr double no_floor = -std::numeric_limits<double>::infinity();
 
   const Axis axes[] = {
-      {"weight", "ft per 1000 lb", 1000.0, steps.weight_lb, conditions, true, conditions.weight_lb, no_floor,
+      {"weight", "ft per 1000 lb", "lb", 1000.0, steps.weight_lb, conditions, true, conditions.weight_lb, no_floor,
        [](Conditions c, double x) { c.weight_lb = x; return c; }},
-      {"runway_altitude", "ft per 1000 ft", 1000.0, steps.altitude_ft, conditions, true,
+      {"runway_altitude", "ft per 1000 ft", "ft", 1000.0, steps.altitude_ft, conditions, true,
        conditions.runway_altitude_ft, no_floor, [](Conditions c, double x) { c.runway_altitude_ft = x; return c; }},
-      {"temperature", "ft per deg F", 1.0, steps.temperature_F, at_t0, user_day, t0_F, no_floor,
+      {"temperature", "ft per deg F", "deg F", 1.0, steps.temperature_F, at_t0, user_day, t0_F, no_floor,
        [](Conditions c, double x) { c.atmosphere.temperature_F = x; return c; }},
-      {"headwind", "ft per kt", 1.0, steps.headwind_kt, conditions, true, conditions.headwind_kt, 0.0,
+      {"headwind", "ft per kt", "kt", 1.0, steps.headwind_kt, conditions, true, conditions.headwind_kt, 0.0,
        [](Conditions c, double x) { c.headwind_kt = x; return c; }},
   };
 
@@ -98,24 +112,60 @@ SensitivityReport sensitivities(const Aircraft& aircraft, const Conditions& cond
     s.step = axis.step;
     const double h = axis.step, x0 = axis.x0;
     auto ok = [&](double x) { return admissible(axis.at(axis.base, x)); };
-    // Offsets (in steps) of the runs and their weights in the difference.
-    std::vector<double> offsets, weights;
-    double signed_h = h;
+    // A run's distance, or (once for each run) a note that it has none.
+    auto solved = [&](const Result& r, double x) {
+      const detail::Reading reading = detail::read(r);
+      if (!reading.solved) append(s.note, "the run at " + s.variable + " " + text(x) + " ended " + reading.status);
+      return reading.solved;
+    };
+    auto f = [](const Result& r) { return detail::read(r).distance_ft; };
+
     if (x0 - h >= axis.central_floor && ok(x0 - h) && ok(x0 + h)) {
-      offsets = {-1, 1};
-      weights = {-1, 1};
-    } else if (ok(x0 + h) && ok(x0 + 2 * h)) {
+      // Central, unless a discrete change lies within the step: each side is
+      // compared with the run at x0, and a side that shares its choices gives
+      // a one-sided slope.
+      const Result lo = run(axis.at(axis.base, x0 - h));
+      const Result hi = run(axis.at(axis.base, x0 + h));
+      const Result mid = axis.base_is_the_run ? base : run(axis.at(axis.base, x0));
+      const bool lo_ok = solved(lo, x0 - h), mid_ok = solved(mid, x0), hi_ok = solved(hi, x0 + h);
+      s.valid = lo_ok && mid_ok && hi_ok;
+      if (!s.valid) {
+        report.sensitivities.push_back(std::move(s));
+        continue;
+      }
+      const std::string below = detail::discrete_change(lo, mid), above = detail::discrete_change(mid, hi);
+      if (below.empty() && above.empty()) {
+        s.value = (f(hi) - f(lo)) / (2 * h) * axis.per_unit;
+      } else if (!below.empty() && !above.empty()) {
+        s.spans_jump = true;
+        s.valid = false;
+        s.note = "discrete changes on both sides within the step: use a smaller step";
+      } else {
+        s.spans_jump = true;
+        const bool up = below.empty();  // the change is above x0: the slope looks down
+        s.scheme = up ? DifferenceScheme::backward : DifferenceScheme::forward;
+        const double rise = up ? f(mid) - f(lo) : f(hi) - f(mid);  // slope x h
+        s.value = rise / h * axis.per_unit;
+        s.jump_ft = (up ? f(hi) - f(mid) : f(mid) - f(lo)) - rise;
+        s.note = (up ? above : below) + " lies between " + text(up ? x0 : x0 - h) + " and " +
+                 text(up ? x0 + h : x0) + " " + axis.own_unit + " (" + signed_ft(s.jump_ft) +
+                 "); the slope is the " + to_string(s.scheme) + " difference";
+      }
+      report.sensitivities.push_back(std::move(s));
+      continue;
+    }
+
+    // Second-order one-sided: near a zero headwind, or at an end of the
+    // valid range. A discrete change within it is only flagged.
+    double signed_h = h;
+    if (ok(x0 + h) && ok(x0 + 2 * h)) {
       s.scheme = DifferenceScheme::forward;
-      offsets = {0, 1, 2};
-      weights = {-3, 4, -1};
     } else if (x0 - 2 * h >= axis.central_floor && ok(x0 - h) && ok(x0 - 2 * h)) {
       // At the top of the range: the one-sided difference looks down, which
       // the negative step says.
       s.scheme = DifferenceScheme::forward;
       signed_h = -h;
       s.step = -h;
-      offsets = {0, 1, 2};
-      weights = {-3, 4, -1};
     } else {
       s.note = "no step of " + text(h) + " either side of " + text(x0) + " stays within the valid range";
       report.sensitivities.push_back(std::move(s));
@@ -124,26 +174,20 @@ SensitivityReport sensitivities(const Aircraft& aircraft, const Conditions& cond
 
     std::vector<Result> runs;
     s.valid = true;
-    for (double k : offsets) {
+    for (int k = 0; k <= 2; ++k) {
       const double x = x0 + k * signed_h;
       runs.push_back(k == 0 && axis.base_is_the_run ? base : run(axis.at(axis.base, x)));
-      const detail::Reading r = detail::read(runs.back());
-      if (!r.solved) {
-        s.valid = false;
-        append(s.note, "the run at " + s.variable + " " + text(x) + " ended " + r.status);
-      }
+      if (!solved(runs.back(), x)) s.valid = false;
     }
     for (size_t i = 1; i < runs.size(); ++i) {
-      const std::string change = detail::discrete_change(runs[i - 1], runs[i]);
+      // Worded from the lower value to the upper one.
+      const std::string change = signed_h > 0 ? detail::discrete_change(runs[i - 1], runs[i])
+                                              : detail::discrete_change(runs[i], runs[i - 1]);
       if (change.empty()) continue;
       s.spans_jump = true;
       append(s.note, "spans a jump: " + change);
     }
-    if (s.valid) {
-      double sum = 0;
-      for (size_t i = 0; i < runs.size(); ++i) sum += weights[i] * detail::read(runs[i]).distance_ft;
-      s.value = sum / (2 * signed_h) * axis.per_unit;
-    }
+    if (s.valid) s.value = (-3 * f(runs[0]) + 4 * f(runs[1]) - f(runs[2])) / (2 * signed_h) * axis.per_unit;
     report.sensitivities.push_back(std::move(s));
   }
   return report;
