@@ -22,6 +22,11 @@ info:
       with `422 unknown-field`, so a misspelling never silently becomes a default.
       A `null` number, string or array is taken as absent (the default applies);
       a `null` object is a `422 wrong-type`.
+    - Every run integrates the equations as the 1973 program did
+      (`"accuracy": {"mode": "faithful"}`, the default) unless the request asks
+      for `{"mode": "converged", "tolerance": 1e-8}` (an adaptive, error-controlled
+      integration of the same equations; the `Accuracy` schema). Every route that
+      solves takes `accuracy`, caches by it and echoes it.
     - Response objects may gain fields in later versions; clients should ignore
       fields they do not know.
     - JSON bodies are sent as `application/json` (any `+json` type, no
@@ -53,14 +58,14 @@ info:
     Every error is an RFC 9457 `application/problem+json` body whose `type` is
     `urn:milstol:problem:<slug>`; `pointer` (a JSON pointer into the request body)
     names the offending field where there is one, and `line` the input deck's line
-    for deck errors. Slugs: `malformed-json`, `too-deep`, `incomplete-body`
-    (400); `unknown-aircraft`, `not-found` (404); `method-not-allowed` (405, with
-    `Allow`); `body-too-large`, `too-large` (413); `unsupported-media-type` (415);
-    `wrong-type`, `invalid-field`, `unknown-field`, `grid-too-large`,
-    `deck-syntax` (422); `internal` (500); `overloaded` (503, with `Retry-After`);
-    and `http-<status>` for what the HTTP layer refuses before a route runs (a
-    malformed request or a header over 8 KiB: `http-400`; a URI over 8 KiB:
-    `http-414`).
+    for deck errors. Slugs: `malformed-json`, `too-deep`, `incomplete-body`,
+    `invalid-query` (400); `unknown-aircraft`, `not-found` (404);
+    `method-not-allowed` (405, with `Allow`); `body-too-large`, `too-large` (413);
+    `unsupported-media-type` (415); `wrong-type`, `invalid-field`,
+    `unknown-field`, `grid-too-large`, `deck-syntax` (422); `internal` (500);
+    `overloaded` (503, with `Retry-After`); and `http-<status>` for what the HTTP
+    layer refuses before a route runs (a malformed request or a header over 8 KiB:
+    `http-400`; a URI over 8 KiB: `http-414`).
 
     A path that is not in this document answers `404 not-found`
     (`#/components/responses/NoSuchRoute`); a path that is, with a method it does
@@ -70,10 +75,11 @@ info:
     ## Limits (defaults; each is a server option)
 
     Request body 8 MiB (`--max-body-bytes`); JSON nesting 32 levels; 2000 cases
-    per matrix or deck (`--max-grid-cases`); 1000 values per matrix axis, 20
-    atmospheres; aerodynamic table axes 64 breakpoints, coefficient tables 40000
-    values, propulsion tables 256 values; aircraft name 200 characters; compute
-    time 5 s per request (`--compute-deadline-ms`; a run cut short returns status
+    per matrix, deck or chart (`--max-grid-cases`; a chart's weight limit counts
+    as 30 cases); 1000 values per matrix or chart axis, 20 atmospheres;
+    aerodynamic table axes 64 breakpoints, coefficient tables 40000 values,
+    propulsion tables 256 values; aircraft name 200 characters; compute time 5 s
+    per request (`--compute-deadline-ms`; a run cut short returns status
     `deadline_exceeded`); 512 requests in flight (`--max-in-flight`) before `503`.
   contact:
     name: MILSTOL maintainers
@@ -86,6 +92,8 @@ tags:
     description: Aircraft definitions, stored by content hash.
   - name: performance
     description: Takeoff, landing and matrix runs.
+  - name: analyses
+    description: Planner analyses built on the solver runs - the field-length-limited weight, sensitivities, chart curves.
   - name: decks
     description: Original 1973 namelist input decks.
   - name: operations
@@ -750,6 +758,258 @@ paths:
         '503':
           $ref: '#/components/responses/Overloaded'
 
+  /v1/aircraft/{id}/takeoff/weight-limit:
+    parameters:
+      - $ref: '#/components/parameters/AircraftId'
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      tags: [analyses]
+      operationId: takeoffWeightLimitById
+      summary: The heaviest takeoff weight a runway takes, for a stored aircraft
+      description: As `POST /v1/takeoff/weight-limit`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/TakeoffWeightLimitByIdRequest'
+            examples:
+              sample:
+                summary: POST /v1/aircraft/milstol-1973-sample/takeoff/weight-limit
+                value:
+                  conditions:
+                    atmosphere:
+                      day: hot
+                    runway_altitude_ft: 2500
+                  max_weight_lb: 200000
+                  min_weight_lb: 100000
+                  rules:
+                    vmca_kt: 85
+                    vmcg_kt: 65
+                  runway_length_available_ft: 2500
+      responses:
+        '200':
+          $ref: '#/components/responses/TakeoffWeightLimitOk'
+        '400':
+          $ref: '#/components/responses/BadRequestJson'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedJson'
+        '422':
+          $ref: '#/components/responses/UnprocessableJson'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/aircraft/{id}/landing/weight-limit:
+    parameters:
+      - $ref: '#/components/parameters/AircraftId'
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      tags: [analyses]
+      operationId: landingWeightLimitById
+      summary: The heaviest landing weight a landing distance takes, for a stored aircraft
+      description: As `POST /v1/landing/weight-limit`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/LandingWeightLimitByIdRequest'
+            examples:
+              sample:
+                summary: POST /v1/aircraft/milstol-1973-sample/landing/weight-limit
+                value:
+                  conditions:
+                    atmosphere:
+                      day: hot
+                    runway_altitude_ft: 2500
+                  landing_distance_available_ft: 1400
+                  max_weight_lb: 200000
+                  min_weight_lb: 100000
+                  rules:
+                    flap_deg: 50
+                    max_sink_rate_fps: 12
+      responses:
+        '200':
+          $ref: '#/components/responses/LandingWeightLimitOk'
+        '400':
+          $ref: '#/components/responses/BadRequestJson'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedJson'
+        '422':
+          $ref: '#/components/responses/UnprocessableJson'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/aircraft/{id}/takeoff/sensitivities:
+    parameters:
+      - $ref: '#/components/parameters/AircraftId'
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      tags: [analyses]
+      operationId: takeoffSensitivitiesById
+      summary: How the balanced field length moves with weight, altitude, temperature and wind, for a stored aircraft
+      description: As `POST /v1/takeoff/sensitivities`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/TakeoffSensitivitiesByIdRequest'
+            examples:
+              sample:
+                summary: POST /v1/aircraft/milstol-1973-sample/takeoff/sensitivities
+                value:
+                  conditions:
+                    atmosphere:
+                      day: hot
+                    runway_altitude_ft: 2500
+                    weight_lb: 135000
+                  rules:
+                    vmca_kt: 85
+                    vmcg_kt: 65
+      responses:
+        '200':
+          $ref: '#/components/responses/TakeoffSensitivitiesOk'
+        '400':
+          $ref: '#/components/responses/BadRequestJson'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedJson'
+        '422':
+          $ref: '#/components/responses/UnprocessableJson'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/aircraft/{id}/landing/sensitivities:
+    parameters:
+      - $ref: '#/components/parameters/AircraftId'
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      tags: [analyses]
+      operationId: landingSensitivitiesById
+      summary: How the landing distance moves with weight, altitude, temperature and wind, for a stored aircraft
+      description: As `POST /v1/landing/sensitivities`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/LandingSensitivitiesByIdRequest'
+            examples:
+              sample:
+                summary: POST /v1/aircraft/milstol-1973-sample/landing/sensitivities
+                value:
+                  conditions:
+                    atmosphere:
+                      day: hot
+                    runway_altitude_ft: 2500
+                    weight_lb: 135000
+                  rules:
+                    flap_deg: 50
+                    max_sink_rate_fps: 12
+      responses:
+        '200':
+          $ref: '#/components/responses/LandingSensitivitiesOk'
+        '400':
+          $ref: '#/components/responses/BadRequestJson'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedJson'
+        '422':
+          $ref: '#/components/responses/UnprocessableJson'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/aircraft/{id}/charts:
+    parameters:
+      - $ref: '#/components/parameters/AircraftId'
+      - $ref: '#/components/parameters/RequestId'
+      - $ref: '#/components/parameters/ChartFormat'
+      - $ref: '#/components/parameters/ChartTable'
+      - $ref: '#/components/parameters/ChartAccept'
+    post:
+      tags: [analyses]
+      operationId: chartsById
+      summary: Chart curves, as JSON or CSV, for a stored aircraft
+      description: As `POST /v1/charts`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/ChartsByIdRequest'
+            examples:
+              sample:
+                summary: POST /v1/aircraft/milstol-1973-sample/charts
+                value:
+                  atmospheres:
+                  - day: hot
+                  landing_distance_available_ft: 1400
+                  landing_rules:
+                    flap_deg: 50
+                    max_sink_rate_fps: 12
+                  max_weight_lb: 200000
+                  min_weight_lb: 100000
+                  runway_altitudes_ft:
+                  - 0
+                  - 2500
+                  runway_length_available_ft: 2500
+                  takeoff_rules:
+                    vmca_kt: 85
+                    vmcg_kt: 65
+                  weights_lb:
+                  - 125000
+                  - 135000
+      responses:
+        '200':
+          $ref: '#/components/responses/ChartsOk'
+        '400':
+          $ref: '#/components/responses/BadRequestCharts'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedJson'
+        '422':
+          $ref: '#/components/responses/UnprocessableCharts'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
   /v1/takeoff:
     parameters:
       - $ref: '#/components/parameters/RequestId'
@@ -918,6 +1178,305 @@ paths:
           $ref: '#/components/responses/UnsupportedJson'
         '422':
           $ref: '#/components/responses/UnprocessableMatrix'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/takeoff/weight-limit:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      tags: [analyses]
+      operationId: takeoffWeightLimit
+      summary: The heaviest takeoff weight a runway takes
+      description: |
+        Finds the field-length-limited takeoff weight: the heaviest weight in
+        `min_weight_lb` to `max_weight_lb` whose takeoff balances (`balanced` or
+        `balanced_at_vmcg`) with a balanced field length within
+        `runway_length_available_ft` and, when `min_climb_rate_fpm` is given, an
+        engine-out climb rate at liftoff of at least that. The search brackets the
+        limit with solver runs (a safeguarded secant search; every figure is a
+        solver run's) until the bracket is `weight_tolerance_lb` wide or the
+        lighter end is within 0.25 ft of the runway. `weight_limit` says what
+        binds, the bracket's other end, and whether the field length jumps across
+        the bracket (a 1% raise of the liftoff speed: then no weight balances
+        within a foot of the runway); `result` is the takeoff at the weight found,
+        with its history when `options` asks. Cached like a takeoff (`X-Cache`).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/TakeoffWeightLimitRequest'
+            examples:
+              sample:
+                summary: The sample aircraft on a 2500 ft runway (docs/examples/sample-takeoff-weight-limit.json)
+                value:
+                  aircraft_id: milstol-1973-sample
+                  conditions:
+                    atmosphere:
+                      day: hot
+                    runway_altitude_ft: 2500
+                  max_weight_lb: 200000
+                  min_weight_lb: 100000
+                  rules:
+                    vmca_kt: 85
+                    vmcg_kt: 65
+                  runway_length_available_ft: 2500
+      responses:
+        '200':
+          $ref: '#/components/responses/TakeoffWeightLimitOk'
+        '400':
+          $ref: '#/components/responses/BadRequestJson'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedJson'
+        '422':
+          $ref: '#/components/responses/UnprocessableJson'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/landing/weight-limit:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      tags: [analyses]
+      operationId: landingWeightLimit
+      summary: The heaviest landing weight a landing distance takes
+      description: |
+        As `POST /v1/takeoff/weight-limit` for the landing: the heaviest weight in
+        the range whose landing ends `ok` with a total distance (over the obstacle
+        to the stop) within `landing_distance_available_ft`. `rules` may be omitted.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/LandingWeightLimitRequest'
+            examples:
+              sample:
+                summary: The sample aircraft with 1400 ft to land in (docs/examples/sample-landing-weight-limit.json)
+                value:
+                  aircraft_id: milstol-1973-sample
+                  conditions:
+                    atmosphere:
+                      day: hot
+                    runway_altitude_ft: 2500
+                  landing_distance_available_ft: 1400
+                  max_weight_lb: 200000
+                  min_weight_lb: 100000
+                  rules:
+                    flap_deg: 50
+                    max_sink_rate_fps: 12
+      responses:
+        '200':
+          $ref: '#/components/responses/LandingWeightLimitOk'
+        '400':
+          $ref: '#/components/responses/BadRequestJson'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedJson'
+        '422':
+          $ref: '#/components/responses/UnprocessableJson'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/takeoff/sensitivities:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      tags: [analyses]
+      operationId: takeoffSensitivities
+      summary: How the balanced field length moves with weight, altitude, temperature and wind
+      description: |
+        The derivatives of the balanced field length with respect to the weight,
+        the runway altitude, the temperature and the headwind at the conditions
+        given, each by a difference of solver runs (no formula stands in for the
+        solver): central, `(f(x+h) - f(x-h)) / 2h`, by default; a second-order
+        one-sided difference (`forward`) from a zero headwind or at an end of the
+        valid range; a first-order one-sided difference (`forward` or `backward`)
+        on the side that shares the base run's discrete choices when a liftoff
+        speed raise, a switch of what sets the liftoff speed, or a change of status
+        lies within the step (`spans_jump`, `jump_ft` and `note` say so). The
+        temperature is differenced about the day's temperature at the runway
+        altitude, held as a user temperature. The body is that of `POST
+        /v1/takeoff` (without `options`) plus optional `steps` and `accuracy`.
+        Cached (`X-Cache`).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/TakeoffSensitivitiesRequest'
+            examples:
+              sample:
+                summary: The report's sample case (docs/examples/sample-takeoff.json, as for /v1/takeoff)
+                value:
+                  aircraft_id: milstol-1973-sample
+                  conditions:
+                    atmosphere:
+                      day: hot
+                    runway_altitude_ft: 2500
+                    weight_lb: 135000
+                  rules:
+                    vmca_kt: 85
+                    vmcg_kt: 65
+      responses:
+        '200':
+          $ref: '#/components/responses/TakeoffSensitivitiesOk'
+        '400':
+          $ref: '#/components/responses/BadRequestJson'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedJson'
+        '422':
+          $ref: '#/components/responses/UnprocessableJson'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/landing/sensitivities:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      tags: [analyses]
+      operationId: landingSensitivities
+      summary: How the landing distance moves with weight, altitude, temperature and wind
+      description: As `POST /v1/takeoff/sensitivities` for the total landing distance; the body is that of `POST /v1/landing` (without `options`) plus optional `steps` and `accuracy`.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/LandingSensitivitiesRequest'
+            examples:
+              sample:
+                summary: The report's sample case (docs/examples/sample-landing.json, as for /v1/landing)
+                value:
+                  aircraft_id: milstol-1973-sample
+                  conditions:
+                    atmosphere:
+                      day: hot
+                    runway_altitude_ft: 2500
+                    weight_lb: 135000
+                  rules:
+                    flap_deg: 50
+                    max_sink_rate_fps: 12
+      responses:
+        '200':
+          $ref: '#/components/responses/LandingSensitivitiesOk'
+        '400':
+          $ref: '#/components/responses/BadRequestJson'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedJson'
+        '422':
+          $ref: '#/components/responses/UnprocessableJson'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/charts:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+      - $ref: '#/components/parameters/ChartFormat'
+      - $ref: '#/components/parameters/ChartTable'
+      - $ref: '#/components/parameters/ChartAccept'
+    post:
+      tags: [analyses]
+      operationId: charts
+      summary: Chart curves, as JSON or CSV
+      description: |
+        The data of performance charts: a curve for every runway altitude x
+        atmosphere (altitude outer), each with a summary of the takeoff and/or the
+        landing at every weight (as `POST /v1/takeoff` and `POST /v1/landing` give
+        them, without history) and, when a distance available is given, the
+        field-length-limited weight of that curve (as `POST /v1/takeoff/weight-limit`
+        and `POST /v1/landing/weight-limit` give it). `takeoff_rules` and
+        `landing_rules` select the phases. Curves are solved in parallel and
+        cached one by one (`X-Cache-Hits` counts the curves from the cache); the
+        answer does not depend on how many threads shared the work.
+
+        Weights x altitudes x atmospheres must be at most `--max-grid-cases`
+        (2000), where each weight limit counts as 30 cases (a search takes about
+        20 runs): more is `422 grid-too-large`.
+
+        `?format=csv` (or `Accept: text/csv`, when it is not outweighed by
+        `application/json`) answers RFC 4180 CSV (CRLF line ends, a header row,
+        numbers written as the JSON writes them, empty cells for a phase not
+        asked, `Content-Disposition: attachment`): one row per curve point, or with
+        `?table=weight-limits` one row per curve with its weight limits.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/ChartsRequest'
+            examples:
+              sample:
+                summary: Two weights at two altitudes on a hot day, with both weight limits (docs/examples/sample-charts.json)
+                value:
+                  aircraft_id: milstol-1973-sample
+                  atmospheres:
+                  - day: hot
+                  landing_distance_available_ft: 1400
+                  landing_rules:
+                    flap_deg: 50
+                    max_sink_rate_fps: 12
+                  max_weight_lb: 200000
+                  min_weight_lb: 100000
+                  runway_altitudes_ft:
+                  - 0
+                  - 2500
+                  runway_length_available_ft: 2500
+                  takeoff_rules:
+                    vmca_kt: 85
+                    vmcg_kt: 65
+                  weights_lb:
+                  - 125000
+                  - 135000
+      responses:
+        '200':
+          $ref: '#/components/responses/ChartsOk'
+        '400':
+          $ref: '#/components/responses/BadRequestCharts'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedJson'
+        '422':
+          $ref: '#/components/responses/UnprocessableCharts'
         '500':
           $ref: '#/components/responses/InternalError'
         '503':
@@ -1220,6 +1779,31 @@ components:
         type: string
       example: '"milstol-1973-sample"'
 
+    ChartFormat:
+      name: format
+      in: query
+      required: false
+      description: '`json` or `csv`. Without it the `Accept` header decides (JSON unless it asks for `text/csv`). Any other value is `400 invalid-query`.'
+      schema:
+        type: string
+        enum: [json, csv]
+    ChartTable:
+      name: table
+      in: query
+      required: false
+      description: 'The CSV table: `points` (default), one row per curve point; `weight-limits`, one row per curve with its weight limits (the request must give a distance available). Only with CSV; any other value is `400 invalid-query`.'
+      schema:
+        type: string
+        enum: [points, weight-limits]
+        default: points
+    ChartAccept:
+      name: Accept
+      in: header
+      required: false
+      description: '`text/csv` asks for CSV (unless `application/json` has a higher q value); anything else gets JSON (never a 406). `?format` overrides it.'
+      schema:
+        type: string
+      example: text/csv
   headers:
     X-Request-Id:
       description: The request's id, the caller's when valid, else 16 hex digits made by the server. The same id is in the server's log line for the request.
@@ -1286,6 +1870,19 @@ components:
         type: string
       example: POST
 
+    Content-Disposition:
+      description: 'With CSV only: `attachment; filename="milstol-chart.csv"`.'
+      required: false
+      schema:
+        type: string
+        const: attachment; filename="milstol-chart.csv"
+    X-Cache-Hits-Curves:
+      description: How many of the chart's curves came from the result cache.
+      required: true
+      schema:
+        type: string
+        pattern: '^[0-9]+$'
+      example: '2'
   responses:
     TakeoffOk:
       description: The takeoff, with the inputs echoed (defaults filled in). A run that could not be completed is still a 200; its `result.status` and `result.warnings` say why.
@@ -1302,6 +1899,8 @@ components:
             sample:
               summary: The report's sample case
               value:
+                accuracy:
+                  mode: faithful
                 aircraft_id: milstol-1973-sample
                 conditions:
                   atmosphere:
@@ -1380,6 +1979,8 @@ components:
             sample-with-history:
               summary: The sample case with "options":{"history":"conditions"}
               value:
+                accuracy:
+                  mode: faithful
                 aircraft_id: milstol-1973-sample
                 conditions:
                   atmosphere:
@@ -1574,6 +2175,8 @@ components:
             sample:
               summary: The report's sample case
               value:
+                accuracy:
+                  mode: faithful
                 aircraft_id: milstol-1973-sample
                 conditions:
                   atmosphere:
@@ -1653,6 +2256,8 @@ components:
             sample:
               summary: Two weights, takeoff and landing (135000 lb came from the cache)
               value:
+                accuracy:
+                  mode: faithful
                 aircraft_id: milstol-1973-sample
                 count: 2
                 landing_rules:
@@ -1878,6 +2483,642 @@ components:
                       message: REVERSE THRUST ON
                       severity: info
 
+    TakeoffWeightLimitOk:
+      description: The field-limited takeoff weight, with the inputs echoed (defaults filled in) and the takeoff at the weight found. A search that ends without a weight (`none_fits`, or the deadline before any weight fitted) is still a 200, without `result`.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        X-Cache:
+          $ref: '#/components/headers/X-Cache'
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/TakeoffWeightLimitResponse'
+          examples:
+            sample:
+              summary: The sample aircraft on a 2500 ft runway at 2500 ft on a hot day
+              value:
+                accuracy:
+                  mode: faithful
+                aircraft_id: milstol-1973-sample
+                conditions:
+                  atmosphere:
+                    day: hot
+                  headwind_kt: 0.0
+                  runway_altitude_ft: 2500.0
+                max_weight_lb: 200000.0
+                min_weight_lb: 100000.0
+                result:
+                  aborted_distance_ft: 2499.9473738198194
+                  aborted_time_s: 35.123685319615504
+                  balance_iterations: 4
+                  balanced: true
+                  balanced_field_length_ft: 2499.99973404027
+                  continued_distance_ft: 2499.99973404027
+                  continued_time_s: 29.018168470086767
+                  liftoff:
+                    alpha_deg: 19.72197625636172
+                    cd: 1.1973979386038878
+                    cl: 3.0878318223650663
+                    climb_rate_available_fpm: -476.90610113094334
+                    speed_factor: 1.09
+                    speed_reference: vmca
+                  segments:
+                    ground_run_to_v1_ft: 1502.5327232321656
+                    ground_run_to_v1_s: 22.391635602641365
+                    rotation_ft: 383.6396625401713
+                    rotation_s: 2.4652470320452164
+                    stop_from_v1_ft: 997.4146505876538
+                    stop_from_v1_s: 12.732049716974135
+                    v1_to_vr_ft: 613.8273482679333
+                    v1_to_vr_s: 4.161285835400186
+                  stall_iterations: 3
+                  status: balanced
+                  v1_kt: 83.82710923658621
+                  vlof_kt: 92.65
+                  vmca_kt: 85.0
+                  vmcg_kt: 65.0
+                  vr_kt: 90.7197633390105
+                  vstall_kt: 79.76175287309812
+                  warnings:
+                  - code: VLO_INCREASED
+                    message: AIRPLANE LIFTS OFF AT ALPHA = 21.161 DEG  VLO INCREASED TO 1.060 TIMES VMCAIR
+                    severity: info
+                  - code: VLO_INCREASED
+                    message: AIRPLANE LIFTS OFF AT ALPHA = 20.783 DEG  VLO INCREASED TO 1.070 TIMES VMCAIR
+                    severity: info
+                  - code: VLO_INCREASED
+                    message: AIRPLANE LIFTS OFF AT ALPHA = 20.419 DEG  VLO INCREASED TO 1.080 TIMES VMCAIR
+                    severity: info
+                  - code: VLO_INCREASED
+                    message: AIRPLANE LIFTS OFF AT ALPHA = 20.067 DEG  VLO INCREASED TO 1.090 TIMES VMCAIR
+                    severity: info
+                  - code: FIELD_NOT_BALANCED
+                    message: FIELD NOT BALANCED     NEW V1 SPEED = 80.71 KTS
+                    severity: info
+                  - code: FIELD_NOT_BALANCED
+                    message: FIELD NOT BALANCED     NEW V1 SPEED = 84.74 KTS
+                    severity: info
+                  - code: FIELD_NOT_BALANCED
+                    message: FIELD NOT BALANCED     NEW V1 SPEED = 83.78 KTS
+                    severity: info
+                  - code: FIELD_NOT_BALANCED
+                    message: FIELD NOT BALANCED     NEW V1 SPEED = 83.83 KTS
+                    severity: info
+                  - code: FIELD_BALANCED
+                    message: FIELD BALANCED IN 4 ITERATIONS
+                    severity: info
+                rules:
+                  braking_delay_s: 2.0
+                  braking_friction: 0.3
+                  flap_deg: 25.0
+                  liftoff_load_factor_increment: 0.1
+                  liftoff_speed_ratio: 1.05
+                  reaction_time_s: 1.0
+                  rolling_friction: 0.1
+                  rotation_rate_dps: 8.0
+                  vmca_kt: 85.0
+                  vmcg_kt: 65.0
+                runway_length_available_ft: 2500.0
+                weight_limit:
+                  balanced_field_length_ft: 2499.99973404027
+                  binding_constraint: field_length
+                  distance_jumps: false
+                  margin_ft: 0.00026595972985887784
+                  next_balanced_field_length_ft: 2500.737507963835
+                  next_weight_lb: 136661.80044929252
+                  runway_length_available_ft: 2500.0
+                  solver_runs: 13
+                  status: found
+                  weight_lb: 136635.95475782844
+                weight_tolerance_lb: 1.0
+    LandingWeightLimitOk:
+      description: The field-limited landing weight, with the inputs echoed (defaults filled in) and the landing at the weight found (absent with `none_fits`).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        X-Cache:
+          $ref: '#/components/headers/X-Cache'
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/LandingWeightLimitResponse'
+          examples:
+            sample:
+              summary: The sample aircraft with 1400 ft to land in at 2500 ft on a hot day
+              value:
+                accuracy:
+                  mode: faithful
+                aircraft_id: milstol-1973-sample
+                conditions:
+                  atmosphere:
+                    day: hot
+                  headwind_kt: 0.0
+                  runway_altitude_ft: 2500.0
+                landing_distance_available_ft: 1400.0
+                max_weight_lb: 200000.0
+                min_weight_lb: 100000.0
+                result:
+                  air_distance_ft: 581.3000007813519
+                  air_time_s: 4.166666666666667
+                  approach_speed_factor: 1.140175425099138
+                  approach_speed_kt: 82.95446314336805
+                  glide_slope_deg: -4.916145176918838
+                  ground_distance_ft: 818.6288711860041
+                  ground_time_s: 11.589313682886207
+                  obstacle:
+                    alpha_deg: 8.586133320123736
+                    climb_rate_available_fpm: -1779.95570550879
+                  segments:
+                    braking_distance_ft: 755.395673051726
+                    braking_time_s: 11.13352623767918
+                    nosedown_distance_ft: 63.23319813427806
+                    nosedown_speed_kt: 80.77584868601896
+                    nosedown_time_s: 0.4557874452070281
+                  stall_iterations: 4
+                  stall_speed_kt: 72.75587713720033
+                  status: ok
+                  total_distance_ft: 1399.928871967356
+                  total_time_s: 15.755980349552875
+                  touchdown:
+                    alpha_deg: 8.56283566690071
+                    climb_rate_available_fpm: -1778.420192189045
+                    sink_rate_fpm: -720.0
+                    theta_deg: 3.646690489981872
+                    throttle: 1.0338559392876854
+                  warnings:
+                  - code: GAMMA_RESET
+                    message: MAXIMUM RATE-OF-SINK EXCEEDED. GAMMA RESET TO -4.916 DEG
+                    severity: info
+                  - code: THROTTLE_ABOVE_MAX
+                    message: THROTTLE GREATER THAN MAXIMUM POWER (segment 1, throttle 1.034)
+                    severity: warning
+                  - code: THROTTLE_ABOVE_MAX
+                    message: THROTTLE GREATER THAN MAXIMUM POWER (segment 3, throttle 1.035)
+                    severity: warning
+                  - code: THROTTLE_ABOVE_MAX
+                    message: THROTTLE GREATER THAN MAXIMUM POWER (segment 5, throttle 1.034)
+                    severity: warning
+                  - code: LIFT_DUMPERS_DEPLOYED
+                    message: LIFT DUMPERS DEPLOYED
+                    severity: info
+                  - code: BRAKES_ON
+                    message: BRAKES ON
+                    severity: info
+                  - code: REVERSE_THRUST_ON
+                    message: REVERSE THRUST ON
+                    severity: info
+                rules:
+                  approach_speed_ratio: 1.1
+                  brake_delay_s: 2.0
+                  braking_friction: 0.3
+                  dumper_delay_s: 2.0
+                  flap_deg: 50.0
+                  glide_slope_deg: -7.5
+                  max_sink_rate_fps: 12.0
+                  obstacle_height_ft: 50.0
+                  obstacle_load_factor_increment: 0.3
+                  reverse_delay_s: 2.0
+                  rolling_friction: 0.1
+                  rotation_rate_dps: 8.0
+                  touchdown_load_factor_increment: 0.15
+                  vmca_kt: 0.0
+                  vmcg_kt: 0.0
+                weight_limit:
+                  binding_constraint: field_length
+                  distance_jumps: false
+                  landing_distance_available_ft: 1400.0
+                  margin_ft: 0.07112803264408285
+                  next_total_distance_ft: 1683.6468200688923
+                  next_weight_lb: 173179.36800404915
+                  solver_runs: 7
+                  status: found
+                  total_distance_ft: 1399.928871967356
+                  weight_lb: 146737.6209536789
+                weight_tolerance_lb: 1.0
+    TakeoffSensitivitiesOk:
+      description: The derivatives of the balanced field length, with the inputs echoed (defaults filled in).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        X-Cache:
+          $ref: '#/components/headers/X-Cache'
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/TakeoffSensitivitiesResponse'
+          examples:
+            sample:
+              summary: The report's sample case, where 1% raises of the liftoff speed lie close to 135000 lb, 2500 ft and the hot day's temperature
+              value:
+                accuracy:
+                  mode: faithful
+                aircraft_id: milstol-1973-sample
+                base:
+                  balanced_field_length_ft: 2405.411716563509
+                  status: balanced
+                  valid: true
+                conditions:
+                  atmosphere:
+                    day: hot
+                  headwind_kt: 0.0
+                  runway_altitude_ft: 2500.0
+                  weight_lb: 135000.0
+                rules:
+                  braking_delay_s: 2.0
+                  braking_friction: 0.3
+                  flap_deg: 25.0
+                  liftoff_load_factor_increment: 0.1
+                  liftoff_speed_ratio: 1.05
+                  reaction_time_s: 1.0
+                  rolling_friction: 0.1
+                  rotation_rate_dps: 8.0
+                  vmca_kt: 85.0
+                  vmcg_kt: 65.0
+                sensitivities:
+                  headwind:
+                    ft_per_kt: -56.58358505722299
+                    jump_ft: 0.0
+                    note: ''
+                    scheme: forward
+                    spans_jump: false
+                    step_kt: 2.0
+                    valid: true
+                  runway_altitude:
+                    ft_per_1000_ft: null
+                    jump_ft: 0.0
+                    note: 'discrete changes on both sides within the step: use a smaller step'
+                    scheme: central
+                    spans_jump: true
+                    step_ft: 500.0
+                    valid: false
+                  temperature:
+                    ft_per_deg_F: -0.011543599526794424
+                    jump_ft: 47.26586001337682
+                    note: a 1% raise of the liftoff speed lies between 88.25 and 93.25 deg F (+47.3 ft); the slope is the forward difference
+                    scheme: forward
+                    spans_jump: true
+                    step_deg_F: 5.0
+                    valid: true
+                  weight:
+                    ft_per_1000_lb: 27.31418339962238
+                    jump_ft: 46.374100524468304
+                    note: a 1% raise of the liftoff speed lies between 134000 and 135000 lb (+46.4 ft); the slope is the forward difference
+                    scheme: forward
+                    spans_jump: true
+                    step_lb: 1000.0
+                    valid: true
+                solver_runs: 10
+                steps:
+                  headwind_kt: 2.0
+                  runway_altitude_ft: 500.0
+                  temperature_F: 5.0
+                  weight_lb: 1000.0
+    LandingSensitivitiesOk:
+      description: The derivatives of the total landing distance, with the inputs echoed (defaults filled in).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        X-Cache:
+          $ref: '#/components/headers/X-Cache'
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/LandingSensitivitiesResponse'
+          examples:
+            sample:
+              summary: The report's sample case
+              value:
+                accuracy:
+                  mode: faithful
+                aircraft_id: milstol-1973-sample
+                base:
+                  status: ok
+                  total_distance_ft: 1293.618610598755
+                  valid: true
+                conditions:
+                  atmosphere:
+                    day: hot
+                  headwind_kt: 0.0
+                  runway_altitude_ft: 2500.0
+                  weight_lb: 135000.0
+                rules:
+                  approach_speed_ratio: 1.1
+                  brake_delay_s: 2.0
+                  braking_friction: 0.3
+                  dumper_delay_s: 2.0
+                  flap_deg: 50.0
+                  glide_slope_deg: -7.5
+                  max_sink_rate_fps: 12.0
+                  obstacle_height_ft: 50.0
+                  obstacle_load_factor_increment: 0.3
+                  reverse_delay_s: 2.0
+                  rolling_friction: 0.1
+                  rotation_rate_dps: 8.0
+                  touchdown_load_factor_increment: 0.15
+                  vmca_kt: 0.0
+                  vmcg_kt: 0.0
+                sensitivities:
+                  headwind:
+                    ft_per_kt: -20.179348673389086
+                    jump_ft: 0.0
+                    note: ''
+                    scheme: forward
+                    spans_jump: false
+                    step_kt: 2.0
+                    valid: true
+                  runway_altitude:
+                    ft_per_1000_ft: 25.81842769219952
+                    jump_ft: 0.0
+                    note: ''
+                    scheme: central
+                    spans_jump: false
+                    step_ft: 500.0
+                    valid: true
+                  temperature:
+                    ft_per_deg_F: 1.571594230553592
+                    jump_ft: 0.0
+                    note: ''
+                    scheme: central
+                    spans_jump: false
+                    step_deg_F: 5.0
+                    valid: true
+                  weight:
+                    ft_per_1000_lb: 9.049027987962972
+                    jump_ft: 0.0
+                    note: ''
+                    scheme: central
+                    spans_jump: false
+                    step_lb: 1000.0
+                    valid: true
+                solver_runs: 10
+                steps:
+                  headwind_kt: 2.0
+                  runway_altitude_ft: 500.0
+                  temperature_F: 5.0
+                  weight_lb: 1000.0
+    ChartsOk:
+      description: The curves, as JSON or (`?format=csv`, `Accept:` `text/csv`) as CSV.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        X-Cache-Hits:
+          $ref: '#/components/headers/X-Cache-Hits-Curves'
+        Content-Disposition:
+          $ref: '#/components/headers/Content-Disposition'
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/ChartsResponse'
+          examples:
+            sample:
+              summary: docs/examples/sample-charts.json
+              value:
+                accuracy:
+                  mode: faithful
+                aircraft_id: milstol-1973-sample
+                curves:
+                - atmosphere:
+                    day: hot
+                  landing_weight_limit:
+                    binding_constraint: field_length
+                    distance_jumps: false
+                    landing_distance_available_ft: 1400.0
+                    margin_ft: 0.15643043590944217
+                    next_total_distance_ft: 1402.929416752842
+                    next_weight_lb: 154958.78864832953
+                    solver_runs: 6
+                    status: found
+                    total_distance_ft: 1399.8435695640906
+                    weight_lb: 154610.76924181182
+                  points:
+                  - landing:
+                      air_distance_ft: 497.9847278004774
+                      approach_speed_kt: 71.15950954137188
+                      ground_distance_ft: 620.5206100251467
+                      status: ok
+                      total_distance_ft: 1118.505337825624
+                    takeoff:
+                      aborted_distance_ft: 2021.7303319329758
+                      balanced_field_length_ft: 2021.7303319329758
+                      continued_distance_ft: 2020.704842985504
+                      status: balanced
+                      v1_kt: 77.87568920337316
+                      vlof_kt: 89.25
+                      vr_kt: 86.39915870085763
+                    weight_lb: 125000.0
+                  - landing:
+                      air_distance_ft: 526.8926806840159
+                      approach_speed_kt: 75.25020330070963
+                      ground_distance_ft: 704.5955699710913
+                      status: ok
+                      total_distance_ft: 1231.488250655107
+                    takeoff:
+                      aborted_distance_ft: 2268.242467733743
+                      balanced_field_length_ft: 2268.272015482851
+                      continued_distance_ft: 2268.272015482851
+                      status: balanced
+                      v1_kt: 80.07558926306787
+                      vlof_kt: 89.25
+                      vr_kt: 87.11069021593244
+                    weight_lb: 135000.0
+                  runway_altitude_ft: 0.0
+                  takeoff_weight_limit:
+                    balanced_field_length_ft: 2499.999802398107
+                    binding_constraint: field_length
+                    distance_jumps: false
+                    margin_ft: 0.00019760189297812758
+                    next_balanced_field_length_ft: 2511.0103403484654
+                    next_weight_lb: 140372.4538087861
+                    runway_length_available_ft: 2500.0
+                    solver_runs: 9
+                    status: found
+                    weight_lb: 139970.00647260994
+                - atmosphere:
+                    day: hot
+                  landing_weight_limit:
+                    binding_constraint: field_length
+                    distance_jumps: false
+                    landing_distance_available_ft: 1400.0
+                    margin_ft: 0.07112803264408285
+                    next_total_distance_ft: 1683.6468200688923
+                    next_weight_lb: 173179.36800404915
+                    solver_runs: 7
+                    status: found
+                    total_distance_ft: 1399.928871967356
+                    weight_lb: 146737.6209536789
+                  points:
+                  - landing:
+                      air_distance_ft: 516.6977276547653
+                      approach_speed_kt: 73.80729383556327
+                      ground_distance_ft: 657.8084424999378
+                      status: ok
+                      total_distance_ft: 1174.506170154703
+                    takeoff:
+                      aborted_distance_ft: 2015.714181779548
+                      balanced_field_length_ft: 2016.7362034390603
+                      continued_distance_ft: 2016.7362034390603
+                      status: balanced
+                      v1_kt: 77.24958912578757
+                      vlof_kt: 89.25
+                      vr_kt: 86.05118649086427
+                    weight_lb: 125000.0
+                  - landing:
+                      air_distance_ft: 546.6477330452831
+                      approach_speed_kt: 78.04686751771374
+                      ground_distance_ft: 746.9708775534718
+                      status: ok
+                      total_distance_ft: 1293.618610598755
+                    takeoff:
+                      aborted_distance_ft: 2405.3691511150882
+                      balanced_field_length_ft: 2405.411716563509
+                      continued_distance_ft: 2405.411716563509
+                      status: balanced
+                      v1_kt: 82.49332030621737
+                      vlof_kt: 91.80000000000001
+                      vr_kt: 89.6621996033228
+                    weight_lb: 135000.0
+                  runway_altitude_ft: 2500.0
+                  takeoff_weight_limit:
+                    balanced_field_length_ft: 2499.99973404027
+                    binding_constraint: field_length
+                    distance_jumps: false
+                    margin_ft: 0.00026595972985887784
+                    next_balanced_field_length_ft: 2500.737507963835
+                    next_weight_lb: 136661.80044929252
+                    runway_length_available_ft: 2500.0
+                    solver_runs: 13
+                    status: found
+                    weight_lb: 136635.95475782844
+                headwind_kt: 0.0
+                landing_distance_available_ft: 1400.0
+                landing_rules:
+                  approach_speed_ratio: 1.1
+                  brake_delay_s: 2.0
+                  braking_friction: 0.3
+                  dumper_delay_s: 2.0
+                  flap_deg: 50.0
+                  glide_slope_deg: -7.5
+                  max_sink_rate_fps: 12.0
+                  obstacle_height_ft: 50.0
+                  obstacle_load_factor_increment: 0.3
+                  reverse_delay_s: 2.0
+                  rolling_friction: 0.1
+                  rotation_rate_dps: 8.0
+                  touchdown_load_factor_increment: 0.15
+                  vmca_kt: 0.0
+                  vmcg_kt: 0.0
+                max_weight_lb: 200000.0
+                min_weight_lb: 100000.0
+                runway_length_available_ft: 2500.0
+                takeoff_rules:
+                  braking_delay_s: 2.0
+                  braking_friction: 0.3
+                  flap_deg: 25.0
+                  liftoff_load_factor_increment: 0.1
+                  liftoff_speed_ratio: 1.05
+                  reaction_time_s: 1.0
+                  rolling_friction: 0.1
+                  rotation_rate_dps: 8.0
+                  vmca_kt: 85.0
+                  vmcg_kt: 65.0
+        text/csv:
+          schema:
+            type: string
+            description: |
+              RFC 4180 (`text/csv; charset=utf-8; header=present`): lines end with
+              CRLF, the first is the header, a field with a comma, quote or line
+              break is quoted. Numbers are written as the JSON writes them (every
+              digit); a phase not asked, or a figure the JSON has as null, is an
+              empty cell; `temperature_F` is the user temperature of a
+              `"day":"temperature"` atmosphere, empty for the others.
+
+              Points (default): `runway_altitude_ft, day, temperature_F, weight_lb,
+              takeoff_status, balanced_field_length_ft, v1_kt, vr_kt, vlof_kt,
+              landing_status, total_landing_distance_ft, approach_speed_kt`, a row
+              per curve point in the JSON's order.
+
+              `?table=weight-limits`: `runway_altitude_ft, day, temperature_F,
+              takeoff_limit_status, takeoff_weight_lb, takeoff_binding_constraint,
+              landing_limit_status, landing_weight_lb, landing_binding_constraint`,
+              a row per curve.
+          examples:
+            points:
+              summary: POST /v1/charts?format=csv with docs/examples/sample-charts.json (lines end with CRLF)
+              value: |
+                runway_altitude_ft,day,temperature_F,weight_lb,takeoff_status,balanced_field_length_ft,v1_kt,vr_kt,vlof_kt,landing_status,total_landing_distance_ft,approach_speed_kt
+                0.0,hot,,125000.0,balanced,2021.7303319329758,77.87568920337316,86.39915870085763,89.25,ok,1118.505337825624,71.15950954137188
+                0.0,hot,,135000.0,balanced,2268.272015482851,80.07558926306787,87.11069021593244,89.25,ok,1231.488250655107,75.25020330070963
+                2500.0,hot,,125000.0,balanced,2016.7362034390603,77.24958912578757,86.05118649086427,89.25,ok,1174.506170154703,73.80729383556327
+                2500.0,hot,,135000.0,balanced,2405.411716563509,82.49332030621737,89.6621996033228,91.80000000000001,ok,1293.618610598755,78.04686751771374
+            weight-limits:
+              summary: POST /v1/charts?format=csv&table=weight-limits with docs/examples/sample-charts.json (lines end with CRLF)
+              value: |
+                runway_altitude_ft,day,temperature_F,takeoff_limit_status,takeoff_weight_lb,takeoff_binding_constraint,landing_limit_status,landing_weight_lb,landing_binding_constraint
+                0.0,hot,,found,139970.00647260994,field_length,found,154610.76924181182,field_length
+                2500.0,hot,,found,136635.95475782844,field_length,found,146737.6209536789,field_length
+    BadRequestCharts:
+      description: As for the other JSON routes (`malformed-json`, `too-deep`, `incomplete-body`, `http-400`), or a query parameter with a value the route does not take (`invalid-query`, `?format` other than `json`/`csv`, `?table` other than `points`/`weight-limits`, or `?table=weight-limits` without CSV).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id-Mostly'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    enum:
+                      - urn:milstol:problem:malformed-json
+                      - urn:milstol:problem:too-deep
+                      - urn:milstol:problem:incomplete-body
+                      - urn:milstol:problem:http-400
+                      - urn:milstol:problem:invalid-query
+                  status:
+                    const: 400
+          examples:
+            invalid-query:
+              value:
+                detail: '?format=xlsx: must be json or csv'
+                status: 400
+                title: A query parameter has a value this route does not take
+                type: urn:milstol:problem:invalid-query
+    UnprocessableCharts:
+      description: As for a single run (`wrong-type`, `invalid-field`, `unknown-field`, with the `pointer`), or more cases than `--max-grid-cases`, each weight limit counting as 30 (`grid-too-large`, pointer `/weights_lb`).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    enum:
+                      - urn:milstol:problem:wrong-type
+                      - urn:milstol:problem:invalid-field
+                      - urn:milstol:problem:unknown-field
+                      - urn:milstol:problem:grid-too-large
+                  status:
+                    const: 422
+          examples:
+            grid-too-large:
+              value:
+                detail: '/weights_lb: the grid has 3660 cases (each weight limit counts as 30); at most 2000 (split it into several requests)'
+                pointer: /weights_lb
+                status: 422
+                title: The grid has more cases than this service solves in one request
+                type: urn:milstol:problem:grid-too-large
+            needs-rules:
+              value:
+                detail: '/landing_distance_available_ft: needs "landing_rules"'
+                pointer: /landing_distance_available_ft
+                status: 422
+                title: A field breaks a rule
+                type: urn:milstol:problem:invalid-field
+
     BadHttpRequest:
       description: The HTTP layer could not read the request (malformed, or a header over 8 KiB). Sent before any route runs, so without `X-Request-Id`.
       content:
@@ -2022,7 +3263,8 @@ components:
         The body is larger than `--max-body-bytes` (`body-too-large`), or one of
         its arrays has more values than the service accepts (`too-large`, with the
         `pointer` of the array: 64 breakpoints per aerodynamic axis, 40000
-        coefficients, 256 propulsion values, 1000 values per matrix axis).
+        coefficients, 256 propulsion values, 1000 values per matrix or chart
+        axis).
       headers:
         X-Request-Id:
           $ref: '#/components/headers/X-Request-Id'
@@ -2180,6 +3422,14 @@ components:
               value:
                 detail: '/aero_tables/alpha_deg/3: breakpoints must be strictly increasing'
                 pointer: /aero_tables/alpha_deg/3
+                status: 422
+                title: A field breaks a rule
+                type: urn:milstol:problem:invalid-field
+            weight-is-found:
+              summary: A weight given to a weight-limit analysis
+              value:
+                detail: '/conditions/weight_lb: is what this analysis finds; give min_weight_lb and max_weight_lb'
+                pointer: /conditions/weight_lb
                 status: 422
                 title: A field breaks a rule
                 type: urn:milstol:problem:invalid-field
@@ -2924,6 +4174,8 @@ components:
           $ref: '#/components/schemas/TakeoffRules'
         options:
           $ref: '#/components/schemas/HistoryOptions'
+        accuracy:
+          $ref: '#/components/schemas/Accuracy'
       oneOf:
         - required: [aircraft]
         - required: [aircraft_id]
@@ -2941,6 +4193,8 @@ components:
           $ref: '#/components/schemas/TakeoffRules'
         options:
           $ref: '#/components/schemas/HistoryOptions'
+        accuracy:
+          $ref: '#/components/schemas/Accuracy'
     LandingRequest:
       type: object
       additionalProperties: false
@@ -2959,6 +4213,8 @@ components:
           description: 'Default: every landing rule at its default.'
         options:
           $ref: '#/components/schemas/HistoryOptions'
+        accuracy:
+          $ref: '#/components/schemas/Accuracy'
       oneOf:
         - required: [aircraft]
         - required: [aircraft_id]
@@ -2977,6 +4233,8 @@ components:
           description: 'Default: every landing rule at its default.'
         options:
           $ref: '#/components/schemas/HistoryOptions'
+        accuracy:
+          $ref: '#/components/schemas/Accuracy'
     WeightsAxis:
       type: array
       description: WTL, gross weights (lb), each > 0 and at most 5,000,000.
@@ -3039,6 +4297,8 @@ components:
         landing_rules:
           $ref: '#/components/schemas/LandingRules'
           description: Solve a landing for every case with these rules.
+        accuracy:
+          $ref: '#/components/schemas/Accuracy'
       allOf:
         - oneOf:
             - required: [aircraft]
@@ -3069,9 +4329,430 @@ components:
         landing_rules:
           $ref: '#/components/schemas/LandingRules'
           description: Solve a landing for every case with these rules.
+        accuracy:
+          $ref: '#/components/schemas/Accuracy'
       anyOf:
         - required: [takeoff_rules]
         - required: [landing_rules]
+
+    Accuracy:
+      type: object
+      description: |
+        How the equations are integrated. `faithful` (the default) is the 1973
+        program: Gill's method at the listing's fixed steps, events by linear
+        interpolation, the balance closed to 2 ft. `converged` integrates the same
+        equations with an adaptive, error-controlled Dormand-Prince 5(4) method,
+        finds every event (V1, VR, liftoff, nosedown, stop and the timed switches)
+        by root finding, tightens the trims and closes the balance to 0.01 ft
+        (docs/method.md, "Converged accuracy"). Part of the result cache key, and
+        echoed (with the tolerance filled in) as `accuracy` in the response.
+      additionalProperties: false
+      properties:
+        mode:
+          type: string
+          description: '`faithful` or `converged`. Default `faithful`.'
+          enum: [faithful, converged]
+          default: faithful
+        tolerance:
+          type: number
+          description: The relative local error allowed per integration step, 1e-12 to 1e-3; only with `"mode":"converged"`. Default 1e-8.
+          minimum: 1.0e-12
+          maximum: 0.001
+          default: 1.0e-8
+      anyOf:
+        - description: Converged, with or without a tolerance.
+          required: [mode]
+          properties:
+            mode:
+              const: converged
+        - description: Faithful (also when `mode` is omitted), without a tolerance.
+          properties:
+            mode:
+              const: faithful
+            tolerance: false
+    SiteConditions:
+      type: object
+      description: Namelist MAIN without the weight, which a weight-limit analysis finds (a `weight_lb` here is `422 invalid-field` at `/conditions/weight_lb`; give `min_weight_lb` and `max_weight_lb`).
+      additionalProperties: false
+      properties:
+        runway_altitude_ft:
+          $ref: '#/components/schemas/Conditions/properties/runway_altitude_ft'
+        headwind_kt:
+          $ref: '#/components/schemas/Conditions/properties/headwind_kt'
+        atmosphere:
+          $ref: '#/components/schemas/Atmosphere'
+          description: 'IATM, TEMF. Default `{"day":"standard"}`.'
+    RunwayLengthAvailable:
+      type: number
+      description: The runway available for the takeoff (ft), > 0; the balanced field length must be within it.
+      exclusiveMinimum: 0
+    LandingDistanceAvailable:
+      type: number
+      description: The landing distance available (ft), from the obstacle to the stop, > 0; the total landing distance must be within it.
+      exclusiveMinimum: 0
+    MinWeight:
+      type: number
+      description: The lightest weight of the search range (lb), > 0 and at most 5,000,000.
+      exclusiveMinimum: 0
+      maximum: 5000000
+    MaxWeight:
+      type: number
+      description: The heaviest weight of the search range (lb), > `min_weight_lb` and at most 5,000,000.
+      exclusiveMinimum: 0
+      maximum: 5000000
+    WeightTolerance:
+      type: number
+      description: The search ends when the bracket around the limit is this narrow (lb), or when the lighter end's distance is within 0.25 ft of the distance available; > 0. Default 1.
+      exclusiveMinimum: 0
+      default: 1
+    MinClimbRate:
+      type: number
+      description: The least one-engine-out climb rate at liftoff (ft/min) a takeoff weight must give, when given; `liftoff.climb_rate_available_fpm` of the result. No minimum when omitted.
+    TakeoffWeightLimitRequest:
+      type: object
+      description: The aircraft (inline or by id, exactly one), the conditions without the weight, the takeoff rules, the runway and the weight range.
+      additionalProperties: false
+      required: [conditions, rules, runway_length_available_ft, min_weight_lb, max_weight_lb]
+      properties:
+        aircraft:
+          $ref: '#/components/schemas/AircraftDefinition'
+          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
+        aircraft_id:
+          $ref: '#/components/schemas/AircraftIdString'
+          description: The id of a stored or built-in aircraft.
+        conditions:
+          $ref: '#/components/schemas/SiteConditions'
+        rules:
+          $ref: '#/components/schemas/TakeoffRules'
+        runway_length_available_ft:
+          $ref: '#/components/schemas/RunwayLengthAvailable'
+        min_weight_lb:
+          $ref: '#/components/schemas/MinWeight'
+        max_weight_lb:
+          $ref: '#/components/schemas/MaxWeight'
+        weight_tolerance_lb:
+          $ref: '#/components/schemas/WeightTolerance'
+        min_climb_rate_fpm:
+          $ref: '#/components/schemas/MinClimbRate'
+        accuracy:
+          $ref: '#/components/schemas/Accuracy'
+        options:
+          $ref: '#/components/schemas/HistoryOptions'
+          description: The history of the takeoff at the weight found.
+      oneOf:
+        - required: [aircraft]
+        - required: [aircraft_id]
+    TakeoffWeightLimitByIdRequest:
+      type: object
+      description: As TakeoffWeightLimitRequest, with the aircraft named by the path.
+      additionalProperties: false
+      required: [conditions, rules, runway_length_available_ft, min_weight_lb, max_weight_lb]
+      properties:
+        aircraft_id:
+          $ref: '#/components/schemas/AircraftIdString'
+          description: Optional; must equal the id in the path.
+        conditions:
+          $ref: '#/components/schemas/SiteConditions'
+        rules:
+          $ref: '#/components/schemas/TakeoffRules'
+        runway_length_available_ft:
+          $ref: '#/components/schemas/RunwayLengthAvailable'
+        min_weight_lb:
+          $ref: '#/components/schemas/MinWeight'
+        max_weight_lb:
+          $ref: '#/components/schemas/MaxWeight'
+        weight_tolerance_lb:
+          $ref: '#/components/schemas/WeightTolerance'
+        min_climb_rate_fpm:
+          $ref: '#/components/schemas/MinClimbRate'
+        accuracy:
+          $ref: '#/components/schemas/Accuracy'
+        options:
+          $ref: '#/components/schemas/HistoryOptions'
+          description: The history of the takeoff at the weight found.
+    LandingWeightLimitRequest:
+      type: object
+      description: The aircraft (inline or by id, exactly one), the conditions without the weight, the landing rules (optional), the landing distance available and the weight range.
+      additionalProperties: false
+      required: [conditions, landing_distance_available_ft, min_weight_lb, max_weight_lb]
+      properties:
+        aircraft:
+          $ref: '#/components/schemas/AircraftDefinition'
+          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
+        aircraft_id:
+          $ref: '#/components/schemas/AircraftIdString'
+          description: The id of a stored or built-in aircraft.
+        conditions:
+          $ref: '#/components/schemas/SiteConditions'
+        rules:
+          $ref: '#/components/schemas/LandingRules'
+          description: 'Default: every landing rule at its default.'
+        landing_distance_available_ft:
+          $ref: '#/components/schemas/LandingDistanceAvailable'
+        min_weight_lb:
+          $ref: '#/components/schemas/MinWeight'
+        max_weight_lb:
+          $ref: '#/components/schemas/MaxWeight'
+        weight_tolerance_lb:
+          $ref: '#/components/schemas/WeightTolerance'
+        accuracy:
+          $ref: '#/components/schemas/Accuracy'
+        options:
+          $ref: '#/components/schemas/HistoryOptions'
+          description: The history of the landing at the weight found.
+      oneOf:
+        - required: [aircraft]
+        - required: [aircraft_id]
+    LandingWeightLimitByIdRequest:
+      type: object
+      description: As LandingWeightLimitRequest, with the aircraft named by the path.
+      additionalProperties: false
+      required: [conditions, landing_distance_available_ft, min_weight_lb, max_weight_lb]
+      properties:
+        aircraft_id:
+          $ref: '#/components/schemas/AircraftIdString'
+          description: Optional; must equal the id in the path.
+        conditions:
+          $ref: '#/components/schemas/SiteConditions'
+        rules:
+          $ref: '#/components/schemas/LandingRules'
+          description: 'Default: every landing rule at its default.'
+        landing_distance_available_ft:
+          $ref: '#/components/schemas/LandingDistanceAvailable'
+        min_weight_lb:
+          $ref: '#/components/schemas/MinWeight'
+        max_weight_lb:
+          $ref: '#/components/schemas/MaxWeight'
+        weight_tolerance_lb:
+          $ref: '#/components/schemas/WeightTolerance'
+        accuracy:
+          $ref: '#/components/schemas/Accuracy'
+        options:
+          $ref: '#/components/schemas/HistoryOptions'
+          description: The history of the landing at the weight found.
+    SensitivitySteps:
+      type: object
+      description: The steps of the differences, each > 0 (docs/method.md justifies the defaults; large against the solver's own noise, small against the curvature). A step that would take a run out of the valid range makes the difference one-sided, or its figure not valid.
+      additionalProperties: false
+      properties:
+        weight_lb:
+          type: number
+          description: The weight step (lb). Default 1000.
+          exclusiveMinimum: 0
+          default: 1000
+        runway_altitude_ft:
+          type: number
+          description: The runway altitude step (ft). Default 500.
+          exclusiveMinimum: 0
+          default: 500
+        temperature_F:
+          type: number
+          description: The temperature step (°F) about the day's temperature at the runway altitude. Default 5.
+          exclusiveMinimum: 0
+          default: 5
+        headwind_kt:
+          type: number
+          description: The headwind step (kt). Default 2.
+          exclusiveMinimum: 0
+          default: 2
+    TakeoffSensitivitiesRequest:
+      type: object
+      description: As TakeoffRequest (without `options`), with `steps` and `accuracy`.
+      additionalProperties: false
+      required: [conditions, rules]
+      properties:
+        aircraft:
+          $ref: '#/components/schemas/AircraftDefinition'
+          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
+        aircraft_id:
+          $ref: '#/components/schemas/AircraftIdString'
+          description: The id of a stored or built-in aircraft.
+        conditions:
+          $ref: '#/components/schemas/Conditions'
+        rules:
+          $ref: '#/components/schemas/TakeoffRules'
+        steps:
+          $ref: '#/components/schemas/SensitivitySteps'
+        accuracy:
+          $ref: '#/components/schemas/Accuracy'
+      oneOf:
+        - required: [aircraft]
+        - required: [aircraft_id]
+    TakeoffSensitivitiesByIdRequest:
+      type: object
+      description: As TakeoffSensitivitiesRequest, with the aircraft named by the path.
+      additionalProperties: false
+      required: [conditions, rules]
+      properties:
+        aircraft_id:
+          $ref: '#/components/schemas/AircraftIdString'
+          description: Optional; must equal the id in the path.
+        conditions:
+          $ref: '#/components/schemas/Conditions'
+        rules:
+          $ref: '#/components/schemas/TakeoffRules'
+        steps:
+          $ref: '#/components/schemas/SensitivitySteps'
+        accuracy:
+          $ref: '#/components/schemas/Accuracy'
+    LandingSensitivitiesRequest:
+      type: object
+      description: As LandingRequest (without `options`), with `steps` and `accuracy`.
+      additionalProperties: false
+      required: [conditions]
+      properties:
+        aircraft:
+          $ref: '#/components/schemas/AircraftDefinition'
+          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
+        aircraft_id:
+          $ref: '#/components/schemas/AircraftIdString'
+          description: The id of a stored or built-in aircraft.
+        conditions:
+          $ref: '#/components/schemas/Conditions'
+        rules:
+          $ref: '#/components/schemas/LandingRules'
+          description: 'Default: every landing rule at its default.'
+        steps:
+          $ref: '#/components/schemas/SensitivitySteps'
+        accuracy:
+          $ref: '#/components/schemas/Accuracy'
+      oneOf:
+        - required: [aircraft]
+        - required: [aircraft_id]
+    LandingSensitivitiesByIdRequest:
+      type: object
+      description: As LandingSensitivitiesRequest, with the aircraft named by the path.
+      additionalProperties: false
+      required: [conditions]
+      properties:
+        aircraft_id:
+          $ref: '#/components/schemas/AircraftIdString'
+          description: Optional; must equal the id in the path.
+        conditions:
+          $ref: '#/components/schemas/Conditions'
+        rules:
+          $ref: '#/components/schemas/LandingRules'
+          description: 'Default: every landing rule at its default.'
+        steps:
+          $ref: '#/components/schemas/SensitivitySteps'
+        accuracy:
+          $ref: '#/components/schemas/Accuracy'
+    ChartsRequest:
+      type: object
+      description: |
+        The axes (`weights_lb` required), one headwind, at least one of
+        `takeoff_rules` and `landing_rules` (each selects its phase), and
+        optionally a distance available per phase, which needs that phase's rules
+        and the weight range; the aircraft inline or by id, exactly one of the two.
+      additionalProperties: false
+      required: [weights_lb]
+      properties:
+        aircraft:
+          $ref: '#/components/schemas/AircraftDefinition'
+          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
+        aircraft_id:
+          $ref: '#/components/schemas/AircraftIdString'
+          description: The id of a stored or built-in aircraft.
+        weights_lb:
+          $ref: '#/components/schemas/WeightsAxis'
+          description: The weights of every curve's points (lb), in this order.
+        runway_altitudes_ft:
+          $ref: '#/components/schemas/AltitudesAxis'
+        atmospheres:
+          $ref: '#/components/schemas/AtmospheresAxis'
+          description: 'The temperatures of the chart: a curve per runway altitude x atmosphere. Default `[{"day":"standard"}]`.'
+        headwind_kt:
+          $ref: '#/components/schemas/Conditions/properties/headwind_kt'
+        takeoff_rules:
+          $ref: '#/components/schemas/TakeoffRules'
+          description: Chart the takeoff with these rules.
+        landing_rules:
+          $ref: '#/components/schemas/LandingRules'
+          description: Chart the landing with these rules.
+        runway_length_available_ft:
+          $ref: '#/components/schemas/RunwayLengthAvailable'
+          description: The runway available (ft), > 0; gives every curve its takeoff weight limit. Needs `takeoff_rules`, `min_weight_lb` and `max_weight_lb`.
+        landing_distance_available_ft:
+          $ref: '#/components/schemas/LandingDistanceAvailable'
+          description: The landing distance available (ft), > 0; gives every curve its landing weight limit. Needs `landing_rules`, `min_weight_lb` and `max_weight_lb`.
+        min_weight_lb:
+          $ref: '#/components/schemas/MinWeight'
+          description: The lightest weight the weight limits search (lb); only with a distance available.
+        max_weight_lb:
+          $ref: '#/components/schemas/MaxWeight'
+          description: The heaviest weight the weight limits search (lb), > `min_weight_lb`; only with a distance available.
+        accuracy:
+          $ref: '#/components/schemas/Accuracy'
+      dependentRequired:
+        runway_length_available_ft: [takeoff_rules, min_weight_lb, max_weight_lb]
+        landing_distance_available_ft: [landing_rules, min_weight_lb, max_weight_lb]
+      allOf:
+        - oneOf:
+            - required: [aircraft]
+            - required: [aircraft_id]
+        - anyOf:
+            - required: [takeoff_rules]
+            - required: [landing_rules]
+        - description: The weight range only with a distance available.
+          anyOf:
+            - required: [runway_length_available_ft]
+            - required: [landing_distance_available_ft]
+            - properties:
+                min_weight_lb: false
+                max_weight_lb: false
+    ChartsByIdRequest:
+      type: object
+      description: As ChartsRequest, with the aircraft named by the path.
+      additionalProperties: false
+      required: [weights_lb]
+      properties:
+        aircraft_id:
+          $ref: '#/components/schemas/AircraftIdString'
+          description: Optional; must equal the id in the path.
+        weights_lb:
+          $ref: '#/components/schemas/WeightsAxis'
+          description: The weights of every curve's points (lb), in this order.
+        runway_altitudes_ft:
+          $ref: '#/components/schemas/AltitudesAxis'
+        atmospheres:
+          $ref: '#/components/schemas/AtmospheresAxis'
+          description: 'The temperatures of the chart: a curve per runway altitude x atmosphere. Default `[{"day":"standard"}]`.'
+        headwind_kt:
+          $ref: '#/components/schemas/Conditions/properties/headwind_kt'
+        takeoff_rules:
+          $ref: '#/components/schemas/TakeoffRules'
+          description: Chart the takeoff with these rules.
+        landing_rules:
+          $ref: '#/components/schemas/LandingRules'
+          description: Chart the landing with these rules.
+        runway_length_available_ft:
+          $ref: '#/components/schemas/RunwayLengthAvailable'
+          description: The runway available (ft), > 0; gives every curve its takeoff weight limit. Needs `takeoff_rules`, `min_weight_lb` and `max_weight_lb`.
+        landing_distance_available_ft:
+          $ref: '#/components/schemas/LandingDistanceAvailable'
+          description: The landing distance available (ft), > 0; gives every curve its landing weight limit. Needs `landing_rules`, `min_weight_lb` and `max_weight_lb`.
+        min_weight_lb:
+          $ref: '#/components/schemas/MinWeight'
+          description: The lightest weight the weight limits search (lb); only with a distance available.
+        max_weight_lb:
+          $ref: '#/components/schemas/MaxWeight'
+          description: The heaviest weight the weight limits search (lb), > `min_weight_lb`; only with a distance available.
+        accuracy:
+          $ref: '#/components/schemas/Accuracy'
+      dependentRequired:
+        runway_length_available_ft: [takeoff_rules, min_weight_lb, max_weight_lb]
+        landing_distance_available_ft: [landing_rules, min_weight_lb, max_weight_lb]
+      allOf:
+        - anyOf:
+            - required: [takeoff_rules]
+            - required: [landing_rules]
+        - description: The weight range only with a distance available.
+          anyOf:
+            - required: [runway_length_available_ft]
+            - required: [landing_distance_available_ft]
+            - properties:
+                min_weight_lb: false
+                max_weight_lb: false
 
     # ------------------------------------------------------------- outputs
     ConditionsEcho:
@@ -3523,11 +5204,13 @@ components:
     TakeoffResponse:
       type: object
       additionalProperties: false
-      required: [aircraft_id, conditions, rules, result]
+      required: [aircraft_id, accuracy, conditions, rules, result]
       properties:
         aircraft_id:
           type: string
           description: The aircraft solved (the content hash of an inline one).
+        accuracy:
+          $ref: '#/components/schemas/AccuracyEcho'
         conditions:
           $ref: '#/components/schemas/ConditionsEcho'
         rules:
@@ -3537,11 +5220,13 @@ components:
     LandingResponse:
       type: object
       additionalProperties: false
-      required: [aircraft_id, conditions, rules, result]
+      required: [aircraft_id, accuracy, conditions, rules, result]
       properties:
         aircraft_id:
           type: string
           description: The aircraft solved (the content hash of an inline one).
+        accuracy:
+          $ref: '#/components/schemas/AccuracyEcho'
         conditions:
           $ref: '#/components/schemas/ConditionsEcho'
         rules:
@@ -3574,10 +5259,12 @@ components:
     MatrixResponse:
       type: object
       additionalProperties: false
-      required: [aircraft_id, count, cases]
+      required: [aircraft_id, accuracy, count, cases]
       properties:
         aircraft_id:
           type: string
+        accuracy:
+          $ref: '#/components/schemas/AccuracyEcho'
         count:
           type: integer
           description: The number of cases.
@@ -3591,6 +5278,523 @@ components:
           description: Atmosphere outermost, then headwind, runway altitude, weight fastest.
           items:
             $ref: '#/components/schemas/MatrixCase'
+    AccuracyEcho:
+      description: The accuracy solved with, the tolerance filled in for `converged`.
+      oneOf:
+        - type: object
+          additionalProperties: false
+          required: [mode]
+          properties:
+            mode:
+              const: faithful
+        - type: object
+          additionalProperties: false
+          required: [mode, tolerance]
+          properties:
+            mode:
+              const: converged
+            tolerance:
+              type: number
+              minimum: 1.0e-12
+              maximum: 0.001
+    SiteConditionsEcho:
+      description: The conditions searched at, every field present.
+      allOf:
+        - $ref: '#/components/schemas/SiteConditions'
+        - required: [runway_altitude_ft, headwind_kt, atmosphere]
+          properties:
+            atmosphere:
+              allOf:
+                - $ref: '#/components/schemas/Atmosphere'
+              required: [day]
+    WeightLimitStatus:
+      type: string
+      description: |
+        `found`: the limit lies inside the range (`binding_constraint` says what
+        limits it). `max_weight_fits`: the whole range fits (`max_weight` binds).
+        `none_fits`: not even `min_weight_lb` fits (`binding_constraint` says why;
+        `weight_lb` is null). `deadline_exceeded`: the compute deadline ended the
+        search; `weight_lb` is the heaviest weight known to fit so far (null when
+        none was), and the answer is not cached.
+      enum: [found, max_weight_fits, none_fits, deadline_exceeded]
+    BindingConstraint:
+      type: string
+      description: |
+        What stops a heavier weight: `field_length` (the distance reaches the
+        distance available), `climb_rate` (the engine-out climb rate at liftoff
+        falls below `min_climb_rate_fpm`), `max_weight` (the top of the range), or
+        `solver_status` (the heavier weight has no valid solution: the status that
+        stopped it is `binding_status`).
+      enum: [field_length, climb_rate, max_weight, solver_status]
+    TakeoffWeightLimit:
+      type: object
+      description: The field-length-limited takeoff weight and the bracket that found it.
+      additionalProperties: false
+      required:
+        - status
+        - weight_lb
+        - binding_constraint
+        - runway_length_available_ft
+        - balanced_field_length_ft
+        - margin_ft
+        - next_weight_lb
+        - next_balanced_field_length_ft
+        - distance_jumps
+        - solver_runs
+      properties:
+        status:
+          $ref: '#/components/schemas/WeightLimitStatus'
+        weight_lb:
+          type: [number, 'null']
+          description: The heaviest weight that fits (lb); null when none does (`none_fits`, or a deadline before any fitted).
+        binding_constraint:
+          $ref: '#/components/schemas/BindingConstraint'
+        binding_status:
+          type: string
+          description: 'Only with `"binding_constraint":"solver_status"`: the status of the heavier run (a TakeoffResult `status`, such as `liftoff_speed_not_found`).'
+        runway_length_available_ft:
+          type: number
+          description: The runway searched against (ft).
+        balanced_field_length_ft:
+          type: [number, 'null']
+          description: The balanced field length at `weight_lb` (ft); null without a weight.
+        margin_ft:
+          type: [number, 'null']
+          description: '`runway_length_available_ft` minus `balanced_field_length_ft` (ft), >= 0; null without a weight.'
+        next_weight_lb:
+          type: [number, 'null']
+          description: The lightest weight known not to fit (lb), the bracket's other end; null when every weight of the range fits.
+        next_balanced_field_length_ft:
+          type: [number, 'null']
+          description: The balanced field length at `next_weight_lb` (ft); null when that run had no solution.
+        distance_jumps:
+          type: boolean
+          description: The field length jumps by more than 5 ft between the two ends of the final bracket (a 1% raise of the liftoff speed, or a change of balancing iteration count), so no weight puts the field within a foot of the runway.
+        solver_runs:
+          type: integer
+          description: The takeoffs the search solved.
+          minimum: 0
+    LandingWeightLimit:
+      type: object
+      description: The field-length-limited landing weight and the bracket that found it.
+      additionalProperties: false
+      required:
+        - status
+        - weight_lb
+        - binding_constraint
+        - landing_distance_available_ft
+        - total_distance_ft
+        - margin_ft
+        - next_weight_lb
+        - next_total_distance_ft
+        - distance_jumps
+        - solver_runs
+      properties:
+        status:
+          $ref: '#/components/schemas/WeightLimitStatus'
+        weight_lb:
+          $ref: '#/components/schemas/TakeoffWeightLimit/properties/weight_lb'
+        binding_constraint:
+          $ref: '#/components/schemas/BindingConstraint'
+        binding_status:
+          type: string
+          description: 'Only with `"binding_constraint":"solver_status"`: the status of the heavier run (a LandingResult `status`, such as `nosewheel_first`).'
+        landing_distance_available_ft:
+          type: number
+          description: The landing distance searched against (ft).
+        total_distance_ft:
+          type: [number, 'null']
+          description: The total landing distance at `weight_lb` (ft); null without a weight.
+        margin_ft:
+          type: [number, 'null']
+          description: '`landing_distance_available_ft` minus `total_distance_ft` (ft), >= 0; null without a weight.'
+        next_weight_lb:
+          $ref: '#/components/schemas/TakeoffWeightLimit/properties/next_weight_lb'
+        next_total_distance_ft:
+          type: [number, 'null']
+          description: The total landing distance at `next_weight_lb` (ft); null when that run had no solution.
+        distance_jumps:
+          type: boolean
+          description: The landing distance jumps by more than 5 ft between the two ends of the final bracket (a 1% raise of the approach speed), so no weight lands within a foot of the distance available.
+        solver_runs:
+          type: integer
+          description: The landings the search solved.
+          minimum: 0
+    TakeoffWeightLimitResponse:
+      type: object
+      additionalProperties: false
+      required:
+        - aircraft_id
+        - accuracy
+        - conditions
+        - rules
+        - runway_length_available_ft
+        - min_weight_lb
+        - max_weight_lb
+        - weight_tolerance_lb
+        - weight_limit
+      properties:
+        aircraft_id:
+          type: string
+          description: The aircraft solved (the content hash of an inline one).
+        accuracy:
+          $ref: '#/components/schemas/AccuracyEcho'
+        conditions:
+          $ref: '#/components/schemas/SiteConditionsEcho'
+        rules:
+          $ref: '#/components/schemas/TakeoffRulesEcho'
+        runway_length_available_ft:
+          type: number
+        min_weight_lb:
+          type: number
+        max_weight_lb:
+          type: number
+        weight_tolerance_lb:
+          type: number
+        min_climb_rate_fpm:
+          type: number
+          description: As given; absent when not.
+        weight_limit:
+          $ref: '#/components/schemas/TakeoffWeightLimit'
+        result:
+          $ref: '#/components/schemas/TakeoffResult'
+          description: The takeoff at `weight_limit.weight_lb` (with its history when `options` asked); absent when there is no weight.
+    LandingWeightLimitResponse:
+      type: object
+      additionalProperties: false
+      required:
+        - aircraft_id
+        - accuracy
+        - conditions
+        - rules
+        - landing_distance_available_ft
+        - min_weight_lb
+        - max_weight_lb
+        - weight_tolerance_lb
+        - weight_limit
+      properties:
+        aircraft_id:
+          type: string
+          description: The aircraft solved (the content hash of an inline one).
+        accuracy:
+          $ref: '#/components/schemas/AccuracyEcho'
+        conditions:
+          $ref: '#/components/schemas/SiteConditionsEcho'
+        rules:
+          $ref: '#/components/schemas/LandingRulesEcho'
+        landing_distance_available_ft:
+          type: number
+        min_weight_lb:
+          type: number
+        max_weight_lb:
+          type: number
+        weight_tolerance_lb:
+          type: number
+        weight_limit:
+          $ref: '#/components/schemas/LandingWeightLimit'
+        result:
+          $ref: '#/components/schemas/LandingResult'
+          description: The landing at `weight_limit.weight_lb` (with its history when `options` asked); absent when there is no weight.
+    SensitivityStepsEcho:
+      description: The steps used, every field present.
+      allOf:
+        - $ref: '#/components/schemas/SensitivitySteps'
+        - required: [weight_lb, runway_altitude_ft, temperature_F, headwind_kt]
+    SensitivityScheme:
+      type: string
+      description: |
+        `central`: (f(x+h) - f(x-h)) / 2h. `forward`: looking up from x; second
+        order, (-3f(x) + 4f(x+h) - f(x+2h)) / 2h, from a zero headwind or at the
+        bottom of the valid range (looking down, with a negative step, at its top);
+        first order, (f(x+h) - f(x)) / h, when a discrete change lies between x-h
+        and x. `backward`: first order, (f(x) - f(x-h)) / h, when a discrete change
+        lies between x and x+h.
+      enum: [central, forward, backward]
+    SensitivityValid:
+      type: boolean
+      description: Every run the difference needed gave a solution, and at most one side of a central difference spans a discrete change.
+    SensitivitySpansJump:
+      type: boolean
+      description: The runs within the step differ in a discrete choice (a liftoff or approach speed raise, what sets the liftoff speed, the balance status, a glide slope reset); `note` says which.
+    SensitivityJump:
+      type: number
+      description: 'The distance''s change across the discrete change located, in the direction of increasing variable, beyond what the slope accounts for (ft): f(x+h) - (f(x) + slope h) for one above x, f(x) - (f(x-h) + slope h) for one below; 0 when none was located.'
+    SensitivityNote:
+      type: string
+      description: Why the figure is not valid, or what jump it spans (empty when neither).
+    WeightSensitivity:
+      type: object
+      additionalProperties: false
+      required: [ft_per_1000_lb, step_lb, scheme, valid, spans_jump, jump_ft, note]
+      properties:
+        ft_per_1000_lb:
+          type: [number, 'null']
+          description: The distance's change per 1000 lb of weight (ft); null when not valid.
+        step_lb:
+          type: number
+          description: The step (lb); negative when the one-sided difference looks down.
+        scheme:
+          $ref: '#/components/schemas/SensitivityScheme'
+        valid:
+          $ref: '#/components/schemas/SensitivityValid'
+        spans_jump:
+          $ref: '#/components/schemas/SensitivitySpansJump'
+        jump_ft:
+          $ref: '#/components/schemas/SensitivityJump'
+        note:
+          $ref: '#/components/schemas/SensitivityNote'
+    AltitudeSensitivity:
+      type: object
+      additionalProperties: false
+      required: [ft_per_1000_ft, step_ft, scheme, valid, spans_jump, jump_ft, note]
+      properties:
+        ft_per_1000_ft:
+          type: [number, 'null']
+          description: The distance's change per 1000 ft of runway altitude (ft); null when not valid.
+        step_ft:
+          type: number
+          description: The step (ft); negative when the one-sided difference looks down.
+        scheme:
+          $ref: '#/components/schemas/SensitivityScheme'
+        valid:
+          $ref: '#/components/schemas/SensitivityValid'
+        spans_jump:
+          $ref: '#/components/schemas/SensitivitySpansJump'
+        jump_ft:
+          $ref: '#/components/schemas/SensitivityJump'
+        note:
+          $ref: '#/components/schemas/SensitivityNote'
+    TemperatureSensitivity:
+      type: object
+      additionalProperties: false
+      required: [ft_per_deg_F, step_deg_F, scheme, valid, spans_jump, jump_ft, note]
+      properties:
+        ft_per_deg_F:
+          type: [number, 'null']
+          description: The distance's change per °F about the day's temperature at the runway altitude (ft); null when not valid.
+        step_deg_F:
+          type: number
+          description: The step (°F); negative when the one-sided difference looks down.
+        scheme:
+          $ref: '#/components/schemas/SensitivityScheme'
+        valid:
+          $ref: '#/components/schemas/SensitivityValid'
+        spans_jump:
+          $ref: '#/components/schemas/SensitivitySpansJump'
+        jump_ft:
+          $ref: '#/components/schemas/SensitivityJump'
+        note:
+          $ref: '#/components/schemas/SensitivityNote'
+    HeadwindSensitivity:
+      type: object
+      additionalProperties: false
+      required: [ft_per_kt, step_kt, scheme, valid, spans_jump, jump_ft, note]
+      properties:
+        ft_per_kt:
+          type: [number, 'null']
+          description: The distance's change per knot of headwind (ft; negative when a headwind shortens it); null when not valid.
+        step_kt:
+          type: number
+          description: The step (kt); negative when the one-sided difference looks down.
+        scheme:
+          $ref: '#/components/schemas/SensitivityScheme'
+        valid:
+          $ref: '#/components/schemas/SensitivityValid'
+        spans_jump:
+          $ref: '#/components/schemas/SensitivitySpansJump'
+        jump_ft:
+          $ref: '#/components/schemas/SensitivityJump'
+        note:
+          $ref: '#/components/schemas/SensitivityNote'
+    Sensitivities:
+      type: object
+      additionalProperties: false
+      required: [weight, runway_altitude, temperature, headwind]
+      properties:
+        weight:
+          $ref: '#/components/schemas/WeightSensitivity'
+        runway_altitude:
+          $ref: '#/components/schemas/AltitudeSensitivity'
+        temperature:
+          $ref: '#/components/schemas/TemperatureSensitivity'
+        headwind:
+          $ref: '#/components/schemas/HeadwindSensitivity'
+    TakeoffSensitivitiesResponse:
+      type: object
+      additionalProperties: false
+      required: [aircraft_id, accuracy, conditions, rules, steps, base, sensitivities, solver_runs]
+      properties:
+        aircraft_id:
+          type: string
+          description: The aircraft solved (the content hash of an inline one).
+        accuracy:
+          $ref: '#/components/schemas/AccuracyEcho'
+        conditions:
+          $ref: '#/components/schemas/ConditionsEcho'
+        rules:
+          $ref: '#/components/schemas/TakeoffRulesEcho'
+        steps:
+          $ref: '#/components/schemas/SensitivityStepsEcho'
+        base:
+          type: object
+          description: The run at the conditions given.
+          additionalProperties: false
+          required: [balanced_field_length_ft, status, valid]
+          properties:
+            balanced_field_length_ft:
+              type: [number, 'null']
+              description: Its balanced field length (ft); null when it did not balance.
+            status:
+              $ref: '#/components/schemas/TakeoffResult/properties/status'
+            valid:
+              type: boolean
+              description: It balanced (`balanced` or `balanced_at_vmcg`).
+        sensitivities:
+          $ref: '#/components/schemas/Sensitivities'
+        solver_runs:
+          type: integer
+          description: The takeoffs solved, the base run included.
+          minimum: 1
+    LandingSensitivitiesResponse:
+      type: object
+      additionalProperties: false
+      required: [aircraft_id, accuracy, conditions, rules, steps, base, sensitivities, solver_runs]
+      properties:
+        aircraft_id:
+          type: string
+          description: The aircraft solved (the content hash of an inline one).
+        accuracy:
+          $ref: '#/components/schemas/AccuracyEcho'
+        conditions:
+          $ref: '#/components/schemas/ConditionsEcho'
+        rules:
+          $ref: '#/components/schemas/LandingRulesEcho'
+        steps:
+          $ref: '#/components/schemas/SensitivityStepsEcho'
+        base:
+          type: object
+          description: The run at the conditions given.
+          additionalProperties: false
+          required: [total_distance_ft, status, valid]
+          properties:
+            total_distance_ft:
+              type: [number, 'null']
+              description: Its total landing distance (ft); null when it did not end `ok`.
+            status:
+              $ref: '#/components/schemas/LandingResult/properties/status'
+            valid:
+              type: boolean
+              description: It ended `ok`.
+        sensitivities:
+          $ref: '#/components/schemas/Sensitivities'
+        solver_runs:
+          type: integer
+          description: The landings solved, the base run included.
+          minimum: 1
+    ChartTakeoff:
+      type: object
+      description: The takeoff at a chart point (as `POST /v1/takeoff` gives these figures).
+      additionalProperties: false
+      required: [status, balanced_field_length_ft, v1_kt, vr_kt, vlof_kt, continued_distance_ft, aborted_distance_ft]
+      properties:
+        status:
+          $ref: '#/components/schemas/TakeoffResult/properties/status'
+        balanced_field_length_ft:
+          $ref: '#/components/schemas/TakeoffResult/properties/balanced_field_length_ft'
+        v1_kt:
+          $ref: '#/components/schemas/TakeoffResult/properties/v1_kt'
+        vr_kt:
+          $ref: '#/components/schemas/TakeoffResult/properties/vr_kt'
+        vlof_kt:
+          $ref: '#/components/schemas/TakeoffResult/properties/vlof_kt'
+        continued_distance_ft:
+          $ref: '#/components/schemas/TakeoffResult/properties/continued_distance_ft'
+        aborted_distance_ft:
+          $ref: '#/components/schemas/TakeoffResult/properties/aborted_distance_ft'
+    ChartLanding:
+      type: object
+      description: The landing at a chart point (as `POST /v1/landing` gives these figures).
+      additionalProperties: false
+      required: [status, total_distance_ft, approach_speed_kt, air_distance_ft, ground_distance_ft]
+      properties:
+        status:
+          $ref: '#/components/schemas/LandingResult/properties/status'
+        total_distance_ft:
+          $ref: '#/components/schemas/LandingResult/properties/total_distance_ft'
+        approach_speed_kt:
+          $ref: '#/components/schemas/LandingResult/properties/approach_speed_kt'
+        air_distance_ft:
+          $ref: '#/components/schemas/LandingResult/properties/air_distance_ft'
+        ground_distance_ft:
+          $ref: '#/components/schemas/LandingResult/properties/ground_distance_ft'
+    ChartPoint:
+      type: object
+      additionalProperties: false
+      required: [weight_lb]
+      properties:
+        weight_lb:
+          type: number
+          description: WT (lb).
+        takeoff:
+          $ref: '#/components/schemas/ChartTakeoff'
+          description: With `takeoff_rules`.
+        landing:
+          $ref: '#/components/schemas/ChartLanding'
+          description: With `landing_rules`.
+    ChartCurve:
+      type: object
+      description: One runway altitude and atmosphere.
+      additionalProperties: false
+      required: [runway_altitude_ft, atmosphere, points]
+      properties:
+        runway_altitude_ft:
+          type: number
+          description: HF (ft).
+        atmosphere:
+          allOf:
+            - $ref: '#/components/schemas/Atmosphere'
+          required: [day]
+        points:
+          type: array
+          description: One per weight, in the request's order.
+          items:
+            $ref: '#/components/schemas/ChartPoint'
+        takeoff_weight_limit:
+          $ref: '#/components/schemas/TakeoffWeightLimit'
+          description: With `runway_length_available_ft`.
+        landing_weight_limit:
+          $ref: '#/components/schemas/LandingWeightLimit'
+          description: With `landing_distance_available_ft`.
+    ChartsResponse:
+      type: object
+      additionalProperties: false
+      required: [aircraft_id, accuracy, headwind_kt, curves]
+      properties:
+        aircraft_id:
+          type: string
+          description: The aircraft solved (the content hash of an inline one).
+        accuracy:
+          $ref: '#/components/schemas/AccuracyEcho'
+        headwind_kt:
+          type: number
+          description: VWK (kt).
+        takeoff_rules:
+          $ref: '#/components/schemas/TakeoffRulesEcho'
+        landing_rules:
+          $ref: '#/components/schemas/LandingRulesEcho'
+        runway_length_available_ft:
+          type: number
+        landing_distance_available_ft:
+          type: number
+        min_weight_lb:
+          type: number
+        max_weight_lb:
+          type: number
+        curves:
+          type: array
+          description: Runway altitude outer, atmosphere inner.
+          items:
+            $ref: '#/components/schemas/ChartCurve'
     DeckRun:
       description: One EXSEQ 5 (takeoff) or 6 (landing) of the deck, over its altitudes (outer) by weights (inner).
       oneOf:

@@ -2,6 +2,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenSSL REQUIRED)
 
 add_library(milstol_api
+  src/analyses.cpp
   src/deck.cpp
   src/hashing.cpp
   src/json_reader.cpp

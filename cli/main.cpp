@@ -2,6 +2,7 @@
 // the HTTP server runs.
 //   milstol takeoff CASE.json [--history conditions|all] [--json]
 //   milstol landing CASE.json [--history conditions|all] [--json]
+//   (takeoff and landing also take --accuracy faithful|converged, --tolerance X)
 //   milstol deck DECK.txt [--json]
 // CASE.json is the body of POST /v1/takeoff or /v1/landing; "-" reads stdin.
 #include <fstream>
@@ -16,6 +17,7 @@ namespace {
 
 int usage() {
   std::cerr << "usage: milstol takeoff|landing CASE.json [--history conditions|all] [--json]\n"
+               "                [--accuracy faithful|converged] [--tolerance 1e-8]\n"
                "       milstol deck DECK.txt [--json]\n"
                "CASE.json is the body of POST /v1/takeoff or /v1/landing (docs/api.md); - reads stdin.\n"
                "The report's sample aircraft is \"aircraft_id\": \"milstol-1973-sample\".\n";
@@ -35,12 +37,14 @@ int main(int argc, char** argv) {
   using nlohmann::json;
   if (argc < 3) return usage();
   const std::string command = argv[1];
-  std::string history;
+  std::string history, accuracy, tolerance;
   bool raw_json = false;
   for (int i = 3; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--json") raw_json = true;
     else if (arg == "--history" && i + 1 < argc) history = argv[++i];
+    else if (arg == "--accuracy" && i + 1 < argc) accuracy = argv[++i];
+    else if (arg == "--tolerance" && i + 1 < argc) tolerance = argv[++i];
     else return usage();
   }
   try {
@@ -48,9 +52,11 @@ int main(int argc, char** argv) {
     milstol::api::Service service;
     milstol::api::Response response;
     if (command == "takeoff" || command == "landing") {
-      if (!history.empty()) {
+      if (!history.empty() || !accuracy.empty() || !tolerance.empty()) {
         json j = json::parse(body);
-        j["options"]["history"] = history;
+        if (!history.empty()) j["options"]["history"] = history;
+        if (!accuracy.empty()) j["accuracy"]["mode"] = accuracy;
+        if (!tolerance.empty()) j["accuracy"]["tolerance"] = std::stod(tolerance);
         body = j.dump();
       }
       response = command == "takeoff" ? service.takeoff(body) : service.landing(body);

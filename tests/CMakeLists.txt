@@ -40,6 +40,10 @@ if(MILSTOL_BUILD_SERVER)
   set_tests_properties(cli_sample_deck PROPERTIES PASS_REGULAR_EXPRESSION "ENGINE FAILURE SPEED =   82\\.49.*TOTAL DISTANCE  =   1293\\.6")
   add_test(NAME cli_history_table COMMAND milstol-cli takeoff ${CMAKE_CURRENT_SOURCE_DIR}/data/sample-takeoff.json --history conditions)
   set_tests_properties(cli_history_table PROPERTIES PASS_REGULAR_EXPRESSION "SEG IT +TIME\\(S\\).*\n +9  0 +11\\.150 +717\\.122")
+  add_test(NAME cli_sample_takeoff_converged COMMAND milstol-cli takeoff
+           ${CMAKE_CURRENT_SOURCE_DIR}/data/sample-takeoff.json --accuracy converged)
+  set_tests_properties(cli_sample_takeoff_converged PROPERTIES
+    PASS_REGULAR_EXPRESSION "ENGINE FAILURE SPEED =   82\\.48 KTS.*BALANCED FIELD LENGTH =  2405\\.3")
   add_test(NAME cli_bad_input COMMAND milstol-cli takeoff ${CMAKE_CURRENT_SOURCE_DIR}/data/sample-deck.txt)
   set_tests_properties(cli_bad_input PROPERTIES WILL_FAIL TRUE)
 endif()

@@ -1,6 +1,7 @@
 #include "milstol/api/service.hpp"
 
 #include <algorithm>
+#include <mutex>
 #include <thread>
 #include <unordered_map>
 
@@ -12,10 +13,9 @@
 #include "milstol/reference_case.hpp"
 #include "milstol/solver.hpp"
 #include "request_body.hpp"
+#include "service_impl.hpp"
 
 namespace milstol::api {
-
-namespace {
 
 Response json_response(int status, const json& body) {
   Response r;
@@ -24,8 +24,12 @@ Response json_response(int status, const json& body) {
   return r;
 }
 
-// `pointer` is the request field that named the id, empty when the path did.
-Problem unknown_aircraft(const std::string& id, const std::string& pointer = "/aircraft_id") {
+std::string result_key(const char* phase, const std::string& aircraft, const std::string& inputs,
+                       const std::string& rules, const std::string& options) {
+  return sha256_hex(std::string(phase) + "\n" + aircraft + "\n" + inputs + "\n" + rules + "\n" + options);
+}
+
+Problem unknown_aircraft(const std::string& id, const std::string& pointer) {
   return Problem(404, "unknown-aircraft", "Unknown aircraft id",
                  (pointer.empty() ? "" : pointer + ": ") + "aircraft " + id +
                      " is not stored here (never sent, or evicted from the cache, or this replica restarted): "
@@ -33,8 +37,8 @@ Problem unknown_aircraft(const std::string& id, const std::string& pointer = "/a
                  pointer);
 }
 
-// What a result depends on: the phase, the aircraft, the canonical
-// conditions, rules and options.
+namespace {
+
 // If-None-Match: "*" or a comma-separated list of entity tags, compared
 // weakly (W/"x" matches "x").
 bool etag_matches(std::string_view header, const std::string& id) {
@@ -52,161 +56,11 @@ bool etag_matches(std::string_view header, const std::string& id) {
   return false;
 }
 
-std::string result_key(const char* phase, const std::string& aircraft, const std::string& conditions,
-                       const std::string& rules, const std::string& options) {
-  return sha256_hex(std::string(phase) + "\n" + aircraft + "\n" + conditions + "\n" + rules + "\n" + options);
-}
-
 }  // namespace
 
-// The allocations around one cache entry besides its text: a hash node, a
-// list node, a shared_ptr control block, with malloc's headers (an estimate;
-// docs/performance.md compares the accounted bytes with the RSS).
-constexpr size_t entry_overhead_bytes = 192;
-
-// What a stored aircraft is charged in its store: its canonical JSON and the
-// tables built from it (about twice the JSON), plus the entry itself.
-size_t footprint_bytes(const StoredAircraft& a) { return a.canonical.size() * 3 + 1024; }
-
-struct Service::Impl {
-  explicit Impl(const ServiceConfig& c) : config(c), aircraft(c.aircraft_cache_bytes), results(c.result_cache_bytes) {}
-
-  ServiceConfig config;
-  LruCache<StoredAircraft> aircraft;
-  std::unordered_map<std::string, std::shared_ptr<const StoredAircraft>> builtins;  // by readable id and by hash
-  std::vector<std::string> builtin_ids;                                             // the readable ones, listed
-  LruCache<std::string> results;
-  std::atomic<unsigned long long> solves_takeoff{0}, solves_landing{0}, balance_iterations{0}, stall_iterations{0},
-      not_converged{0};
-
-  // The deadline of the request being served (every case of a grid shares it).
-  std::chrono::steady_clock::time_point deadline() const {
-    return std::chrono::steady_clock::now() + config.compute_deadline;
-  }
-
-  // Validates, builds and stores a definition; `created` says whether it was new.
-  std::shared_ptr<const StoredAircraft> store(AircraftDefinition definition, const std::string& pointer,
-                                              bool* created = nullptr) {
-    const std::string id = aircraft_id(definition);
-    if (auto b = find_builtin(id)) {
-      if (created) *created = false;
-      return b;
-    }
-    if (auto found = aircraft.find(id)) {
-      if (created) *created = false;
-      return found;
-    }
-    auto stored = std::make_shared<StoredAircraft>();
-    stored->id = id;
-    stored->canonical = canonical_json(definition);
-    try {
-      stored->aircraft = Aircraft::build(std::move(definition));
-    } catch (const InvalidInput& e) {
-      throw invalid_field(pointer + "/" + e.field(), e.rule());
-    }
-    const size_t bytes = footprint_bytes(*stored);
-    const bool inserted = aircraft.insert(id, stored, bytes);
-    if (created) *created = inserted;
-    return stored;
-  }
-
-  std::shared_ptr<const StoredAircraft> find_builtin(const std::string& id) const {
-    const auto it = builtins.find(id);
-    return it == builtins.end() ? nullptr : it->second;
-  }
-
-  std::shared_ptr<const StoredAircraft> find(const std::string& id) {
-    if (auto b = find_builtin(id)) return b;
-    return aircraft.find(id);
-  }
-
-  // "aircraft" inline, "aircraft_id", or the id in the path: exactly one source.
-  std::shared_ptr<const StoredAircraft> resolve(ObjectReader& r, const std::string& path_id) {
-    const bool inline_definition = r.has("aircraft");
-    const bool by_id = r.has("aircraft_id");
-    if (!path_id.empty()) {
-      if (inline_definition)
-        throw invalid_field(r.pointer_of("aircraft"), "must not be given when the path names the aircraft");
-      if (by_id && r.string("aircraft_id", "", 100) != path_id)
-        throw invalid_field(r.pointer_of("aircraft_id"), "differs from the aircraft id in the path");
-      auto found = find(path_id);
-      if (!found) throw unknown_aircraft(path_id, "");
-      return found;
-    }
-    if (inline_definition && by_id)
-      throw invalid_field("/aircraft_id", "give either \"aircraft\" or \"aircraft_id\", not both");
-    if (inline_definition) return store(parse_aircraft(r.raw("aircraft"), r.pointer_of("aircraft")), "/aircraft");
-    if (!by_id) throw invalid_field("/aircraft", "is required (or \"aircraft_id\")");
-    const std::string id = r.string("aircraft_id", "", 100);
-    auto found = find(id);
-    if (!found) throw unknown_aircraft(id);
-    return found;
-  }
-
-  void count(const TakeoffResult& t) {
-    ++solves_takeoff;
-    balance_iterations += static_cast<unsigned long long>(t.balance_iterations);
-    stall_iterations += static_cast<unsigned long long>(t.stall_iterations);
-    if (t.status != TakeoffStatus::balanced && t.status != TakeoffStatus::balanced_at_vmcg) ++not_converged;
-  }
-  void count(const LandingResult& l) {
-    ++solves_landing;
-    stall_iterations += static_cast<unsigned long long>(l.stall_iterations);
-    if (l.status != LandingStatus::ok) ++not_converged;
-  }
-
-  // The result JSON for one case, from the cache or solved now by `solve`,
-  // which returns the JSON and whether it may be cached (a run cut short by
-  // the deadline says nothing about its inputs and is not kept).
-  template <typename Solve>
-  std::shared_ptr<const std::string> cached(const char* phase, const StoredAircraft& a, const Conditions& c,
-                                            const std::string& rules_json, const HistoryOptions& h, bool* hit,
-                                            Solve&& solve) {
-    const std::string key = result_key(phase, a.id, to_json(c).dump(), rules_json, to_json(h).dump());
-    if (auto found = results.find(key)) {
-      *hit = true;
-      return found;
-    }
-    *hit = false;
-    auto [text, cacheable] = solve();
-    text.shrink_to_fit();  // dump() leaves up to twice the capacity it needs
-    auto body = std::make_shared<const std::string>(std::move(text));
-    // What the entry holds: the text, the key in the index and in the list,
-    // and the nodes and control block around them.
-    if (cacheable) results.insert(key, body, body->capacity() + 2 * key.capacity() + entry_overhead_bytes);
-    return body;
-  }
-
-  struct Request {
-    const StoredAircraft& aircraft;
-    const HistoryOptions& history;
-    std::chrono::steady_clock::time_point deadline;
-    SolveOptions options() const {
-      SolveOptions o;
-      o.record_history = history.detail != HistoryDetail::none;
-      o.deadline = deadline;
-      return o;
-    }
-  };
-
-  std::shared_ptr<const std::string> takeoff_result(const Request& q, const Conditions& c, const TakeoffRules& rules,
-                                                    const std::string& rules_json, bool* hit) {
-    return cached("takeoff", q.aircraft, c, rules_json, q.history, hit, [&] {
-      const TakeoffResult r = solve_takeoff(*q.aircraft.aircraft, c, rules, q.options());
-      count(r);
-      return std::pair(to_json(r, q.history).dump(), r.status != TakeoffStatus::deadline_exceeded);
-    });
-  }
-
-  std::shared_ptr<const std::string> landing_result(const Request& q, const Conditions& c, const LandingRules& rules,
-                                                    const std::string& rules_json, bool* hit) {
-    return cached("landing", q.aircraft, c, rules_json, q.history, hit, [&] {
-      const LandingResult r = solve_landing(*q.aircraft.aircraft, c, rules, q.options());
-      count(r);
-      return std::pair(to_json(r, q.history).dump(), r.status != LandingStatus::deadline_exceeded);
-    });
-  }
-};
+AccuracyOptions read_accuracy(ObjectReader& r) {
+  return r.has("accuracy") ? parse_accuracy(r.raw("accuracy"), "/accuracy") : AccuracyOptions{};
+}
 
 Service::Service(ServiceConfig config) : config_(config), impl_(std::make_shared<Impl>(config)) {
   AircraftDefinition sample = reference::sample_aircraft();
@@ -294,6 +148,7 @@ struct PhaseRequest {
   std::shared_ptr<const StoredAircraft> aircraft;
   Conditions conditions;
   HistoryOptions history;
+  AccuracyOptions accuracy;
 };
 
 PhaseRequest read_common(Service::Impl& impl, ObjectReader& r, const std::string& path_id) {
@@ -302,11 +157,15 @@ PhaseRequest read_common(Service::Impl& impl, ObjectReader& r, const std::string
   if (!r.has("conditions")) throw invalid_field("/conditions", "is required");
   p.conditions = parse_conditions(r.raw("conditions"), "/conditions");
   if (r.has("options")) p.history = parse_history_options(r.raw("options"), "/options");
+  p.accuracy = read_accuracy(r);
   return p;
 }
 
 Response phase_response(const PhaseRequest& p, const json& rules, const std::string& result, bool hit) {
-  std::string body = json{{"aircraft_id", p.aircraft->id}, {"conditions", to_json(p.conditions)}, {"rules", rules}}
+  std::string body = json{{"aircraft_id", p.aircraft->id},
+                          {"accuracy", to_json(p.accuracy)},
+                          {"conditions", to_json(p.conditions)},
+                          {"rules", rules}}
                          .dump();
   body.pop_back();  // splice the cached result in without parsing it again
   body += ",\"result\":" + result + "}";
@@ -327,7 +186,7 @@ Response Service::takeoff(std::string_view body, const std::string& path_id) {
   r.finish();
   bool hit = false;
   const json rules_json = to_json(rules);
-  const Impl::Request q{*p.aircraft, p.history, impl_->deadline()};
+  const Impl::Request q{*p.aircraft, p.history, impl_->deadline(), p.accuracy};
   const auto result = impl_->takeoff_result(q, p.conditions, rules, rules_json.dump(), &hit);
   return phase_response(p, rules_json, *result, hit);
 }
@@ -340,23 +199,11 @@ Response Service::landing(std::string_view body, const std::string& path_id) {
   r.finish();
   bool hit = false;
   const json rules_json = to_json(rules);
-  const Impl::Request q{*p.aircraft, p.history, impl_->deadline()};
+  const Impl::Request q{*p.aircraft, p.history, impl_->deadline(), p.accuracy};
   const auto result = impl_->landing_result(q, p.conditions, rules, rules_json.dump(), &hit);
   return phase_response(p, rules_json, *result, hit);
 }
 
-namespace {
-
-struct Grid {
-  std::vector<double> weights_lb, altitudes_ft, headwinds_kt;
-  std::vector<AtmosphereSpec> atmospheres;
-  std::optional<TakeoffRules> takeoff;
-  std::optional<LandingRules> landing;
-  size_t size() const { return weights_lb.size() * altitudes_ft.size() * headwinds_kt.size() * atmospheres.size(); }
-};
-
-// Checks every value of the grid axes with the core's rules, naming the
-// element that breaks one.
 void validate_axis(const std::vector<double>& values, const std::string& pointer,
                    const std::function<Conditions(double)>& make) {
   for (size_t i = 0; i < values.size(); ++i) {
@@ -368,13 +215,14 @@ void validate_axis(const std::vector<double>& values, const std::string& pointer
   }
 }
 
-Grid read_grid(ObjectReader& r, size_t max_cases) {
+Grid read_grid_axes(ObjectReader& r, HeadwindInput headwind) {
   Grid g;
   constexpr size_t max_axis = 1000;
   g.weights_lb = r.numbers("weights_lb", true, max_axis);
   g.altitudes_ft = r.has("runway_altitudes_ft") ? r.numbers("runway_altitudes_ft", true, max_axis)
                                                 : std::vector<double>{0.0};
-  g.headwinds_kt = r.has("headwinds_kt") ? r.numbers("headwinds_kt", true, max_axis) : std::vector<double>{0.0};
+  if (headwind == HeadwindInput::single) g.headwinds_kt = {r.number("headwind_kt", 0.0)};
+  else g.headwinds_kt = r.has("headwinds_kt") ? r.numbers("headwinds_kt", true, max_axis) : std::vector<double>{0.0};
   if (r.has("atmospheres")) {
     const json& list = r.raw("atmospheres");
     if (!list.is_array() || list.size() > 20)
@@ -395,19 +243,32 @@ Grid read_grid(ObjectReader& r, size_t max_cases) {
   if (r.has("landing_rules")) g.landing = parse_landing_rules(r.raw("landing_rules"), "/landing_rules");
   if (!g.takeoff && !g.landing)
     throw invalid_field("/takeoff_rules", "give \"takeoff_rules\", \"landing_rules\" or both");
-  if (g.size() > max_cases)
-    throw Problem(422, "grid-too-large", "The grid has more cases than this service solves in one request",
-                  "/weights_lb: the grid has " + std::to_string(g.size()) + " cases; at most " + std::to_string(max_cases) +
-                      " (split it into several requests)",
-                  "/weights_lb");
-  validate_axis(g.weights_lb, "/weights_lb", [](double w) { return Conditions{w, 0, 0, {}}; });
-  validate_axis(g.headwinds_kt, "/headwinds_kt", [](double v) { return Conditions{1000, 0, v, {}}; });
-  for (const AtmosphereSpec& atm : g.atmospheres)
-    validate_axis(g.altitudes_ft, "/runway_altitudes_ft", [&](double h) { return Conditions{1000, h, 0, atm}; });
   return g;
 }
 
-// Runs `work(i)` for i in [0, n) on up to `threads` threads.
+void check_grid_size(size_t cases, size_t max_cases, const std::string& how) {
+  if (cases > max_cases)
+    throw Problem(422, "grid-too-large", "The grid has more cases than this service solves in one request",
+                  "/weights_lb: the grid has " + std::to_string(cases) + " cases" + how + "; at most " +
+                      std::to_string(max_cases) + " (split it into several requests)",
+                  "/weights_lb");
+}
+
+void validate_grid_axes(const Grid& g, HeadwindInput headwind) {
+  validate_axis(g.weights_lb, "/weights_lb", [](double w) { return Conditions{w, 0, 0, {}}; });
+  if (headwind == HeadwindInput::single) {
+    try {
+      validate(Conditions{1000, 0, g.headwinds_kt.front(), {}});
+    } catch (const InvalidInput& e) {
+      throw invalid_field("/headwind_kt", e.rule());
+    }
+  } else {
+    validate_axis(g.headwinds_kt, "/headwinds_kt", [](double v) { return Conditions{1000, 0, v, {}}; });
+  }
+  for (const AtmosphereSpec& atm : g.atmospheres)
+    validate_axis(g.altitudes_ft, "/runway_altitudes_ft", [&](double h) { return Conditions{1000, h, 0, atm}; });
+}
+
 void parallel_for(size_t n, unsigned threads, const std::function<void(size_t)>& work) {
   threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(n)));
   if (threads == 1) {
@@ -434,13 +295,23 @@ void parallel_for(size_t n, unsigned threads, const std::function<void(size_t)>&
   if (failure) std::rethrow_exception(failure);
 }
 
+namespace {
+
+Grid read_grid(ObjectReader& r, size_t max_cases) {
+  Grid g = read_grid_axes(r, HeadwindInput::axis);
+  check_grid_size(g.size(), max_cases, "");
+  validate_grid_axes(g, HeadwindInput::axis);
+  return g;
+}
+
 }  // namespace
 
 namespace {
 
 // Solves every case of the grid (or finds it cached) and writes the cases
 // array, splicing each cached result in as it is.
-std::string solve_grid(Service::Impl& impl, const StoredAircraft& a, const Grid& g, unsigned threads, size_t* hits) {
+std::string solve_grid(Service::Impl& impl, const StoredAircraft& a, const Grid& g, const AccuracyOptions& accuracy,
+                       unsigned threads, size_t* hits) {
   struct Case {
     Conditions conditions;
     std::shared_ptr<const std::string> takeoff, landing;
@@ -455,7 +326,7 @@ std::string solve_grid(Service::Impl& impl, const StoredAircraft& a, const Grid&
   const std::string landing_rules = g.landing ? to_json(*g.landing).dump() : "";
   std::atomic<size_t> hit_count{0};
   const HistoryOptions no_history;
-  const Service::Impl::Request q{a, no_history, impl.deadline()};
+  const Service::Impl::Request q{a, no_history, impl.deadline(), accuracy};
   parallel_for(cases.size(), threads, [&](size_t i) {
     bool hit = false;
     if (g.takeoff) {
@@ -487,16 +358,16 @@ Response Service::matrix(std::string_view body, const std::string& path_id) {
   ObjectReader r(j, "");
   const auto aircraft = impl_->resolve(r, path_id);
   const Grid g = read_grid(r, config_.max_grid_cases);
+  const AccuracyOptions accuracy = read_accuracy(r);
   r.finish();
-  const unsigned threads = config_.matrix_threads ? config_.matrix_threads : std::thread::hardware_concurrency();
   size_t hits = 0;
-  json head{{"aircraft_id", aircraft->id}, {"count", g.size()}};
+  json head{{"aircraft_id", aircraft->id}, {"accuracy", to_json(accuracy)}, {"count", g.size()}};
   if (g.takeoff) head["takeoff_rules"] = to_json(*g.takeoff);
   if (g.landing) head["landing_rules"] = to_json(*g.landing);
   Response resp;
   resp.body = head.dump();
   resp.body.pop_back();
-  resp.body += ",\"cases\":" + solve_grid(*impl_, *aircraft, g, threads, &hits) + "}";
+  resp.body += ",\"cases\":" + solve_grid(*impl_, *aircraft, g, accuracy, impl_->threads(), &hits) + "}";
   resp.headers.emplace_back("X-Cache-Hits", std::to_string(hits));
   return resp;
 }
@@ -550,7 +421,7 @@ Response Service::deck(std::string_view body) {
     json item{{"kind", is_takeoff ? "takeoff" : "landing"}, {"line", run.line}, {"aircraft_id", stored->id}};
     item[is_takeoff ? "takeoff_rules" : "landing_rules"] =
         is_takeoff ? to_json(run.takeoff_rules) : to_json(run.landing_rules);
-    item["cases"] = json::parse(solve_grid(*impl_, *stored, g, 1, &hits));
+    item["cases"] = json::parse(solve_grid(*impl_, *stored, g, AccuracyOptions{}, 1, &hits));
     runs.push_back(std::move(item));
   }
   return json_response(200, json{{"engine_id", d.engine_id},

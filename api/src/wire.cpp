@@ -1,6 +1,7 @@
 #include "milstol/api/wire.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "json_reader.hpp"
 #include "milstol/errors.hpp"
@@ -46,6 +47,8 @@ constexpr std::pair<DayType, const char*> day_names[] = {
 };
 constexpr std::pair<HistoryDetail, const char*> history_names[] = {
     {HistoryDetail::none, "none"}, {HistoryDetail::conditions, "conditions"}, {HistoryDetail::all, "all"}};
+constexpr std::pair<Accuracy, const char*> accuracy_names[] = {{Accuracy::faithful, "faithful"},
+                                                              {Accuracy::converged, "converged"}};
 
 // Runs a core validator and reports its complaint under `pointer`.
 template <typename F>
@@ -155,16 +158,30 @@ AtmosphereSpec parse_atmosphere(const json& j, const std::string& pointer) {
   return a;
 }
 
-Conditions parse_conditions(const json& j, const std::string& pointer) {
+namespace {
+
+// `weight_rule` empty: the weight is required; else it is refused with that rule.
+Conditions read_conditions(const json& j, const std::string& pointer, const std::string& weight_rule) {
   ObjectReader r(j, pointer);
   Conditions c;
-  c.weight_lb = r.required_number("weight_lb");
+  if (weight_rule.empty()) c.weight_lb = r.required_number("weight_lb");
+  else if (r.has("weight_lb")) throw invalid_field(r.pointer_of("weight_lb"), weight_rule);
   c.runway_altitude_ft = r.number("runway_altitude_ft", 0.0);
   c.headwind_kt = r.number("headwind_kt", 0.0);
   if (r.has("atmosphere")) c.atmosphere = parse_atmosphere(r.raw("atmosphere"), r.pointer_of("atmosphere"));
   r.finish();
-  validated(pointer, [&] { validate(c); });
+  Conditions checked = c;
+  if (!weight_rule.empty()) checked.weight_lb = 1.0;  // any valid weight: the rest is checked
+  validated(pointer, [&] { validate(checked); });
   return c;
+}
+
+}  // namespace
+
+Conditions parse_conditions(const json& j, const std::string& pointer) { return read_conditions(j, pointer, ""); }
+
+Conditions parse_conditions_without_weight(const json& j, const std::string& pointer, const std::string& weight_rule) {
+  return read_conditions(j, pointer, weight_rule);
 }
 
 TakeoffRules parse_takeoff_rules(const json& j, const std::string& pointer) {
@@ -218,6 +235,49 @@ HistoryOptions parse_history_options(const json& j, const std::string& pointer) 
     throw invalid_field(r.pointer_of("history_interval_s"), "must be between 0 and 100");
   r.finish();
   return h;
+}
+
+AccuracyOptions parse_accuracy(const json& j, const std::string& pointer) {
+  ObjectReader r(j, pointer);
+  AccuracyOptions a;
+  a.mode = parse_enum(r.string("mode", "faithful", 20), accuracy_names, r.pointer_of("mode"));
+  if (a.mode == Accuracy::converged) {
+    a.tolerance = r.number("tolerance", a.tolerance);
+  } else if (r.has("tolerance")) {
+    throw invalid_field(r.pointer_of("tolerance"), "is only for \"mode\": \"converged\"");
+  }
+  r.finish();
+  validated(pointer, [&] { validate(a); });
+  return a;
+}
+
+json to_json(const AccuracyOptions& a) {
+  json j{{"mode", enum_name(a.mode, accuracy_names)}};
+  if (a.mode == Accuracy::converged) j["tolerance"] = a.tolerance;
+  return j;
+}
+
+SensitivitySteps parse_sensitivity_steps(const json& j, const std::string& pointer) {
+  ObjectReader r(j, pointer);
+  SensitivitySteps s;
+  const auto step = [&r](const char* key, double fallback) {
+    const double v = r.number(key, fallback);
+    if (!(v > 0.0)) throw invalid_field(r.pointer_of(key), "must be > 0");
+    return v;
+  };
+  s.weight_lb = step("weight_lb", s.weight_lb);
+  s.altitude_ft = step("runway_altitude_ft", s.altitude_ft);
+  s.temperature_F = step("temperature_F", s.temperature_F);
+  s.headwind_kt = step("headwind_kt", s.headwind_kt);
+  r.finish();
+  return s;
+}
+
+json to_json(const SensitivitySteps& s) {
+  return {{"weight_lb", s.weight_lb},
+          {"runway_altitude_ft", s.altitude_ft},
+          {"temperature_F", s.temperature_F},
+          {"headwind_kt", s.headwind_kt}};
 }
 
 json to_json(const HistoryOptions& h) {
@@ -277,6 +337,12 @@ json to_json(const Conditions& c) {
           {"runway_altitude_ft", c.runway_altitude_ft},
           {"headwind_kt", c.headwind_kt},
           {"atmosphere", to_json(c.atmosphere)}};
+}
+
+json to_json_without_weight(const Conditions& c) {
+  json j = to_json(c);
+  j.erase("weight_lb");
+  return j;
 }
 
 json to_json(const TakeoffRules& t) {
@@ -454,6 +520,191 @@ json to_json(const LandingResult& r, const HistoryOptions& history) {
     j["history"] = history_json(r.history, history, names);
   }
   return j;
+}
+
+namespace {
+
+// The names a phase's weight limit is written with.
+struct LimitNames {
+  const char* available;      // the distance searched against
+  const char* distance;       // the run's distance at the weight found
+  const char* next_distance;  // the same at the bracket's other end
+};
+constexpr LimitNames takeoff_limit_names{"runway_length_available_ft", "balanced_field_length_ft",
+                                         "next_balanced_field_length_ft"};
+constexpr LimitNames landing_limit_names{"landing_distance_available_ft", "total_distance_ft",
+                                         "next_total_distance_ft"};
+
+double distance_ft(const TakeoffResult& r) { return r.balanced_field_length_ft; }
+double distance_ft(const LandingResult& r) { return r.total_distance_ft; }
+
+// A weight or a distance of the search, null where there is none (the core
+// writes 0: no weight is 0 lb, no run that found a solution is 0 ft long).
+json positive_or_null(double v) { return std::isfinite(v) && v > 0.0 ? json(v) : json(nullptr); }
+
+template <typename Limit>
+json weight_limit_json(const Limit& w, double available_ft, const LimitNames& names) {
+  const bool has_weight = w.status != WeightLimitStatus::none_fits && w.weight_lb > 0.0;
+  const json at_weight = has_weight && w.result ? number(distance_ft(*w.result)) : json(nullptr);
+  json j{{"status", milstol::to_string(w.status)},
+         {"weight_lb", has_weight ? json(w.weight_lb) : json(nullptr)},
+         {"binding_constraint", milstol::to_string(w.binding)},
+         {names.available, available_ft},
+         {names.distance, at_weight},
+         {"margin_ft", at_weight.is_null() ? json(nullptr) : json(available_ft - at_weight.get<double>())},
+         {"next_weight_lb", positive_or_null(w.next_weight_lb)},
+         {names.next_distance, w.next_weight_lb > 0.0 ? positive_or_null(w.next_distance_ft) : json(nullptr)},
+         {"distance_jumps", w.distance_jumps},
+         {"solver_runs", w.solver_runs}};
+  if (w.binding == BindingConstraint::solver_status) j["binding_status"] = w.binding_status;
+  return j;
+}
+
+// How each variable of a sensitivity report is written.
+struct SensitivityNames {
+  const char* variable;  // the core's name, also the key
+  const char* value;     // the derivative, in its unit
+  const char* step;      // the step, in the variable's unit
+};
+constexpr SensitivityNames sensitivity_names[] = {
+    {"weight", "ft_per_1000_lb", "step_lb"},
+    {"runway_altitude", "ft_per_1000_ft", "step_ft"},
+    {"temperature", "ft_per_deg_F", "step_deg_F"},
+    {"headwind", "ft_per_kt", "step_kt"},
+};
+
+json takeoff_summary(const TakeoffResult& r) {
+  return {{"status", milstol::to_string(r.status)},
+          {"balanced_field_length_ft", number(r.balanced_field_length_ft)},
+          {"v1_kt", number(r.v1_kt)},
+          {"vr_kt", number(r.vr_kt)},
+          {"vlof_kt", number(r.vlof_kt)},
+          {"continued_distance_ft", number(r.continued_distance_ft)},
+          {"aborted_distance_ft", number(r.aborted_distance_ft)}};
+}
+
+json landing_summary(const LandingResult& r) {
+  return {{"status", milstol::to_string(r.status)},
+          {"total_distance_ft", number(r.total_distance_ft)},
+          {"approach_speed_kt", number(r.approach_speed_kt)},
+          {"air_distance_ft", number(r.air_distance_ft)},
+          {"ground_distance_ft", number(r.ground_distance_ft)}};
+}
+
+// RFC 4180: a field with a comma, a quote or a line break is quoted, its
+// quotes doubled.
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+const json& member_or_null(const json& j, const char* key) {
+  static const json null_value;
+  if (!j.is_object()) return null_value;
+  const auto it = j.find(key);
+  return it == j.end() ? null_value : *it;
+}
+
+// A cell from a JSON value: strings as they are, numbers as the JSON writes
+// them, null or absent empty.
+std::string csv_cell(const json& parent, const char* key) {
+  if (!parent.is_object()) return "";
+  const auto it = parent.find(key);
+  if (it == parent.end() || it->is_null()) return "";
+  return csv_field(it->is_string() ? it->get<std::string>() : it->dump());
+}
+
+std::string csv_row(const std::vector<std::string>& cells) {
+  std::string out;
+  for (size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + cells[i];
+  return out + "\r\n";
+}
+
+}  // namespace
+
+json to_json(const TakeoffWeightLimit& w, double runway_length_available_ft) {
+  return weight_limit_json(w, runway_length_available_ft, takeoff_limit_names);
+}
+
+json to_json(const LandingWeightLimit& w, double landing_distance_available_ft) {
+  return weight_limit_json(w, landing_distance_available_ft, landing_limit_names);
+}
+
+json to_json(const SensitivityReport& s, Phase phase) {
+  const char* distance = phase == Phase::takeoff ? takeoff_limit_names.distance : landing_limit_names.distance;
+  json sensitivities = json::object();
+  for (const Sensitivity& x : s.sensitivities) {
+    const SensitivityNames* names = nullptr;
+    for (const SensitivityNames& n : sensitivity_names)
+      if (x.variable == n.variable) names = &n;
+    if (!names) throw std::logic_error("a sensitivity of an unknown variable: " + x.variable);
+    sensitivities[names->variable] = {{names->value, x.valid ? number(x.value) : json(nullptr)},
+                                      {names->step, x.step},
+                                      {"scheme", milstol::to_string(x.scheme)},
+                                      {"valid", x.valid},
+                                      {"spans_jump", x.spans_jump},
+                                      {"jump_ft", number(x.jump_ft)},
+                                      {"note", x.note}};
+  }
+  return {{"base",
+           {{distance, s.base_valid ? number(s.base_value_ft) : json(nullptr)},
+            {"status", s.base_status},
+            {"valid", s.base_valid}}},
+          {"sensitivities", std::move(sensitivities)},
+          {"solver_runs", s.solver_runs}};
+}
+
+json to_json(const ChartCurve& c, const ChartRequest& request) {
+  json points = json::array();
+  for (const ChartPoint& p : c.points) {
+    json point{{"weight_lb", p.weight_lb}};
+    if (p.takeoff) point["takeoff"] = takeoff_summary(*p.takeoff);
+    if (p.landing) point["landing"] = landing_summary(*p.landing);
+    points.push_back(std::move(point));
+  }
+  json j{{"runway_altitude_ft", c.runway_altitude_ft}, {"atmosphere", to_json(c.atmosphere)}, {"points", points}};
+  if (c.takeoff_limit && request.takeoff_distance_available_ft)
+    j["takeoff_weight_limit"] = to_json(*c.takeoff_limit, *request.takeoff_distance_available_ft);
+  if (c.landing_limit && request.landing_distance_available_ft)
+    j["landing_weight_limit"] = to_json(*c.landing_limit, *request.landing_distance_available_ft);
+  return j;
+}
+
+std::string chart_points_csv(const json& curves) {
+  std::string out = csv_row({"runway_altitude_ft", "day", "temperature_F", "weight_lb", "takeoff_status",
+                             "balanced_field_length_ft", "v1_kt", "vr_kt", "vlof_kt", "landing_status",
+                             "total_landing_distance_ft", "approach_speed_kt"});
+  for (const json& curve : curves) {
+    const std::string altitude = csv_cell(curve, "runway_altitude_ft");
+    const std::string day = csv_cell(member_or_null(curve, "atmosphere"), "day");
+    const std::string temperature = csv_cell(member_or_null(curve, "atmosphere"), "temperature_F");
+    for (const json& p : member_or_null(curve, "points")) {
+      const json& t = member_or_null(p, "takeoff");
+      const json& l = member_or_null(p, "landing");
+      out += csv_row({altitude, day, temperature, csv_cell(p, "weight_lb"), csv_cell(t, "status"),
+                      csv_cell(t, "balanced_field_length_ft"), csv_cell(t, "v1_kt"), csv_cell(t, "vr_kt"),
+                      csv_cell(t, "vlof_kt"), csv_cell(l, "status"), csv_cell(l, "total_distance_ft"),
+                      csv_cell(l, "approach_speed_kt")});
+    }
+  }
+  return out;
+}
+
+std::string chart_weight_limits_csv(const json& curves) {
+  std::string out = csv_row({"runway_altitude_ft", "day", "temperature_F", "takeoff_limit_status",
+                             "takeoff_weight_lb", "takeoff_binding_constraint", "landing_limit_status",
+                             "landing_weight_lb", "landing_binding_constraint"});
+  for (const json& curve : curves) {
+    const json& t = member_or_null(curve, "takeoff_weight_limit");
+    const json& l = member_or_null(curve, "landing_weight_limit");
+    out += csv_row({csv_cell(curve, "runway_altitude_ft"), csv_cell(member_or_null(curve, "atmosphere"), "day"),
+                    csv_cell(member_or_null(curve, "atmosphere"), "temperature_F"), csv_cell(t, "status"), csv_cell(t, "weight_lb"),
+                    csv_cell(t, "binding_constraint"), csv_cell(l, "status"), csv_cell(l, "weight_lb"),
+                    csv_cell(l, "binding_constraint")});
+  }
+  return out;
 }
 
 }  // namespace milstol::api

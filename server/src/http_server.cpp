@@ -54,8 +54,10 @@ const std::vector<RouteInfo>& known_routes() {
       {std::regex("/[A-Za-z0-9_.-]+\\.(yaml|html|js|css|svg|png)"), "GET, HEAD"},
       {std::regex("/v1/aircraft"), "GET, HEAD, POST"},
       {std::regex("/v1/aircraft/[^/]+"), "GET, HEAD"},
-      {std::regex("/v1/aircraft/[^/]+/(takeoff|landing|matrix)"), "POST"},
-      {std::regex("/v1/(takeoff|landing|performance/matrix|decks)"), "POST"},
+      {std::regex("/v1/aircraft/[^/]+/(takeoff|landing|matrix|charts|(takeoff|landing)/(weight-limit|sensitivities))"),
+       "POST"},
+      {std::regex("/v1/(takeoff|landing|performance/matrix|decks|charts|(takeoff|landing)/(weight-limit|sensitivities))"),
+       "POST"},
   };
   return routes;
 }
@@ -106,6 +108,64 @@ void require_deck(const httplib::Request& req) {
     return;
   throw api::Problem(415, "unsupported-media-type", "This route takes a MILSTOL input deck as text",
                      "Content-Type " + type + " is not accepted here: send the deck as text/plain");
+}
+
+// The lowercased media ranges of an Accept header with their q values.
+std::vector<std::pair<std::string, double>> accepted(const std::string& header) {
+  std::vector<std::pair<std::string, double>> out;
+  size_t start = 0;
+  while (start < header.size()) {
+    size_t end = header.find(',', start);
+    if (end == std::string::npos) end = header.size();
+    const std::string item = header.substr(start, end - start);
+    start = end + 1;
+    const size_t semicolon = item.find(';');
+    std::string type = item.substr(0, semicolon);
+    type.erase(0, type.find_first_not_of(' '));
+    type.erase(type.find_last_not_of(' ') + 1);
+    for (char& c : type) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    double q = 1.0;
+    const size_t q_at = semicolon == std::string::npos ? std::string::npos : item.find("q=", semicolon);
+    if (q_at != std::string::npos) {
+      try {
+        q = std::stod(item.substr(q_at + 2));
+      } catch (const std::exception&) {
+        q = 0.0;  // an unreadable weight: not acceptable
+      }
+    }
+    if (!type.empty()) out.emplace_back(type, q);
+  }
+  return out;
+}
+
+api::Problem invalid_query(const std::string& detail) {
+  return api::Problem(400, "invalid-query", "A query parameter has a value this route does not take", detail);
+}
+
+// What a chart request asks for: ?format=json|csv, else the Accept header
+// (CSV when it names text/csv and does not prefer JSON; never a 406), and
+// ?table=points|weight-limits for the CSV.
+api::ChartFormat chart_format(const httplib::Request& req) {
+  bool csv = false;
+  if (req.has_param("format")) {
+    const std::string format = req.get_param_value("format");
+    if (format != "json" && format != "csv") throw invalid_query("?format=" + format + ": must be json or csv");
+    csv = format == "csv";
+  } else {
+    double csv_q = 0.0, json_q = -1.0;
+    for (const auto& [type, q] : accepted(req.get_header_value("Accept"))) {
+      if (type == "text/csv") csv_q = std::max(csv_q, q);
+      if (type == "application/json") json_q = std::max(json_q, q);
+    }
+    csv = csv_q > 0.0 && csv_q >= json_q;
+  }
+  const std::string table = req.has_param("table") ? req.get_param_value("table") : "points";
+  if (table != "points" && table != "weight-limits")
+    throw invalid_query("?table=" + table + ": must be points or weight-limits");
+  if (!csv && table != "points")
+    throw invalid_query("?table=" + table + " is a CSV table: add format=csv (or send Accept: text/csv)");
+  if (!csv) return api::ChartFormat::json;
+  return table == "points" ? api::ChartFormat::csv_points : api::ChartFormat::csv_weight_limits;
 }
 
 }  // namespace
@@ -342,6 +402,38 @@ void HttpServer::install_routes() {
               }));
   http_->Post("/v1/decks", posted("/v1/decks", true, [this](const Request&, const std::string& b) {
                 return service_.deck(b);
+              }));
+
+  // The planner analyses, each also under /v1/aircraft/{id}/ (so that a load
+  // balancer hashing on the path's id sends it where the aircraft is).
+  struct AnalysisRoute {
+    const char* route;
+    const char* by_id_route;
+    api::Response (api::Service::*serve)(std::string_view, const std::string&);
+  };
+  static constexpr AnalysisRoute analysis_routes[] = {
+      {"/v1/takeoff/weight-limit", "/v1/aircraft/{id}/takeoff/weight-limit", &api::Service::takeoff_weight_limit},
+      {"/v1/landing/weight-limit", "/v1/aircraft/{id}/landing/weight-limit", &api::Service::landing_weight_limit},
+      {"/v1/takeoff/sensitivities", "/v1/aircraft/{id}/takeoff/sensitivities", &api::Service::takeoff_sensitivities},
+      {"/v1/landing/sensitivities", "/v1/aircraft/{id}/landing/sensitivities", &api::Service::landing_sensitivities},
+  };
+  for (const AnalysisRoute& a : analysis_routes) {
+    const auto serve = a.serve;
+    http_->Post(a.route, posted(a.route, false, [this, serve](const Request&, const std::string& b) {
+                  return (service_.*serve)(b, {});
+                }));
+    std::string by_id = a.by_id_route;
+    by_id.replace(by_id.find("{id}"), 4, "([^/]+)");
+    http_->Post(by_id, posted(a.by_id_route, false, [this, serve](const Request& req, const std::string& b) {
+                  return (service_.*serve)(b, req.matches[1]);
+                }));
+  }
+  http_->Post("/v1/charts", posted("/v1/charts", false, [this](const Request& req, const std::string& b) {
+                return service_.charts(b, {}, chart_format(req));
+              }));
+  http_->Post(R"(/v1/aircraft/([^/]+)/charts)",
+              posted("/v1/aircraft/{id}/charts", false, [this](const Request& req, const std::string& b) {
+                return service_.charts(b, req.matches[1], chart_format(req));
               }));
 
   // Embedded files: the OpenAPI document and the web page.

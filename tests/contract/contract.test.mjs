@@ -41,6 +41,9 @@ const examples = {
   landing: readJson('docs/examples/sample-landing.json'),
   matrix: readJson('docs/examples/sample-matrix.json'),
   conditions: readJson('docs/examples/sample-conditions.json'),
+  takeoffWeightLimit: readJson('docs/examples/sample-takeoff-weight-limit.json'),
+  landingWeightLimit: readJson('docs/examples/sample-landing-weight-limit.json'),
+  charts: readJson('docs/examples/sample-charts.json'),
   deck: readRepo('tests/data/sample-deck.txt'),
 };
 const clone = (x) => structuredClone(x);
@@ -86,6 +89,19 @@ function assertProblem(response, status, slug, pointer) {
   if (pointer !== undefined) assert.equal(response.body.pointer, pointer, response.text);
 }
 
+// The analyses' routes (each also under /v1/aircraft/{id}) and their sample requests.
+const analysisRoutes = [
+  ['/v1/takeoff/weight-limit', examples.takeoffWeightLimit],
+  ['/v1/landing/weight-limit', examples.landingWeightLimit],
+  ['/v1/takeoff/sensitivities', examples.takeoff],
+  ['/v1/landing/sensitivities', examples.landing],
+  ['/v1/charts', examples.charts],
+];
+const responseExample = (route) => {
+  const { node } = deref(resolvePointer(pointerOf('paths', route, 'post', 'responses', '200')));
+  return deref(node.content['application/json'].examples.sample).node.value;
+};
+
 let main; // default options
 let smallBody; // --max-body-bytes 100000
 let shed; // --max-in-flight 1
@@ -129,6 +145,15 @@ describe('openapi.yaml', () => {
     assert.deepEqual(req('/v1/landing', 'post', 'sample'), examples.landing);
     assert.deepEqual(req('/v1/performance/matrix', 'post', 'sample'), examples.matrix);
     assert.deepEqual(req('/v1/aircraft/{id}/takeoff', 'post', 'sample'), examples.conditions);
+    assert.deepEqual(req('/v1/takeoff/weight-limit', 'post', 'sample'), examples.takeoffWeightLimit);
+    assert.deepEqual(req('/v1/landing/weight-limit', 'post', 'sample'), examples.landingWeightLimit);
+    assert.deepEqual(req('/v1/takeoff/sensitivities', 'post', 'sample'), examples.takeoff);
+    assert.deepEqual(req('/v1/landing/sensitivities', 'post', 'sample'), examples.landing);
+    assert.deepEqual(req('/v1/charts', 'post', 'sample'), examples.charts);
+    for (const [route, body] of analysisRoutes) {
+      const { aircraft_id, ...byId } = body;
+      assert.deepEqual(req(`/v1/aircraft/{id}${route.slice(3)}`, 'post', 'sample'), byId, route);
+    }
     const deck = resolvePointer(pointerOf('paths', '/v1/decks', 'post', 'requestBody', 'content', 'text/plain', 'examples', 'sample'));
     assert.equal(deck.value, examples.deck);
   });
@@ -428,6 +453,113 @@ describe('operations', () => {
   });
 });
 
+// ------------------------------------------------------------------ analyses
+
+describe('analyses', () => {
+  for (const [route, body] of analysisRoutes) {
+    test(`POST ${route}: the sample as the example says, a miss then a hit, and by id`, async () => {
+      assertRequestSchema(route, 'post', body, true);
+      const first = await main.request('POST', route, { json: body });
+      assert.equal(first.status, 200, first.text);
+      assertClose(first.body, responseExample(route), 'example');
+      const cache = route === '/v1/charts' ? 'x-cache-hits' : 'x-cache';
+      const second = await main.request('POST', route, { json: body });
+      assert.equal(second.text, first.text);
+      if (route === '/v1/charts') assert.equal(second.headers.get(cache), String(first.body.curves.length));
+      else assert.equal(second.headers.get(cache), 'hit');
+      const { aircraft_id, ...byIdBody } = body;
+      const template = `/v1/aircraft/{id}${route.slice(3)}`;
+      assertRequestSchema(template, 'post', byIdBody, true);
+      const byId = await main.request('POST', `/v1/aircraft/${SAMPLE}${route.slice(3)}`, { json: byIdBody });
+      assert.equal(byId.status, 200, byId.text);
+      assert.equal(byId.text, first.text);
+    });
+  }
+
+  test('the weight limit echoes its defaults; the result is the takeoff at the weight found', async () => {
+    const r = await main.request('POST', '/v1/takeoff/weight-limit', { json: examples.takeoffWeightLimit });
+    assert.equal(r.body.weight_tolerance_lb, 1);
+    assert.deepEqual(r.body.accuracy, { mode: 'faithful' });
+    const w = r.body.weight_limit;
+    assert.equal(w.status, 'found');
+    assert.ok(Math.abs(w.margin_ft) <= 1 && !w.distance_jumps, JSON.stringify(w));
+    const at = { ...examples.takeoff, conditions: { ...examples.takeoffWeightLimit.conditions, weight_lb: w.weight_lb } };
+    const takeoff = await main.request('POST', '/v1/takeoff', { json: at });
+    assert.deepEqual(takeoff.body.result, r.body.result);
+    const none = { ...examples.landingWeightLimit, landing_distance_available_ft: 100 };
+    assertRequestSchema('/v1/landing/weight-limit', 'post', none, true);
+    const n = await main.request('POST', '/v1/landing/weight-limit', { json: none });
+    assert.equal(n.status, 200, n.text);
+    assert.equal(n.body.weight_limit.status, 'none_fits');
+    assert.equal(n.body.weight_limit.weight_lb, null);
+    assert.equal(n.body.result, undefined);
+    const climb = { ...examples.takeoffWeightLimit, min_climb_rate_fpm: -500, weight_tolerance_lb: 10, options: { history: 'conditions' } };
+    assertRequestSchema('/v1/takeoff/weight-limit', 'post', climb, true);
+    const c = await main.request('POST', '/v1/takeoff/weight-limit', { json: climb });
+    assert.equal(c.status, 200, c.text);
+    assert.equal(c.body.min_climb_rate_fpm, -500);
+    assert.ok(c.body.result.history.rows.length > 0);
+  });
+
+  test('sensitivities take steps and echo them', async () => {
+    const body = { ...examples.landing, steps: { weight_lb: 2000, headwind_kt: 1 }, accuracy: { mode: 'faithful' } };
+    assertRequestSchema('/v1/landing/sensitivities', 'post', body, true);
+    const r = await main.request('POST', '/v1/landing/sensitivities', { json: body });
+    assert.equal(r.status, 200, r.text);
+    assert.deepEqual(r.body.steps, { weight_lb: 2000, runway_altitude_ft: 500, temperature_F: 5, headwind_kt: 1 });
+    assert.equal(r.body.sensitivities.weight.step_lb, 2000);
+    assert.equal(r.body.sensitivities.headwind.step_kt, 1);
+  });
+
+  test('POST /v1/charts as CSV: ?format=csv, Accept: text/csv, ?table=weight-limits, as the examples say', async () => {
+    const ok = deref(resolvePointer(pointerOf('paths', '/v1/charts', 'post', 'responses', '200'))).node;
+    const examplesCsv = ok.content['text/csv'].examples;
+    const crlf = (text) => text.replace(/\n/g, '\r\n');
+    const points = await main.request('POST', '/v1/charts?format=csv', { json: examples.charts });
+    assert.equal(points.status, 200, points.text);
+    assert.equal(points.headers.get('content-type'), 'text/csv; charset=utf-8; header=present');
+    assert.equal(points.headers.get('content-disposition'), 'attachment; filename="milstol-chart.csv"');
+    assert.equal(points.text, crlf(examplesCsv.points.value));
+    const accepted = await main.request('POST', '/v1/charts', { json: examples.charts, headers: { Accept: 'text/csv' } });
+    assert.equal(accepted.text, points.text);
+    const limits = await main.request('POST', '/v1/aircraft/milstol-1973-sample/charts?format=csv&table=weight-limits', {
+      json: examples.charts,
+    });
+    assert.equal(limits.status, 200, limits.text);
+    assert.equal(limits.text, crlf(examplesCsv['weight-limits'].value));
+    const json = await main.request('POST', '/v1/charts?format=json', { json: examples.charts, headers: { Accept: 'text/csv;q=0.5, application/json' } });
+    assert.equal(json.headers.get('content-type'), 'application/json');
+    assert.equal(json.headers.get('content-disposition'), null);
+    const landingOnly = { aircraft_id: SAMPLE, weights_lb: [120000], landing_rules: {}, headwind_kt: 5 };
+    assertRequestSchema('/v1/charts', 'post', landingOnly, true);
+    const l = await main.request('POST', '/v1/charts', { json: landingOnly });
+    assert.equal(l.status, 200, l.text);
+    assert.equal(l.body.curves.length, 1);
+    assert.equal(l.body.curves[0].points[0].takeoff, undefined);
+  });
+
+  test('accuracy: converged is echoed, cached apart from faithful, on every route that solves', async () => {
+    const converged = { mode: 'converged', tolerance: 1e-7 };
+    for (const [route, body] of [
+      ['/v1/takeoff', examples.takeoff],
+      ['/v1/landing', examples.landing],
+      ['/v1/performance/matrix', examples.matrix],
+      ['/v1/aircraft/{id}/takeoff', examples.conditions],
+      ...analysisRoutes,
+    ]) {
+      const json = { ...body, accuracy: converged };
+      assertRequestSchema(route, 'post', json, true);
+      const r = await main.request('POST', route.replace('{id}', SAMPLE), { json });
+      assert.equal(r.status, 200, `${route}: ${r.text}`);
+      assert.deepEqual(r.body.accuracy, converged, route);
+    }
+    const faithful = await main.request('POST', '/v1/takeoff', { json: examples.takeoff });
+    const again = await main.request('POST', '/v1/takeoff', { json: { ...examples.takeoff, accuracy: { mode: 'converged' } } });
+    assert.deepEqual(again.body.accuracy, { mode: 'converged', tolerance: 1e-8 });
+    assert.notEqual(again.body.result.balanced_field_length_ft, faithful.body.result.balanced_field_length_ft);
+  });
+});
+
 // ------------------------------------------------------------------ errors
 
 const S = { aircraft_id: SAMPLE };
@@ -479,6 +611,38 @@ const errorCases = [
   { name: 'no rules for the grid', path: '/v1/performance/matrix', json: { ...S, weights_lb: [135000] }, status: 422, slug: 'invalid-field', pointer: '/takeoff_rules', schema: true },
   { name: 'empty grid axis', path: '/v1/performance/matrix', json: { ...S, weights_lb: [], takeoff_rules: { vmcg_kt: 65 } }, status: 422, slug: 'invalid-field', pointer: '/weights_lb', schema: true },
   { name: 'a grid value out of range', path: '/v1/performance/matrix', json: { ...S, weights_lb: [135000], headwinds_kt: [0, 500], takeoff_rules: { vmcg_kt: 65 } }, status: 422, slug: 'invalid-field', pointer: '/headwinds_kt/1', schema: true },
+  { name: 'weight-limit: a weight given', path: '/v1/takeoff/weight-limit', json: { ...examples.takeoffWeightLimit, conditions: { weight_lb: 1 } }, status: 422, slug: 'invalid-field', pointer: '/conditions/weight_lb', schema: true },
+  { name: 'weight-limit: no runway length', path: '/v1/aircraft/milstol-1973-sample/takeoff/weight-limit', json: { ...examples.takeoffWeightLimit, runway_length_available_ft: undefined, aircraft_id: undefined }, status: 422, slug: 'invalid-field', pointer: '/runway_length_available_ft', schema: true },
+  { name: 'weight-limit: an empty range', path: '/v1/landing/weight-limit', json: { ...examples.landingWeightLimit, max_weight_lb: 100000 }, status: 422, slug: 'invalid-field', pointer: '/max_weight_lb', schema: false },
+  { name: 'weight-limit: no climb rate for a landing', path: '/v1/aircraft/milstol-1973-sample/landing/weight-limit', json: { ...examples.landingWeightLimit, aircraft_id: undefined, min_climb_rate_fpm: 100 }, status: 422, slug: 'unknown-field', pointer: '/min_climb_rate_fpm', schema: true },
+  { name: 'sensitivities: a step not > 0', path: '/v1/takeoff/sensitivities', json: { ...examples.takeoff, steps: { weight_lb: 0 } }, status: 422, slug: 'invalid-field', pointer: '/steps/weight_lb', schema: true },
+  { name: 'sensitivities: no history', path: '/v1/aircraft/milstol-1973-sample/takeoff/sensitivities', json: { ...examples.conditions, options: { history: 'all' } }, status: 422, slug: 'unknown-field', pointer: '/options', schema: true },
+  { name: 'sensitivities: a step of the wrong type', path: '/v1/landing/sensitivities', json: { ...examples.landing, steps: { headwind_kt: '2' } }, status: 422, slug: 'wrong-type', pointer: '/steps/headwind_kt', schema: true },
+  { name: 'sensitivities: an unknown step', path: '/v1/aircraft/milstol-1973-sample/landing/sensitivities', json: { conditions: examples.landing.conditions, steps: { altitude_ft: 100 } }, status: 422, slug: 'unknown-field', pointer: '/steps/altitude_ft', schema: true },
+  { name: 'charts: a distance without its rules', path: '/v1/charts', json: { ...examples.charts, landing_rules: undefined }, status: 422, slug: 'invalid-field', pointer: '/landing_distance_available_ft', schema: true },
+  { name: 'charts: a weight range without a distance', path: '/v1/aircraft/milstol-1973-sample/charts', json: { ...examples.charts, aircraft_id: undefined, runway_length_available_ft: undefined, landing_distance_available_ft: undefined }, status: 422, slug: 'invalid-field', pointer: '/min_weight_lb', schema: true },
+  { name: 'charts: a headwind axis', path: '/v1/charts', json: { ...examples.charts, headwinds_kt: [0, 10] }, status: 422, slug: 'unknown-field', pointer: '/headwinds_kt', schema: true },
+  { name: 'charts: weight limits over the case budget', path: '/v1/charts', json: { ...examples.charts, runway_altitudes_ft: Array.from({ length: 40 }, (_, i) => 100 * i) }, status: 422, slug: 'grid-too-large', pointer: '/weights_lb', schema: false },
+  { name: 'charts: an axis over its limit', path: '/v1/charts', json: { ...examples.charts, weights_lb: Array.from({ length: 1001 }, (_, i) => 100000 + i) }, status: 413, slug: 'too-large', pointer: '/weights_lb', schema: true },
+  { name: 'charts: the weight-limits table without a distance', path: '/v1/charts?format=csv&table=weight-limits', json: { aircraft_id: SAMPLE, weights_lb: [120000], takeoff_rules: { vmcg_kt: 65 } }, status: 422, slug: 'invalid-field', pointer: '/runway_length_available_ft', schema: false },
+  { name: 'charts: an unknown format', path: '/v1/charts?format=xlsx', json: examples.charts, status: 400, slug: 'invalid-query' },
+  { name: 'charts: an unknown table', path: '/v1/aircraft/milstol-1973-sample/charts?format=csv&table=all', json: { ...examples.charts, aircraft_id: undefined }, status: 400, slug: 'invalid-query' },
+  { name: 'accuracy: a tolerance with faithful', path: '/v1/takeoff', json: { ...examples.takeoff, accuracy: { tolerance: 1e-8 } }, status: 422, slug: 'invalid-field', pointer: '/accuracy/tolerance', schema: true },
+  { name: 'accuracy: a tolerance out of range', path: '/v1/performance/matrix', json: { ...examples.matrix, accuracy: { mode: 'converged', tolerance: 0.01 } }, status: 422, slug: 'invalid-field', pointer: '/accuracy/tolerance', schema: true },
+  { name: 'accuracy: an unknown mode', path: '/v1/landing/weight-limit', json: { ...examples.landingWeightLimit, accuracy: { mode: 'exact' } }, status: 422, slug: 'invalid-field', pointer: '/accuracy/mode', schema: true },
+  ...analysisRoutes.flatMap(([route, body]) => {
+    const byId = `/v1/aircraft/0123456789abcdef0123456789abcdef${route.slice(3)}`;
+    const { aircraft_id, ...byIdBody } = body;
+    return [
+      { name: `unknown id (${route})`, path: route, json: { ...body, aircraft_id: '0123456789abcdef0123456789abcdef' }, status: 404, slug: 'unknown-aircraft', pointer: '/aircraft_id' },
+      { name: `unknown id in the path (${route})`, path: byId, json: byIdBody, status: 404, slug: 'unknown-aircraft' },
+      { name: `unknown field (${route})`, path: route, json: { ...body, weight: 1 }, status: 422, slug: 'unknown-field', pointer: '/weight', schema: true },
+      { name: `wrong content type (${route})`, path: route, body: JSON.stringify(body), headers: { 'Content-Type': 'text/plain' }, status: 415, slug: 'unsupported-media-type' },
+      { name: `wrong content type (${byId})`, path: `/v1/aircraft/${SAMPLE}${route.slice(3)}`, body: JSON.stringify(byIdBody), headers: { 'Content-Type': 'application/xml' }, status: 415, slug: 'unsupported-media-type' },
+      { name: `malformed JSON (${route})`, path: route, body: '[1,', status: 400, slug: 'malformed-json' },
+      { name: `malformed JSON (${byId})`, path: `/v1/aircraft/${SAMPLE}${route.slice(3)}`, body: '{', status: 400, slug: 'malformed-json' },
+    ];
+  }),
   { name: 'wrong content type (JSON route)', path: '/v1/takeoff', body: JSON.stringify(takeoffWith({})), headers: { 'Content-Type': 'text/plain' }, status: 415, slug: 'unsupported-media-type' },
   { name: 'wrong content type (deck route)', path: '/v1/decks', body: examples.deck, headers: { 'Content-Type': 'application/json' }, status: 415, slug: 'unsupported-media-type' },
   { name: 'deck syntax', path: '/v1/decks', body: '$MAIN NWT=1, WTL=135000., NHF=1, HFL=2500., IATM=9 $\n', headers: { 'Content-Type': 'text/plain' }, status: 422, slug: 'deck-syntax', line: 1 },
@@ -488,7 +652,7 @@ const errorCases = [
 describe('errors', () => {
   for (const c of errorCases) {
     test(`${c.status} ${c.slug}: ${c.name}`, async () => {
-      const template = c.path.startsWith('/v1/aircraft/') ? c.path.replace(/^\/v1\/aircraft\/[^/]+/, '/v1/aircraft/{id}') : c.path;
+      const template = (c.path.startsWith('/v1/aircraft/') ? c.path.replace(/^\/v1\/aircraft\/[^/]+/, '/v1/aircraft/{id}') : c.path).split('?')[0];
       if (c.schema !== undefined) assertRequestSchema(template, 'post', c.json, !c.schema);
       const headers = { ...(c.headers ?? {}) };
       if (c.body !== undefined && !headers['Content-Type']) headers['Content-Type'] = 'application/json';
@@ -522,9 +686,19 @@ describe('errors', () => {
       ['GET', `/v1/aircraft/${SAMPLE}/matrix`, 'POST'],
       ['POST', '/healthz', 'GET, HEAD'],
       ['PUT', '/v1/decks', 'POST'],
+      ['GET', '/v1/takeoff/weight-limit', 'POST'],
+      ['DELETE', '/v1/landing/weight-limit', 'POST'],
+      ['GET', '/v1/takeoff/sensitivities', 'POST'],
+      ['PATCH', '/v1/landing/sensitivities', 'POST'],
+      ['GET', '/v1/charts', 'POST'],
+      ['GET', `/v1/aircraft/${SAMPLE}/takeoff/weight-limit`, 'POST'],
+      ['DELETE', `/v1/aircraft/${SAMPLE}/landing/weight-limit`, 'POST'],
+      ['GET', `/v1/aircraft/${SAMPLE}/takeoff/sensitivities`, 'POST'],
+      ['GET', `/v1/aircraft/${SAMPLE}/landing/sensitivities`, 'POST'],
+      ['PUT', `/v1/aircraft/${SAMPLE}/charts`, 'POST'],
     ];
     for (const [method, p, allow] of cases) {
-      const init = method === 'POST' || method === 'PUT' ? { json: {} } : {};
+      const init = ['POST', 'PUT', 'PATCH'].includes(method) ? { json: {} } : {};
       const r = await main.request(method, p, init);
       assertProblem(r, 405, 'method-not-allowed');
       assert.equal(r.headers.get('allow'), allow, `${method} ${p}`);
@@ -586,6 +760,15 @@ describe('limits', () => {
       closed ? answers.length === 1 : received.includes('{"status":"ok"}') && answers.length === 2,
       `answers on the connection after the 413: ${answers.join(' | ')}`,
     );
+  });
+
+  test('413 body-too-large: the analyses\' routes, inline and by id', async () => {
+    for (const [route] of analysisRoutes) {
+      for (const p of [route, `/v1/aircraft/${SAMPLE}${route.slice(3)}`]) {
+        const r = await smallBody.request('POST', p, { body: big, fresh: true, headers: { 'Content-Type': 'application/json' } });
+        assertProblem(r, 413, 'body-too-large');
+      }
+    }
   });
 
   test('a body under the limit is served by that server', async () => {

@@ -19,7 +19,7 @@ namespace milstol::api {
 struct ServiceConfig {
   size_t aircraft_cache_bytes = 64u << 20;
   size_t result_cache_bytes = 64u << 20;
-  size_t max_grid_cases = 2000;
+  size_t max_grid_cases = 2000;  // a chart's weight limit counts as chart_weight_limit_cases
   size_t max_json_depth = 32;
   std::chrono::milliseconds compute_deadline{5000};
   unsigned matrix_threads = 0;  // 0: one per core
@@ -31,6 +31,10 @@ struct Response {
   std::string body;
   std::vector<std::pair<std::string, std::string>> headers;
 };
+
+// What POST /v1/charts answers: the JSON, or CSV with one row per curve
+// point, or one row per curve with its weight limits.
+enum class ChartFormat { json, csv_points, csv_weight_limits };
 
 struct StoredAircraft {
   std::string id;
@@ -45,6 +49,10 @@ struct ServiceStats {
   unsigned long long solves_takeoff, solves_landing, balance_iterations, stall_iterations, not_converged;
 };
 
+// What one weight limit of a chart counts in its max_grid_cases budget (a
+// search takes about 20 runs, each about as long as a case).
+inline constexpr size_t chart_weight_limit_cases = 30;
+
 class Service {
  public:
   explicit Service(ServiceConfig config = {});
@@ -56,6 +64,14 @@ class Service {
   Response landing(std::string_view body, const std::string& path_aircraft_id = {});
   Response matrix(std::string_view body, const std::string& path_aircraft_id = {});
   Response deck(std::string_view body);
+  // The planner analyses: the heaviest weight the distance available takes,
+  // how the field length moves with each condition, chart curves.
+  Response takeoff_weight_limit(std::string_view body, const std::string& path_aircraft_id = {});
+  Response landing_weight_limit(std::string_view body, const std::string& path_aircraft_id = {});
+  Response takeoff_sensitivities(std::string_view body, const std::string& path_aircraft_id = {});
+  Response landing_sensitivities(std::string_view body, const std::string& path_aircraft_id = {});
+  Response charts(std::string_view body, const std::string& path_aircraft_id = {},
+                  ChartFormat format = ChartFormat::json);
 
   ServiceStats stats() const;
   const ServiceConfig& config() const { return config_; }
