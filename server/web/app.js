@@ -42,11 +42,24 @@ const LANDING = [
   ['vmcg_kt', 'VMCG', 'VMCGK', 'kt', 0, null],
   ['vmca_kt', 'VMCA', 'VMCAK', 'kt', 0, null],
 ];
+const ACCURACY = [
+  ['mode', 'Integration', '', '', null, 'faithful'],
+  ['tolerance', 'Tolerance', '', '', 1e-8, null, 'relative local error per step, 1e-12 to 1e-3'],
+];
+// The weight-limit search: the phase's distance available (empty: that phase is skipped) and the range searched.
+const LIMITS = [
+  ['runway_length_available_ft', 'Runway length available', '', 'ft', 'skip', 3200],
+  ['landing_distance_available_ft', 'Landing distance available', '', 'ft', 'skip', 1400],
+  ['min_weight_lb', 'Lightest weight searched', '', 'lb', 'required', 100000],
+  ['max_weight_lb', 'Heaviest weight searched', '', 'lb', 'required', 160000],
+  ['min_climb_rate_fpm', 'Min. engine-out climb rate', '', 'ft/min', 'none', null, 'at liftoff; takeoff only'],
+];
 const SWEEP = [
   ['weight_from', 'Weights from', '', 'lb', 'required', 110000],
   ['weight_to', 'to', '', 'lb', 'required', 150000],
   ['weight_step', 'in steps of', '', 'lb', 'required', 5000],
   ['altitudes', 'Runway altitudes', '', 'ft', 'e.g. 0, 2500, 5000', '0, 2500, 5000'],
+  ['atmospheres', 'Atmospheres', '', '', 'as above', '', 'days or temperatures in °F, e.g. hot, standard, 95'],
 ];
 const ATMOSPHERES = [
   ['standard', 'Standard day (1962 US)'],
@@ -56,6 +69,31 @@ const ATMOSPHERES = [
   ['cold', 'MIL-STD-210A cold day'],
   ['temperature', 'Temperature (°F)'],
 ];
+const ACCURACY_MODES = [
+  ['faithful', 'Faithful: the 1973 program'],
+  ['converged', 'Converged: error-controlled'],
+];
+const CHOICES = { atmosphere: ATMOSPHERES, mode: ACCURACY_MODES };
+const TEXT_FIELDS = new Set(['altitudes', 'atmospheres']);
+
+// What differs between the takeoff and the landing of each request and analysis.
+const PHASES = {
+  takeoff: {
+    prefix: 't', defs: TAKEOFF, rulesKey: 'takeoff_rules', chartId: 'takeoff-chart',
+    render: renderTakeoff, renderChart: renderTakeoffChart, clear: clearTakeoff,
+    available: 'runway_length_available_ft', distance: 'balanced_field_length_ft', next: 'next_balanced_field_length_ft',
+    distanceName: 'balanced field length', availableName: 'runway length available', title: 'Takeoff',
+    jumpCause: 'a 1% raise of the liftoff speed, or one more balancing iteration',
+  },
+  landing: {
+    prefix: 'l', defs: LANDING, rulesKey: 'landing_rules', chartId: 'landing-chart',
+    render: renderLanding, renderChart: renderLandingChart, clear: clearLanding,
+    available: 'landing_distance_available_ft', distance: 'total_distance_ft', next: 'next_total_distance_ft',
+    distanceName: 'total landing distance', availableName: 'landing distance available', title: 'Landing',
+    jumpCause: 'a discrete change of the approach or touchdown',
+  },
+};
+const PHASE_LIST = ['takeoff', 'landing'];
 
 function buildFields(containerId, prefix, defs) {
   const box = $(containerId);
@@ -73,15 +111,21 @@ function buildFields(containerId, prefix, defs) {
       c.title = 'name in the 1973 listing';
       lab.append(' ', c);
     }
+    if (unit) {
+      const hidden = document.createElement('span');
+      hidden.className = 'sr-only';
+      hidden.textContent = ` (${unit})`;
+      lab.append(hidden);
+    }
     let input;
-    if (key === 'atmosphere') {
+    if (CHOICES[key]) {
       input = document.createElement('select');
-      for (const [v, text] of ATMOSPHERES) input.add(new Option(text, v));
+      for (const [v, text] of CHOICES[key]) input.add(new Option(text, v));
       row.classList.add('wide');
     } else {
       input = document.createElement('input');
-      input.type = key === 'altitudes' ? 'text' : 'number';
-      if (key === 'altitudes') row.classList.add('text');
+      input.type = TEXT_FIELDS.has(key) ? 'text' : 'number';
+      if (TEXT_FIELDS.has(key)) row.classList.add('text');
       if (input.type === 'number') input.step = 'any';
       input.inputMode = 'decimal';
       input.placeholder = typeof def === 'number' ? String(def) : def;
@@ -102,8 +146,10 @@ function buildFields(containerId, prefix, defs) {
     if (hint) {
       const h = document.createElement('div');
       h.className = 'hint';
+      h.id = `${id}-hint`;
       h.textContent = hint;
       row.append(h);
+      input.setAttribute('aria-describedby', h.id);
     }
     box.append(row);
   }
@@ -170,6 +216,39 @@ function readConditions() {
   return c;
 }
 
+function readAccuracy() {
+  const mode = $('a-mode').value;
+  if (mode !== 'converged') return { mode };
+  const tolerance = numberOf('a-tolerance');
+  return tolerance === undefined ? { mode } : { mode, tolerance };
+}
+
+// The weight-limit query's own fields; a phase without its distance available is not asked.
+function readLimits() {
+  const out = readObject('w', LIMITS);
+  const asked = PHASE_LIST.filter((p) => out[PHASES[p].available] !== undefined);
+  if (asked.length)
+    for (const key of ['min_weight_lb', 'max_weight_lb']) if (out[key] === undefined) throw new InputError(`w-${key}`, 'is required for a weight limit');
+  return { ...out, asked };
+}
+
+const DAYS = new Set(ATMOSPHERES.map(([day]) => day).filter((d) => d !== 'temperature'));
+
+// "hot, standard, 95 °F" -> atmospheres; empty -> the conditions' own.
+function readAtmospheres(own) {
+  const text = $('s-atmospheres').value.trim();
+  if (!text) return [own];
+  const list = text.split(/[,;]+/).map((t) => t.trim()).filter(Boolean).map((t) => {
+    const day = t.toLowerCase().replace(/\s+day$/, '');
+    if (DAYS.has(day)) return { day };
+    const f = Number(t.replace(/\s*°?\s*F$/i, ''));
+    if (t !== '' && Number.isFinite(f)) return { day: 'temperature', temperature_F: f };
+    throw new InputError('s-atmospheres', `"${t}" is neither a day (${[...DAYS].join(', ')}) nor a temperature in °F`);
+  });
+  if (list.length > 6) throw new InputError('s-atmospheres', 'at most 6 atmospheres');
+  return list;
+}
+
 function readSweep() {
   const from = numberOf('s-weight_from', { required: true });
   const to = numberOf('s-weight_to', { required: true });
@@ -184,7 +263,7 @@ function readSweep() {
   const altitudes = text.split(/[\s,;]+/).filter(Boolean).map(Number);
   if (altitudes.some((a) => !Number.isFinite(a))) throw new InputError('s-altitudes', 'must be numbers separated by commas');
   if (altitudes.length > 8) throw new InputError('s-altitudes', 'at most 8 altitudes');
-  return { weights, altitudes };
+  return { weights, altitudes, atmospheres: readAtmospheres(readAtmosphere()) };
 }
 
 // ---------------------------------------------------------------- problems
@@ -200,20 +279,34 @@ function inputForPointer(kind, pointer) {
     if (b === 'atmosphere') return c === 'temperature_F' ? 'c-temperature_F' : 'c-atmosphere';
     return $(`c-${b}`) ? `c-${b}` : null;
   }
-  if (a === 'rules') return kind === 'takeoff' ? `t-${b}` : `l-${b}`;
+  if (a === 'rules') return kind.startsWith('takeoff') ? `t-${b}` : `l-${b}`;
   if (a === 'takeoff_rules') return `t-${b}`;
   if (a === 'landing_rules') return `l-${b}`;
+  if (a === 'accuracy') return b === 'tolerance' ? 'a-tolerance' : 'a-mode';
   if (a === 'weights_lb') return 's-weight_from';
   if (a === 'runway_altitudes_ft') return 's-altitudes';
-  if (a === 'headwinds_kt') return 'c-headwind_kt';
-  if (a === 'atmospheres') return c === 'temperature_F' ? 'c-temperature_F' : 'c-atmosphere';
-  return null;
+  if (a === 'headwinds_kt' || a === 'headwind_kt') return 'c-headwind_kt';
+  if (a === 'atmospheres') {
+    if ($('s-atmospheres').value.trim()) return 's-atmospheres';
+    return c === 'temperature_F' ? 'c-temperature_F' : 'c-atmosphere';
+  }
+  return $(`w-${a}`) ? `w-${a}` : null;
 }
 
 const KIND_NAMES = {
-  takeoff: 'Takeoff', landing: 'Landing', matrix: 'Weight sweep', 'aircraft-upload': 'Aircraft upload',
-  deck: 'Deck', aircraft: 'Aircraft list', input: 'Input',
+  takeoff: 'Takeoff', landing: 'Landing', matrix: 'Weight sweep', charts: 'Charts', 'charts-csv': 'CSV download',
+  'takeoff-weight-limit': 'Takeoff weight limit', 'landing-weight-limit': 'Landing weight limit',
+  'takeoff-sensitivities': 'Takeoff sensitivities', 'landing-sensitivities': 'Landing sensitivities',
+  'aircraft-upload': 'Aircraft upload', deck: 'Deck', aircraft: 'Aircraft list', input: 'Input',
 };
+
+// An input's label as the form shows it, with its unit: "Runway length available (ft)".
+function fieldName(inputId) {
+  const label = document.querySelector(`label[for="${inputId}"]`);
+  if (!label) return inputId;
+  const unit = label.querySelector('.sr-only')?.textContent || '';
+  return `${label.firstChild?.textContent?.trim() || inputId}${unit}`;
+}
 
 function clearProblems() {
   $('problems').replaceChildren();
@@ -256,7 +349,10 @@ function showProblem(kind, problem) {
   detail.dataset.testid = 'problem-detail';
   detail.textContent = problem.detail || '';
   box.append(head, detail);
+  const inputId = problem.inputId || inputForPointer(kind, problem.pointer);
+  const input = inputId && $(inputId);
   const extra = [];
+  if (input) extra.push(`field: ${fieldName(inputId)}`);
   if (problem.pointer) extra.push(`pointer ${problem.pointer}`);
   if (problem.line) extra.push(`deck line ${problem.line}`);
   if (problem.type) extra.push(problem.type);
@@ -267,8 +363,6 @@ function showProblem(kind, problem) {
     box.append(meta);
   }
   $('problems').append(box);
-  const inputId = problem.inputId || inputForPointer(kind, problem.pointer);
-  const input = inputId && $(inputId);
   if (input) {
     input.classList.add('invalid');
     input.setAttribute('aria-invalid', 'true');
@@ -288,12 +382,23 @@ class ApiProblem extends Error {
   }
 }
 
-async function api(method, path, body, contentType = 'application/json', signal) {
+function parseJson(text) {
+  try {
+    return text ? JSON.parse(text) : null;
+  } catch {
+    return null; // not JSON
+  }
+}
+
+// One request; a failed answer throws its problem+json as an ApiProblem. Returns the body text and its type.
+async function send(method, path, body, { contentType = 'application/json', accept, signal } = {}) {
   let res;
   try {
+    const headers = body === undefined ? {} : { 'Content-Type': contentType };
+    if (accept) headers.Accept = accept;
     res = await fetch(path, {
       method,
-      headers: body === undefined ? {} : { 'Content-Type': contentType },
+      headers,
       body: body === undefined ? undefined : typeof body === 'string' ? body : JSON.stringify(body),
       signal,
     });
@@ -302,16 +407,15 @@ async function api(method, path, body, contentType = 'application/json', signal)
     throw new ApiProblem({ title: 'The server could not be reached', detail: String(e.message || e) });
   }
   const text = await res.text();
-  let json = null;
-  try {
-    json = text ? JSON.parse(text) : null;
-  } catch {
-    /* not JSON */
-  }
   if (!res.ok) {
+    const json = parseJson(text);
     throw new ApiProblem(json && typeof json === 'object' ? json : { status: res.status, title: res.statusText, detail: text });
   }
-  return json;
+  return { text, type: res.headers.get('Content-Type') || '' };
+}
+
+async function api(method, path, body, contentType = 'application/json', signal) {
+  return parseJson((await send(method, path, body, { contentType, signal })).text);
 }
 
 // ---------------------------------------------------------------- aircraft
@@ -456,8 +560,7 @@ function atmText(a) {
 function useDeckRun(run, label) {
   addAircraftOption(run.aircraft_id, `Deck ${label}`, true);
   const rules = run.takeoff_rules || run.landing_rules || {};
-  const prefix = run.takeoff_rules ? 't' : 'l';
-  const defs = run.takeoff_rules ? TAKEOFF : LANDING;
+  const { prefix, defs } = PHASES[run.takeoff_rules ? 'takeoff' : 'landing'];
   for (const [key] of defs) if (key in rules) $(`${prefix}-${key}`).value = rules[key];
   const c = (run.cases || [])[0];
   if (c) {
@@ -466,7 +569,7 @@ function useDeckRun(run, label) {
     $('c-headwind_kt').value = c.headwind_kt;
     $('c-atmosphere').value = c.atmosphere.day;
     $('c-temperature_F').value = c.atmosphere.temperature_F ?? '';
-    syncTemperature();
+    syncVisibility();
   }
   $('aircraft-note').textContent = `Using the deck's ${run.kind} aircraft ${run.aircraft_id} with its ${run.kind} rules.`;
 }
@@ -597,6 +700,181 @@ function renderLanding(resp) {
     `sink rate ${fmt(td.sink_rate_fpm, 0)} ft/min, throttle ${fmt(td.throttle, 3)}; engine-out climb rate available ` +
     `${fmt(td.climb_rate_available_fpm, 0)} ft/min at touchdown.`);
   renderWarnings('landing-warnings', r.warnings || []);
+}
+
+// ---------------------------------------------------------------- analyses
+const lb = (v) => fmt(v, 0);
+const cap = (s) => s.charAt(0).toUpperCase() + s.slice(1);
+const words = (s) => String(s || '').replaceAll('_', ' ');
+
+function accuracyText(a) {
+  return a && a.mode === 'converged' ? `converged, tolerance ${a.tolerance}` : 'faithful 1973';
+}
+
+// The accuracy mode that answered, as the response echoes it.
+function showAccuracy(id, accuracy) {
+  const e = $(id);
+  e.textContent = accuracy ? accuracyText(accuracy) : '';
+  e.dataset.mode = accuracy ? accuracy.mode : '';
+  e.title = !accuracy ? '' : accuracy.mode === 'converged'
+    ? 'Adaptive error-controlled integration, exact events, balance closed to 0.01 ft'
+    : 'The 1973 program: its fixed-step integration and balancing';
+}
+
+function clearLimit(phase, message = '') {
+  const box = $(`${phase}-limit`);
+  box.dataset.status = '';
+  $(`${phase}-limit-lb`).dataset.value = '';
+  setText(`${phase}-limit-lb`, '—');
+  setText(`${phase}-limit-sub`, '');
+  setText(`${phase}-limit-binding`, '');
+  $(`${phase}-limit-binding`).dataset.binding = '';
+  setText(`${phase}-limit-msg`, message);
+  $(`${phase}-limit-msg`).className = 'limit-msg';
+}
+
+// The binding constraint in plain words. `resp` echoes the query (range, distance, climb rate).
+function bindingText(phase, resp) {
+  const P = PHASES[phase];
+  const w = resp.weight_limit;
+  const none = w.status === 'none_fits';
+  const lead = none ? 'Nothing fits because of' : 'Limited by';
+  const heavier = none ? `even at ${lb(w.next_weight_lb ?? resp.min_weight_lb)} lb` : 'any heavier and';
+  const avail = `${lb(resp[P.available])} ft available`;
+  switch (w.binding_constraint) {
+    case 'field_length':
+      return `${lead} the ${phase === 'takeoff' ? 'runway length' : 'landing distance'}: ${heavier} the ${P.distanceName} ` +
+        `${none ? 'exceeds' : 'would exceed'} the ${avail}.`;
+    case 'climb_rate':
+      return `${lead} the climb rate: ${heavier} the engine-out climb rate at liftoff ${none ? 'is' : 'would be'} below ` +
+        `the ${lb(resp.min_climb_rate_fpm)} ft/min minimum.`;
+    case 'max_weight':
+      return `Limited by the top of the range searched: every weight up to ${lb(resp.max_weight_lb)} lb fits.`;
+    case 'solver_status':
+      return `${lead} the program: ${heavier} the ${phase} has no valid solution ` +
+        `(it ends "${words(w.binding_status)}").`;
+    default:
+      return `${lead} ${words(w.binding_constraint)}.`;
+  }
+}
+
+function limitMessage(phase, resp) {
+  const P = PHASES[phase];
+  const w = resp.weight_limit;
+  const d = w[P.distance], next = w[P.next];
+  switch (w.status) {
+    case 'none_fits':
+      return `No weight from ${lb(resp.min_weight_lb)} to ${lb(resp.max_weight_lb)} lb fits` +
+        (w.binding_constraint === 'field_length' && next != null ? `: at ${lb(w.next_weight_lb)} lb the ${P.distanceName} is ${ft(next)} ft.` : '.');
+    case 'max_weight_fits':
+      return `Every weight in the range fits: at ${lb(w.weight_lb)} lb the ${P.distanceName} is ${ft(d)} ft, ` +
+        `${ft(w.margin_ft)} ft inside the ${P.availableName}. Raise the heaviest weight searched to find the limit.`;
+    case 'deadline_exceeded':
+      return `The server's compute deadline ended the search: ${w.weight_lb != null ? `${lb(w.weight_lb)} lb is the heaviest weight known to fit so far` : 'no weight is known to fit'}.`;
+    default:
+      if (w.distance_jumps)
+        return `No weight puts the field within a foot: the ${P.distanceName} jumps from ${ft(d)} to ${ft(next)} ft ` +
+          `at ${lb(w.next_weight_lb)} lb (${P.jumpCause}).`;
+      return '';
+  }
+}
+
+function renderLimit(phase, resp) {
+  const P = PHASES[phase];
+  const w = resp.weight_limit;
+  $(`${phase}-limit`).dataset.status = w.status;
+  const value = $(`${phase}-limit-lb`);
+  value.textContent = w.weight_lb == null ? '—' : lb(w.weight_lb);
+  value.dataset.value = w.weight_lb ?? '';
+  const d = w[P.distance];
+  setText(`${phase}-limit-sub`, d == null ? ''
+    : `${cap(P.distanceName)} ${ft(d)} ft of the ${lb(w[P.available])} ft available: margin ${ft(w.margin_ft)} ft; ${w.solver_runs} solver runs`);
+  setText(`${phase}-limit-binding`, bindingText(phase, resp));
+  $(`${phase}-limit-binding`).dataset.binding = w.binding_constraint;
+  const message = limitMessage(phase, resp);
+  setText(`${phase}-limit-msg`, message);
+  $(`${phase}-limit-msg`).className = `limit-msg${message ? ' warn' : ''}`;
+  showAccuracy('limit-accuracy', resp.accuracy);
+}
+
+// [key, row label, value field, unit, step field, step unit, step decimals]
+const SENSITIVITIES = [
+  ['weight', 'Weight', 'ft_per_1000_lb', 'ft per 1,000 lb', 'step_lb', 'lb', 0],
+  ['runway_altitude', 'Runway altitude', 'ft_per_1000_ft', 'ft per 1,000 ft', 'step_ft', 'ft', 0],
+  ['temperature', 'Temperature', 'ft_per_deg_F', 'ft per °F', 'step_deg_F', '°F', 1],
+  ['headwind', 'Headwind', 'ft_per_kt', 'ft per kt', 'step_kt', 'kt', 1],
+];
+
+function buildSensitivityRows() {
+  const body = $('sens-rows');
+  for (const [key, label, , unit] of SENSITIVITIES) {
+    const tr = document.createElement('tr');
+    const th = document.createElement('th');
+    th.scope = 'row';
+    th.append(label, ' ');
+    const u = document.createElement('small');
+    u.textContent = `(${unit})`;
+    th.append(u);
+    tr.append(th);
+    for (const phase of PHASE_LIST) {
+      const td = document.createElement('td');
+      td.id = `sens-${phase}-${key}-cell`;
+      const b = document.createElement('b');
+      b.id = `sens-${phase}-${key}`;
+      b.dataset.testid = b.id;
+      b.textContent = '—';
+      const how = document.createElement('div');
+      how.className = 'how';
+      how.id = `sens-${phase}-${key}-how`;
+      const flag = document.createElement('div');
+      flag.className = 'flag';
+      flag.id = `sens-${phase}-${key}-flag`;
+      flag.dataset.testid = 'sens-flag';
+      td.append(b, how, flag);
+      tr.append(td);
+    }
+    body.append(tr);
+  }
+}
+
+const signed = (v, decimals) => (v > 0 ? '+' : '') + fmt(v, decimals);
+
+function clearSensitivities(phase) {
+  setText(`sens-${phase}-base`, '');
+  for (const [key] of SENSITIVITIES) {
+    setText(`sens-${phase}-${key}`, '—');
+    setText(`sens-${phase}-${key}-how`, '');
+    setText(`sens-${phase}-${key}-flag`, '');
+    const cell = $(`sens-${phase}-${key}-cell`);
+    cell.dataset.valid = '';
+    cell.dataset.spansJump = '';
+  }
+}
+
+function renderSensitivities(phase, resp) {
+  const P = PHASES[phase];
+  const base = resp.base;
+  setText(`sens-${phase}-base`, `${P.title} at ${lb(resp.conditions?.weight_lb)} lb: ${P.distanceName} ` +
+    `${base.valid ? `${ft(base[P.distance])} ft` : 'none'} (${words(base.status)}), ${resp.solver_runs} solver runs.`);
+  for (const [key, , valueKey, , stepKey, stepUnit, decimals] of SENSITIVITIES) {
+    const s = resp.sensitivities[key];
+    const cell = $(`sens-${phase}-${key}-cell`);
+    cell.dataset.valid = String(s.valid);
+    cell.dataset.spansJump = String(s.spans_jump);
+    setText(`sens-${phase}-${key}`, s[valueKey] == null ? '—' : signed(s[valueKey], 2));
+    const step = s[stepKey];
+    const sign = s.scheme === 'central' ? '±' : step < 0 ? '−' : '+';
+    setText(`sens-${phase}-${key}-how`, `${s.scheme} difference, ${sign}${fmt(Math.abs(step), decimals)} ${stepUnit}`);
+    const flag = $(`sens-${phase}-${key}-flag`);
+    flag.replaceChildren();
+    const what = !s.valid ? 'not valid' : s.spans_jump ? 'spans a jump' : '';
+    if (what) {
+      const badge = document.createElement('strong');
+      badge.textContent = what;
+      flag.append(badge, s.note ? `: ${s.note}` : '');
+    }
+  }
+  showAccuracy('sens-accuracy', resp.accuracy);
 }
 
 // ---------------------------------------------------------------- time histories
@@ -776,8 +1054,14 @@ function renderLandingChart(resp) {
   plot.replaceChildren(svg);
 }
 
-// ---------------------------------------------------------------- weight sweep
+// ---------------------------------------------------------------- charts
 const ALT_COLORS = ['#1d5fb4', '#d4691c', '#2e7d4f', '#7b4fb3', '#b3261e', '#0f8a8a', '#8a6d0f', '#555'];
+const DASHES = [undefined, '7 4', '2 3', '10 3 2 3', '4 2', '1 3'];
+const pick = (list, i) => list[i % list.length];
+
+function atmName(a) {
+  return a.day === 'temperature' ? `${fmt(a.temperature_F, 0)} °F` : `${a.day} day`;
+}
 
 function progress(done, total, text) {
   const box = $('sweep-progress');
@@ -790,75 +1074,269 @@ function progress(done, total, text) {
   box.dataset.total = String(total);
 }
 
-async function runSweep(base, sweep, signal) {
-  const plot = $('weight-chart').querySelector('.plot');
-  const results = [];
-  const total = sweep.altitudes.length;
-  progress(0, total, `0 of ${total} altitudes`);
-  for (let i = 0; i < total; i++) {
-    const alt = sweep.altitudes[i];
-    const body = {
-      aircraft_id: base.aircraft_id,
-      weights_lb: sweep.weights,
-      runway_altitudes_ft: [alt],
-      atmospheres: [base.conditions.atmosphere],
-      takeoff_rules: base.takeoff_rules,
-      landing_rules: base.landing_rules,
-    };
-    if (base.conditions.headwind_kt !== undefined) body.headwinds_kt = [base.conditions.headwind_kt];
-    const r = await api('POST', '/v1/performance/matrix', body, 'application/json', signal);
-    results.push({ alt, cases: r.cases });
-    progress(i + 1, total, `${i + 1} of ${total} altitudes`);
-    drawWeightChart(results, base.conditions.weight_lb, plot);
-  }
-  $('weight-chart').dataset.state = 'done';
+// A /v1/charts request for some altitudes of the sweep; the weight limits when a distance available is given.
+function chartsRequest(base, sweep, altitudes) {
+  const body = {
+    aircraft_id: base.aircraft_id,
+    weights_lb: sweep.weights,
+    runway_altitudes_ft: altitudes,
+    atmospheres: sweep.atmospheres,
+    takeoff_rules: base.takeoff_rules,
+    landing_rules: base.landing_rules,
+    accuracy: base.accuracy,
+  };
+  if (base.conditions.headwind_kt !== undefined) body.headwind_kt = base.conditions.headwind_kt;
+  const limits = base.limits;
+  for (const phase of limits.asked) body[PHASES[phase].available] = limits[PHASES[phase].available];
+  if (limits.asked.length) Object.assign(body, { min_weight_lb: limits.min_weight_lb, max_weight_lb: limits.max_weight_lb });
+  return body;
 }
 
-function drawWeightChart(results, weight, plot) {
+let lastCharts = null; // the whole sweep's /v1/charts request, for the CSV downloads
+
+function enableCsv(weights, limits) {
+  $('weight-csv').disabled = !weights;
+  $('altitude-csv').disabled = !limits;
+}
+
+// One /v1/charts request per altitude (the server solves each curve once and
+// keeps it, so the CSV of the whole sweep afterwards costs no solving).
+async function runSweep(base, sweep, signal) {
+  const curves = [];
+  const total = sweep.altitudes.length;
+  const limits = base.limits.asked.length > 0;
+  lastCharts = null;
+  enableCsv(false, false);
+  progress(0, total, `0 of ${total} altitudes`);
+  $('altitude-chart').dataset.state = limits ? 'running' : 'skipped';
+  if (!limits) {
+    resetPlot('altitude-chart', 'Give a runway length or landing distance available to chart the field-limited weight.');
+    setText('altitude-note', '');
+  }
+  let answer;
+  for (let i = 0; i < total; i++) {
+    answer = await api('POST', '/v1/charts', chartsRequest(base, sweep, [sweep.altitudes[i]]), 'application/json', signal);
+    answer.curves.forEach((c, j) => curves.push({ ...c, altIndex: i, atmIndex: j }));
+    progress(i + 1, total, `${i + 1} of ${total} altitudes`);
+    drawWeightChart(curves, sweep, base.conditions.weight_lb, answer.accuracy);
+    if (limits) drawAltitudeChart(curves, sweep, base, answer.accuracy);
+  }
+  lastCharts = chartsRequest(base, sweep, sweep.altitudes);
+  enableCsv(true, limits);
+  $('weight-chart').dataset.state = 'done';
+  if (limits) $('altitude-chart').dataset.state = 'done';
+}
+
+function chartLegend(curves, sweep) {
+  const alts = [...new Set(curves.map((c) => c.altIndex))];
+  const legend = alts.map((i) => ({ label: `Runway at ${fmt(sweep.altitudes[i], 0)} ft`, color: pick(ALT_COLORS, i), marker: true }));
+  if (sweep.atmospheres.length > 1)
+    sweep.atmospheres.forEach((a, j) => legend.push({ label: atmName(a), color: C.grey, dash: pick(DASHES, j) }));
+  return legend;
+}
+
+function drawChart(figId, spec) {
+  const plot = $(figId).querySelector('.plot');
+  plot.classList.remove('empty');
+  plot.replaceChildren(lineChart({ width: 820, ...spec }));
+}
+
+function drawWeightChart(curves, sweep, weight, accuracy) {
+  const several = sweep.atmospheres.length > 1;
   const skipped = [];
   const series = (phase, key) =>
-    results.map((r, i) => {
+    curves.map((c) => {
+      const name = several ? `${fmt(c.runway_altitude_ft, 0)} ft, ${atmName(c.atmosphere)}` : `${fmt(c.runway_altitude_ft, 0)} ft`;
       const pts = [];
-      for (const c of r.cases) {
-        const res = c[phase];
-        if (res && STATUS_OK.has(res.status) && Number.isFinite(res[key])) pts.push([c.weight_lb, res[key]]);
-        else if (res) skipped.push(`${phase} ${fmt(c.weight_lb, 0)} lb at ${fmt(r.alt, 0)} ft: ${res.status}`);
+      for (const p of c.points) {
+        const res = p[phase];
+        if (res && STATUS_OK.has(res.status) && Number.isFinite(res[key])) pts.push([p.weight_lb, res[key]]);
+        else if (res) skipped.push(`${phase} ${lb(p.weight_lb)} lb at ${name}: ${res.status}`);
       }
-      return { label: `${fmt(r.alt, 0)} ft`, color: ALT_COLORS[i % ALT_COLORS.length], points: pts, markers: true };
+      return { label: name, color: pick(ALT_COLORS, c.altIndex), dash: pick(DASHES, c.atmIndex), points: pts, markers: true };
     });
-  const weights = results.flatMap((r) => r.cases.map((c) => c.weight_lb));
-  const lo = Math.min(...weights), hi = Math.max(...weights);
-  const events = Number.isFinite(weight) && weight >= lo && weight <= hi ? [{ x: weight, label: `This case ${fmt(weight, 0)} lb`, color: '#333' }] : [];
-  const svg = lineChart({
+  const lo = Math.min(...sweep.weights), hi = Math.max(...sweep.weights);
+  const events = Number.isFinite(weight) && weight >= lo && weight <= hi ? [{ x: weight, label: `This case ${lb(weight)} lb`, color: C.ink }] : [];
+  drawChart('weight-chart', {
     title: 'Balanced field length and landing distance against weight',
-    width: 820,
-    x: { label: 'Gross weight (lb)', format: (v) => fmt(v, 0) },
-    legend: results.map((r, i) => ({ label: `Runway at ${fmt(r.alt, 0)} ft`, color: ALT_COLORS[i % ALT_COLORS.length], marker: true })),
+    x: { label: 'Gross weight (lb)', format: lb },
+    legend: chartLegend(curves, sweep),
     events,
     panels: [
       { height: 190, y: { label: 'Balanced field (ft)', short: 'ft' }, series: series('takeoff', 'balanced_field_length_ft') },
       { height: 190, y: { label: 'Landing total (ft)', short: 'ft' }, series: series('landing', 'total_distance_ft') },
     ],
   });
-  plot.classList.remove('empty');
-  plot.replaceChildren(svg);
-  $('sweep-note').textContent = skipped.length
+  setText('sweep-note', (skipped.length
     ? `Not plotted (no converged answer): ${skipped.join('; ')}.`
-    : 'Balanced field length (larger of continued and aborted) and total landing distance over the obstacle; every case converged.';
+    : 'Balanced field length (larger of continued and aborted) and total landing distance over the obstacle; every case converged.') +
+    ` Accuracy: ${accuracyText(accuracy)}.`);
+}
+
+// The field-limited weight of each curve against its altitude: one panel per phase asked, one line per atmosphere.
+function drawAltitudeChart(curves, sweep, base, accuracy) {
+  const L = base.limits;
+  const notes = {
+    none: ['No weight in the range fits (not plotted)', []],
+    all: [`The whole range fits (the limit lies above ${lb(L.max_weight_lb)} lb)`, []],
+    jump: ['The distance jumps at the limit (no weight puts it within a foot)', []],
+    late: ['The compute deadline cut the search', []],
+  };
+  const panels = base.limits.asked.map((phase) => {
+    const P = PHASES[phase];
+    const series = sweep.atmospheres.map((a, j) => {
+      const pts = [];
+      for (const c of curves.filter((c) => c.atmIndex === j)) {
+        const w = c[`${phase}_weight_limit`];
+        if (!w) continue;
+        const where = `${phase} at ${fmt(c.runway_altitude_ft, 0)} ft, ${atmName(c.atmosphere)}`;
+        if (w.weight_lb != null) pts.push([c.runway_altitude_ft, w.weight_lb]);
+        else notes.none[1].push(where);
+        if (w.status === 'max_weight_fits') notes.all[1].push(where);
+        if (w.distance_jumps) notes.jump[1].push(where);
+        if (w.status === 'deadline_exceeded') notes.late[1].push(where);
+      }
+      pts.sort((p, q) => p[0] - q[0]);
+      return { label: `${P.title}, ${atmName(a)}`, color: pick(ALT_COLORS, j), points: pts, markers: true };
+    });
+    return { height: 190, y: { label: `${P.title} weight limit (lb)`, short: 'lb' }, series };
+  });
+  const h = base.conditions.runway_altitude_ft ?? 0;
+  const alts = curves.map((c) => c.runway_altitude_ft);
+  const events = h >= Math.min(...alts) && h <= Math.max(...alts) ? [{ x: h, label: `This case ${fmt(h, 0)} ft`, color: C.ink }] : [];
+  drawChart('altitude-chart', {
+    title: 'Field-limited weight against runway altitude',
+    x: { label: 'Runway altitude (ft)', format: (v) => fmt(v, 0) },
+    legend: sweep.atmospheres.map((a, j) => ({ label: atmName(a), color: pick(ALT_COLORS, j), marker: true })),
+    events,
+    panels,
+  });
+  setText('altitude-caption', base.limits.asked.map((phase) => `${PHASES[phase].availableName} ${lb(L[PHASES[phase].available])} ft`).join(', ') +
+    `; weights searched ${lb(L.min_weight_lb)} to ${lb(L.max_weight_lb)} lb`);
+  const said = Object.values(notes).filter(([, places]) => places.length).map(([what, places]) => `${what}: ${places.join('; ')}.`);
+  setText('altitude-note', [...said, `Accuracy: ${accuracyText(accuracy)}.`].join(' '));
+}
+
+async function downloadCsv(table) {
+  if (!lastCharts) return;
+  const query = table === 'weight-limits' ? '?format=csv&table=weight-limits' : '?format=csv';
+  try {
+    const { text, type } = await send('POST', `/v1/charts${query}`, lastCharts, { accept: 'text/csv' });
+    const url = URL.createObjectURL(new Blob([text], { type: type || 'text/csv' }));
+    const a = document.createElement('a');
+    a.href = url;
+    a.download = table === 'weight-limits' ? 'milstol-weight-limits.csv' : 'milstol-chart.csv';
+    document.body.append(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 60000);
+  } catch (e) {
+    if (!(e instanceof ApiProblem)) throw e;
+    showProblem('charts-csv', e.problem);
+  }
 }
 
 // ---------------------------------------------------------------- running
 let current = null;
 
-function syncTemperature() {
-  const on = $('c-atmosphere').value === 'temperature';
-  $('c-temperature_F-row').hidden = !on;
+function syncVisibility() {
+  $('c-temperature_F-row').hidden = $('c-atmosphere').value !== 'temperature';
+  $('a-tolerance-row').hidden = $('a-mode').value !== 'converged';
 }
 
 function setBusy(busy) {
   document.body.classList.toggle('busy', busy);
   $('run').disabled = busy;
   $('run').textContent = busy ? 'Running…' : 'Run';
+}
+
+function phaseRequest(base, phase, extra = {}) {
+  return { aircraft_id: base.aircraft_id, conditions: base.conditions, rules: base[PHASES[phase].rulesKey], ...extra, accuracy: base.accuracy };
+}
+
+function weightLimitRequest(base, phase) {
+  const P = PHASES[phase];
+  const L = base.limits;
+  const { weight_lb, ...conditions } = base.conditions; // the weight is what it finds
+  const body = { ...phaseRequest(base, phase), conditions, [P.available]: L[P.available], min_weight_lb: L.min_weight_lb, max_weight_lb: L.max_weight_lb };
+  if (phase === 'takeoff' && L.min_climb_rate_fpm !== undefined) body.min_climb_rate_fpm = L.min_climb_rate_fpm;
+  return body;
+}
+
+// Sends one request per phase together, renders each answer and shows each
+// problem under the kind `${phase}${suffix}`. Returns 'done' or 'error'
+// (undefined when a newer run took over).
+async function runPhases({ phases, path, body, render, clear, suffix = '', card, signal }) {
+  if (card) $(card).dataset.state = 'running';
+  const answers = await Promise.allSettled(phases.map((phase) => api('POST', path(phase), body(phase), 'application/json', signal)));
+  if (signal.aborted) return undefined;
+  let state = 'done';
+  answers.forEach((a, i) => {
+    const phase = phases[i];
+    if (a.status === 'fulfilled') return render(phase, a.value);
+    clear(phase);
+    if (!(a.reason instanceof ApiProblem)) throw a.reason;
+    showProblem(`${phase}${suffix}`, a.reason.problem);
+    state = 'error';
+  });
+  if (card) $(card).dataset.state = state;
+  return state;
+}
+
+function runLimits(base, signal) {
+  const asked = base.limits.asked;
+  for (const phase of PHASE_LIST)
+    if (!asked.includes(phase)) clearLimit(phase, `Not asked: give the ${PHASES[phase].availableName}.`);
+  if (!asked.length) {
+    $('limit-card').dataset.state = 'skipped';
+    showAccuracy('limit-accuracy', null);
+    return Promise.resolve();
+  }
+  return runPhases({
+    phases: asked, path: (p) => `/v1/${p}/weight-limit`, body: (p) => weightLimitRequest(base, p), suffix: '-weight-limit',
+    render: renderLimit, clear: (p) => clearLimit(p, 'No answer: see the message above.'), card: 'limit-card', signal,
+  });
+}
+
+function runSensitivities(base, signal) {
+  return runPhases({
+    phases: PHASE_LIST, path: (p) => `/v1/${p}/sensitivities`, body: (p) => phaseRequest(base, p), suffix: '-sensitivities',
+    render: renderSensitivities, clear: clearSensitivities, card: 'sens-card', signal,
+  });
+}
+
+async function runCharts(base, sweep, signal) {
+  try {
+    await runSweep(base, sweep, signal);
+  } catch (e) {
+    if (e.name === 'AbortError') return;
+    if (!(e instanceof ApiProblem)) throw e;
+    showProblem('charts', e.problem);
+    const drawn = $('sweep-progress').dataset.done !== '0'; // this run's curves so far stay
+    progress(0, 0, 'failed');
+    for (const id of ['weight-chart', 'altitude-chart']) {
+      if ($(id).dataset.state !== 'running') continue;
+      $(id).dataset.state = 'error';
+      if (!drawn) resetPlot(id, 'The chart request failed: see the message above.');
+    }
+  }
+}
+
+const ANALYSES = ['weight-chart', 'altitude-chart', 'limit-card', 'sens-card'];
+
+function skipAnalyses() {
+  progress(0, 0, '');
+  resetPlot('weight-chart', 'Weight sweep not run: fix the inputs named above first.');
+  resetPlot('altitude-chart', 'Not run: fix the inputs named above first.');
+  setText('sweep-note', '');
+  setText('altitude-note', '');
+  enableCsv(false, false);
+  for (const phase of PHASE_LIST) {
+    clearLimit(phase);
+    clearSensitivities(phase);
+  }
+  for (const id of ['limit-accuracy', 'sens-accuracy']) showAccuracy(id, null);
+  for (const id of ANALYSES) $(id).dataset.state = 'skipped';
 }
 
 async function runAll() {
@@ -870,67 +1348,44 @@ async function runAll() {
   let base;
   let sweep;
   try {
-    const conditions = readConditions();
-    const takeoff_rules = readObject('t', TAKEOFF);
-    const landing_rules = readObject('l', LANDING);
-    base = { aircraft_id: $('aircraft').value, conditions, takeoff_rules, landing_rules };
+    base = {
+      aircraft_id: $('aircraft').value,
+      conditions: readConditions(),
+      ...Object.fromEntries(PHASE_LIST.map((p) => [PHASES[p].rulesKey, readObject(PHASES[p].prefix, PHASES[p].defs)])),
+      accuracy: readAccuracy(),
+      limits: readLimits(),
+    };
     sweep = readSweep();
   } catch (e) {
     if (!(e instanceof InputError)) throw e;
-    const label = document.querySelector(`label[for="${e.inputId}"]`)?.firstChild?.textContent?.trim() || e.inputId;
-    showProblem('input', { title: 'Check this input', detail: `${label}: ${e.message}`, inputId: e.inputId });
+    showProblem('input', { title: 'Check this input', detail: `${fieldName(e.inputId)}: ${e.message}`, inputId: e.inputId });
     return;
   }
   setBusy(true);
   document.body.dataset.state = 'running';
-  $('weight-chart').dataset.state = 'running';
-  const options = { history: 'all' };
-  const takeoffReq = { aircraft_id: base.aircraft_id, conditions: base.conditions, rules: base.takeoff_rules, options };
-  const landingReq = { aircraft_id: base.aircraft_id, conditions: base.conditions, rules: base.landing_rules, options };
-  const [to, ld] = await Promise.allSettled([
-    api('POST', '/v1/takeoff', takeoffReq, 'application/json', signal),
-    api('POST', '/v1/landing', landingReq, 'application/json', signal),
-  ]);
-  if (signal.aborted) return;
-  let failed = false;
-  if (to.status === 'fulfilled') {
-    renderTakeoff(to.value);
-    renderTakeoffChart(to.value);
+  for (const id of ANALYSES) $(id).dataset.state = 'running';
+  const state = await runPhases({
+    phases: PHASE_LIST, path: (p) => `/v1/${p}`, body: (p) => phaseRequest(base, p, { options: { history: 'all' } }), signal,
+    render: (p, resp) => {
+      PHASES[p].render(resp);
+      PHASES[p].renderChart(resp);
+      showAccuracy(`${p}-accuracy`, resp.accuracy);
+    },
+    clear: (p) => {
+      PHASES[p].clear();
+      resetPlot(PHASES[p].chartId, `No time history: the ${p} request failed.`);
+      setStatus(`${p}-status`, 'error');
+      showAccuracy(`${p}-accuracy`, null);
+    },
+  });
+  if (!state) return;
+  if (state === 'error') {
+    skipAnalyses();
   } else {
-    failed = true;
-    clearTakeoff();
-    resetPlot('takeoff-chart', 'No time history: the takeoff request failed.');
-    setStatus('takeoff-status', 'error');
-    if (to.reason instanceof ApiProblem) showProblem('takeoff', to.reason.problem);
-    else throw to.reason;
-  }
-  if (ld.status === 'fulfilled') {
-    renderLanding(ld.value);
-    renderLandingChart(ld.value);
-  } else {
-    failed = true;
-    clearLanding();
-    resetPlot('landing-chart', 'No time history: the landing request failed.');
-    setStatus('landing-status', 'error');
-    if (ld.reason instanceof ApiProblem) showProblem('landing', ld.reason.problem);
-    else throw ld.reason;
-  }
-  if (failed) {
-    progress(0, 0, '');
-    resetPlot('weight-chart', 'Weight sweep not run: fix the inputs named above first.');
-    $('sweep-note').textContent = '';
-    $('weight-chart').dataset.state = 'skipped';
-  } else {
-    try {
-      await runSweep(base, sweep, signal);
-    } catch (e) {
-      if (e.name === 'AbortError') return;
-      if (!(e instanceof ApiProblem)) throw e;
-      showProblem('matrix', e.problem);
-      $('weight-chart').dataset.state = 'error';
-      progress(0, 0, 'failed');
-      if (!$('weight-chart').querySelector('svg')) resetPlot('weight-chart', 'The weight sweep failed: see the message above.');
-    }
+    const done = await Promise.allSettled([runLimits(base, signal), runSensitivities(base, signal), runCharts(base, sweep, signal)]);
+    if (signal.aborted) return;
+    const failure = done.find((d) => d.status === 'rejected' && d.reason?.name !== 'AbortError');
+    if (failure) throw failure.reason;
   }
   if (current === controller) {
     setBusy(false);
@@ -942,23 +1397,28 @@ async function runAll() {
 function fillSample() {
   $('aircraft').value = SAMPLE_ID;
   const set = (id, v) => ($(id).value = v ?? '');
-  for (const [prefix, defs] of [['t', TAKEOFF], ['l', LANDING], ['s', SWEEP]])
+  for (const [prefix, defs] of [['t', TAKEOFF], ['l', LANDING], ['w', LIMITS], ['s', SWEEP]])
     for (const [key, , , , , value] of defs) set(`${prefix}-${key}`, value);
   set('c-weight_lb', 135000);
   set('c-runway_altitude_ft', 2500);
   set('c-atmosphere', 'hot');
   set('c-temperature_F', '');
   set('c-headwind_kt', '');
-  syncTemperature();
+  syncVisibility();
 }
 
 function init() {
   buildFields('conditions-fields', 'c', CONDITIONS);
   buildFields('takeoff-fields', 't', TAKEOFF);
   buildFields('landing-fields', 'l', LANDING);
+  buildFields('accuracy-fields', 'a', ACCURACY);
+  buildFields('limit-fields', 'w', LIMITS);
   buildFields('sweep-fields', 's', SWEEP);
-  syncTemperature();
-  $('c-atmosphere').addEventListener('change', syncTemperature);
+  buildSensitivityRows();
+  syncVisibility();
+  for (const id of ['c-atmosphere', 'a-mode']) $(id).addEventListener('change', syncVisibility);
+  $('weight-csv').addEventListener('click', () => downloadCsv('points').catch(reportBug));
+  $('altitude-csv').addEventListener('click', () => downloadCsv('weight-limits').catch(reportBug));
   $('inputs').addEventListener('submit', (e) => {
     e.preventDefault();
     runAll().catch(reportBug);

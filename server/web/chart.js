@@ -76,9 +76,21 @@ export function lineChart(spec) {
   const xt = niceTicks(xlo, xhi, Math.max(4, Math.round(plotW / 80)));
   const sx = (x) => margin.left + ((x - xt.lo) / (xt.hi - xt.lo)) * plotW;
 
+  // legend items left to right, wrapping onto more rows when they do not fit
+  const legendItems = [];
+  let lx = margin.left, ly = 14;
+  for (const item of spec.legend || []) {
+    const w = 32 + item.label.length * 6.4;
+    if (lx + w > width - margin.right + 20 && lx > margin.left) {
+      lx = margin.left;
+      ly += 18;
+    }
+    legendItems.push({ item, x: lx, y: ly });
+    lx += w;
+  }
   const labels = layoutEventLabels(events, sx, margin.left, margin.left + plotW);
   const eventBand = events.length ? 14 * labels.levels + 4 : 0;
-  const top = margin.top + eventBand;
+  const top = margin.top + (ly - 14) + eventBand;
   const heights = spec.panels.map((p) => p.height || 150);
   const height = top + heights.reduce((a, b) => a + b, 0) + gap * (heights.length - 1) + margin.bottom;
 
@@ -93,14 +105,12 @@ export function lineChart(spec) {
 
   // legend
   const legend = el('g', { class: 'legend' });
-  let lx = margin.left;
-  for (const item of spec.legend || []) {
-    const g = el('g', { transform: `translate(${lx},14)` });
+  for (const { item, x, y } of legendItems) {
+    const g = el('g', { transform: `translate(${x},${y})` });
     if (item.marker) g.appendChild(el('circle', { cx: 9, cy: 0, r: 3.5, fill: item.color }));
     g.appendChild(el('line', { x1: 0, y1: 0, x2: 18, y2: 0, stroke: item.color, 'stroke-width': 2.2, 'stroke-dasharray': item.dash }));
     g.appendChild(el('text', { x: 23, y: 4 }, item.label));
     legend.appendChild(g);
-    lx += 32 + item.label.length * 6.4;
   }
   svg.appendChild(legend);
 
@@ -187,7 +197,7 @@ export function lineChart(spec) {
 }
 
 function fmtPair(spec, panel, p) {
-  return `${spec.x.label.replace(/ \(.*/, '')} ${fmt(p[0])}, ${panel.y.label.replace(/ \(.*/, '')} ${fmt(p[1])}`;
+  return `${spec.x.label.replace(/ \(.*/, '')} ${(spec.x.format || fmt)(p[0])}, ${panel.y.label.replace(/ \(.*/, '')} ${fmt(p[1])}`;
 }
 
 function fmt(v) {

@@ -36,7 +36,9 @@ let context;
 let page;
 let userDataDir;
 const pageErrors = [];
-const takeoffBodies = [];
+// Every POST the page sent to the API, in order: {path (with the query), body}.
+const posted = [];
+const sentTo = (route) => posted.filter((p) => p.path === route).map((p) => JSON.parse(p.body));
 
 function startServer() {
   return new Promise((resolve, reject) => {
@@ -82,6 +84,12 @@ async function post(route, body) {
   return { status: res.status, type: res.headers.get('content-type'), json: await res.json() };
 }
 
+// Runs the form as it stands and waits for every request of the run to be answered.
+async function run() {
+  await page.getByTestId('run').click();
+  await page.waitForSelector('body[data-state="done"]');
+}
+
 const number = (text) => Number(text.replace(/[,\s]/g, '').replace('−', '-'));
 const shown = (testid) => page.getByTestId(testid).first().textContent();
 
@@ -107,7 +115,8 @@ before(async () => {
       pageErrors.push(`console: ${m.text()}`);
   });
   page.on('request', (r) => {
-    if (r.method() === 'POST' && new URL(r.url()).pathname === '/v1/takeoff') takeoffBodies.push(r.postData());
+    const url = new URL(r.url());
+    if (r.method() === 'POST' && url.pathname.startsWith('/v1/')) posted.push({ path: url.pathname + url.search, body: r.postData() });
   });
   await page.goto(base + '/');
   await page.waitForSelector('body[data-ready="true"]');
@@ -141,7 +150,7 @@ test('the sample case shows the API answer for the same request', T, async () =>
   await page.waitForSelector('[data-testid="weight-chart"][data-state="done"]');
 
   // The request the page sent is the report's sample.
-  const sent = JSON.parse(takeoffBodies.at(-1));
+  const sent = sentTo('/v1/takeoff').at(-1);
   assert.equal(sent.aircraft_id, SAMPLE.aircraft_id);
   assert.deepEqual(sent.conditions, SAMPLE.conditions);
   assert.deepEqual(sent.rules, SAMPLE.takeoff_rules);
@@ -206,6 +215,263 @@ test('the takeoff history, landing history and weight charts are drawn with data
   mkdirSync(path.dirname(screenshot), { recursive: true });
   await page.screenshot({ path: screenshot, fullPage: true });
   assert.ok(readFileSync(screenshot).length > 10000);
+});
+
+// The sample's weight-limit query as the page sends it: the conditions without the weight.
+const SITE = { runway_altitude_ft: 2500, atmosphere: { day: 'hot' } };
+const FAITHFUL = { mode: 'faithful' };
+function limitRequest(phase, available, accuracy = FAITHFUL) {
+  const takeoff = phase === 'takeoff';
+  return {
+    aircraft_id: SAMPLE.aircraft_id,
+    conditions: SITE,
+    rules: takeoff ? SAMPLE.takeoff_rules : SAMPLE.landing_rules,
+    accuracy,
+    [takeoff ? 'runway_length_available_ft' : 'landing_distance_available_ft']: available,
+    min_weight_lb: 100000,
+    max_weight_lb: 160000,
+  };
+}
+const lbText = (v) => Math.round(v).toLocaleString('en-US');
+const ftText = (v) => v.toLocaleString('en-US', { minimumFractionDigits: 1, maximumFractionDigits: 1 });
+
+test('how heavy can I be: the field-limited weights are the API\'s, with the binding constraint in words', T, async () => {
+  await page.waitForSelector('[data-testid="weight-limit-card"][data-state="done"]');
+  for (const [phase, available, words] of [
+    ['takeoff', 3200, 'Limited by the runway length: any heavier and the balanced field length would exceed the 3,200 ft available.'],
+    ['landing', 1400, 'Limited by the landing distance: any heavier and the total landing distance would exceed the 1,400 ft available.'],
+  ]) {
+    const request = limitRequest(phase, available);
+    // The page asked exactly this.
+    assert.deepEqual(sentTo(`/v1/${phase}/weight-limit`).at(-1), request);
+    const api = await post(`/v1/${phase}/weight-limit`, request);
+    assert.equal(api.status, 200, JSON.stringify(api.json));
+    const w = api.json.weight_limit;
+    assert.equal(w.status, 'found');
+    assert.equal(w.binding_constraint, 'field_length');
+    assert.equal(w.distance_jumps, false, `${phase}: pick a distance where the search closes`);
+    const shownWeight = page.getByTestId(`${phase}-limit-lb`);
+    assert.equal(number(await shownWeight.textContent()), Math.round(w.weight_lb));
+    assert.equal(Number(await shownWeight.getAttribute('data-value')), w.weight_lb);
+    const binding = page.getByTestId(`${phase}-limit-binding`);
+    assert.equal((await binding.textContent()).trim(), words);
+    assert.equal(await binding.getAttribute('data-binding'), 'field_length');
+    assert.match(await shown(`${phase}-limit-margin`), new RegExp(`margin ${ftText(w.margin_ft).replace('.', '\\.')} ft`));
+    assert.equal((await shown(`${phase}-limit-message`)).trim(), '');
+  }
+  assert.equal(await page.getByTestId('limit-accuracy').getAttribute('data-mode'), 'faithful');
+
+  // A runway where the balanced field jumps past it, and a landing distance the whole range fits.
+  await page.locator('#w-runway_length_available_ft').fill('3000');
+  await page.locator('#w-landing_distance_available_ft').fill('2500');
+  await run();
+  const jump = (await post('/v1/takeoff/weight-limit', limitRequest('takeoff', 3000))).json.weight_limit;
+  assert.equal(jump.distance_jumps, true);
+  assert.equal((await shown('takeoff-limit-message')).trim(),
+    `No weight puts the field within a foot: the balanced field length jumps from ${ftText(jump.balanced_field_length_ft)} to ` +
+    `${ftText(jump.next_balanced_field_length_ft)} ft at ${lbText(jump.next_weight_lb)} lb ` +
+    '(a 1% raise of the liftoff speed, or one more balancing iteration).');
+  assert.equal(number(await shown('takeoff-limit-lb')), Math.round(jump.weight_lb));
+  const all = (await post('/v1/landing/weight-limit', limitRequest('landing', 2500))).json.weight_limit;
+  assert.equal(all.status, 'max_weight_fits');
+  assert.equal(await page.getByTestId('landing-limit').getAttribute('data-status'), 'max_weight_fits');
+  assert.equal(number(await shown('landing-limit-lb')), 160000);
+  assert.equal((await shown('landing-limit-binding')).trim(), 'Limited by the top of the range searched: every weight up to 160,000 lb fits.');
+  assert.match(await shown('landing-limit-message'), /^Every weight in the range fits: at 160,000 lb the total landing distance is [\d,.]+ ft/);
+
+  // Nothing fits a short runway.
+  await page.locator('#w-runway_length_available_ft').fill('1000');
+  await run();
+  assert.equal(await page.getByTestId('takeoff-limit').getAttribute('data-status'), 'none_fits');
+  assert.equal((await shown('takeoff-limit-lb')).trim(), '—');
+  assert.match(await shown('takeoff-limit-message'), /^No weight from 100,000 to 160,000 lb fits: at 100,000 lb the balanced field length is [\d,.]+ ft\.$/);
+  assert.match(await shown('takeoff-limit-binding'), /^Nothing fits because of the runway length: even at 100,000 lb the balanced field length exceeds the 1,000 ft available\.$/);
+
+  // An engine-out climb rate to hold at liftoff binds before the runway does.
+  await page.locator('#w-runway_length_available_ft').fill('3200');
+  await page.locator('#w-landing_distance_available_ft').fill('1400');
+  await page.locator('#w-min_climb_rate_fpm').fill('300');
+  await run();
+  const climb = await post('/v1/takeoff/weight-limit', { ...limitRequest('takeoff', 3200), min_climb_rate_fpm: 300 });
+  assert.deepEqual(sentTo('/v1/takeoff/weight-limit').at(-1), { ...limitRequest('takeoff', 3200), min_climb_rate_fpm: 300 });
+  assert.equal(climb.json.weight_limit.binding_constraint, 'climb_rate');
+  assert.equal(number(await shown('takeoff-limit-lb')), Math.round(climb.json.weight_limit.weight_lb));
+  assert.equal((await shown('takeoff-limit-binding')).trim(),
+    'Limited by the climb rate: any heavier and the engine-out climb rate at liftoff would be below the 300 ft/min minimum.');
+  assert.ok(!('min_climb_rate_fpm' in sentTo('/v1/landing/weight-limit').at(-1)), 'a climb rate is for the takeoff only');
+
+  await page.locator('#w-min_climb_rate_fpm').fill('');
+  await run();
+});
+
+test('the sensitivities shown are the API\'s, with their units and flags', T, async () => {
+  await page.waitForSelector('[data-testid="sensitivities-card"][data-state="done"]');
+  const rows = await page.locator('#sens-rows th').allTextContents();
+  assert.deepEqual(rows.map((r) => r.trim()), ['Weight (ft per 1,000 lb)', 'Runway altitude (ft per 1,000 ft)', 'Temperature (ft per °F)', 'Headwind (ft per kt)']);
+  const fields = { weight: 'ft_per_1000_lb', runway_altitude: 'ft_per_1000_ft', temperature: 'ft_per_deg_F', headwind: 'ft_per_kt' };
+  for (const phase of ['takeoff', 'landing']) {
+    const request = { aircraft_id: SAMPLE.aircraft_id, conditions: SAMPLE.conditions, rules: SAMPLE[`${phase}_rules`], accuracy: FAITHFUL };
+    assert.deepEqual(sentTo(`/v1/${phase}/sensitivities`).at(-1), request);
+    const api = await post(`/v1/${phase}/sensitivities`, request);
+    assert.equal(api.status, 200, JSON.stringify(api.json));
+    for (const [key, field] of Object.entries(fields)) {
+      const s = api.json.sensitivities[key];
+      const value = (await shown(`sens-${phase}-${key}`)).trim();
+      if (s[field] === null) assert.equal(value, '—', `${phase} ${key}`);
+      else assert.equal(number(value), Number(s[field].toFixed(2)), `${phase} ${key}`);
+      const cell = page.locator(`#sens-${phase}-${key}-cell`);
+      assert.match(await cell.textContent(), new RegExp(`${s.scheme} difference`));
+      const flag = (await cell.getByTestId('sens-flag').textContent()).trim();
+      if (!s.valid) assert.match(flag, /^not valid/, `${phase} ${key}`);
+      else if (s.spans_jump) assert.match(flag, /^spans a jump/, `${phase} ${key}`);
+      else assert.equal(flag, '', `${phase} ${key}`);
+      if (flag) assert.ok(await cell.getByTestId('sens-flag').isVisible());
+    }
+    // The weight's is the one the planner reads first: it must be there.
+    assert.equal(typeof api.json.sensitivities.weight.ft_per_1000_lb, 'number');
+  }
+});
+
+// The sweep's /v1/charts request for all its altitudes, as the page builds it.
+function chartsRequest(atmospheres = [{ day: 'hot' }], accuracy = FAITHFUL) {
+  return {
+    aircraft_id: SAMPLE.aircraft_id,
+    weights_lb: [110000, 115000, 120000, 125000, 130000, 135000, 140000, 145000, 150000],
+    runway_altitudes_ft: [0, 2500, 5000],
+    atmospheres,
+    takeoff_rules: SAMPLE.takeoff_rules,
+    landing_rules: SAMPLE.landing_rules,
+    accuracy,
+    runway_length_available_ft: 3200,
+    landing_distance_available_ft: 1400,
+    min_weight_lb: 100000,
+    max_weight_lb: 160000,
+  };
+}
+
+test('the field-limited weight against altitude chart is drawn with data, and each chart downloads its CSV', T, async () => {
+  await page.waitForSelector('[data-testid="altitude-chart"][data-state="done"]');
+  assert.deepEqual(sentTo('/v1/charts').at(-1), { ...chartsRequest(), runway_altitudes_ft: [5000] }, 'one request per altitude');
+  const lines = await plotted('altitude-chart');
+  assert.deepEqual(lines, [{ series: 'Takeoff, hot day', points: 3 }, { series: 'Landing, hot day', points: 3 }]);
+  assert.equal(await page.getByTestId('altitude-chart').locator('svg circle.point').count(), 6);
+  const charts = await post('/v1/charts', chartsRequest());
+  assert.equal(charts.status, 200, JSON.stringify(charts.json));
+  const tips = await page.getByTestId('altitude-chart').locator('svg circle.point title').allTextContents();
+  for (const curve of charts.json.curves)
+    for (const phase of ['takeoff', 'landing']) {
+      const w = curve[`${phase}_weight_limit`].weight_lb;
+      const label = `${phase === 'takeoff' ? 'Takeoff' : 'Landing'}, hot day: Runway altitude ${lbText(curve.runway_altitude_ft)}`;
+      assert.ok(tips.includes(`${label}, ${phase === 'takeoff' ? 'Takeoff' : 'Landing'} weight limit ${lbText(w)}`), `${label} ${lbText(w)} in ${tips}`);
+    }
+
+  for (const [button, query, header, rows, file] of [
+    ['weight-chart-csv', '?format=csv', 'runway_altitude_ft,day,temperature_F,weight_lb,takeoff_status,balanced_field_length_ft,v1_kt,vr_kt,vlof_kt,landing_status,total_landing_distance_ft,approach_speed_kt', 27, 'milstol-chart.csv'],
+    ['altitude-chart-csv', '?format=csv&table=weight-limits', 'runway_altitude_ft,day,temperature_F,takeoff_limit_status,takeoff_weight_lb,takeoff_binding_constraint,landing_limit_status,landing_weight_lb,landing_binding_constraint', 3, 'milstol-weight-limits.csv'],
+  ]) {
+    const [download, response] = await Promise.all([
+      page.waitForEvent('download'),
+      page.waitForResponse((r) => r.url().endsWith(`/v1/charts${query}`)),
+      page.getByTestId(button).click(),
+    ]);
+    assert.equal(response.status(), 200);
+    assert.match(response.headers()['content-type'], /^text\/csv/);
+    const text = await response.text();
+    const csv = text.split('\r\n').filter(Boolean);
+    assert.equal(csv[0], header);
+    assert.equal(csv.length, 1 + rows, text);
+    assert.deepEqual(JSON.parse(posted.at(-1).body), chartsRequest(), 'the CSV is of the whole sweep');
+    assert.equal(download.suggestedFilename(), file);
+    assert.equal(readFileSync(await download.path(), 'utf8'), text);
+  }
+});
+
+test('several atmospheres: one curve per altitude and atmosphere in both charts', T, async () => {
+  await page.locator('#s-atmospheres').fill('hot, standard, 95 °F');
+  await run();
+  const atmospheres = [{ day: 'hot' }, { day: 'standard' }, { day: 'temperature', temperature_F: 95 }];
+  assert.deepEqual(sentTo('/v1/charts').at(-1).atmospheres, atmospheres);
+  const weight = await plotted('weight-chart');
+  assert.equal(weight.length, 18, 'three altitudes x three atmospheres, in two panels');
+  assert.ok(weight.some((s) => s.series === '2,500 ft, 95 °F' && s.points === 9), JSON.stringify(weight));
+  const altitude = await plotted('altitude-chart');
+  assert.deepEqual(altitude.map((s) => s.series).sort(), ['Landing, 95 °F', 'Landing, hot day', 'Landing, standard day', 'Takeoff, 95 °F', 'Takeoff, hot day', 'Takeoff, standard day']);
+  for (const s of altitude) assert.equal(s.points, 3, JSON.stringify(altitude));
+  await page.locator('#s-atmospheres').fill('');
+  await run();
+});
+
+test('converged accuracy goes with every request, and the summary shows the converged answer', T, async () => {
+  const from = posted.length;
+  await page.locator('#a-mode').selectOption('converged');
+  assert.ok(await page.locator('#a-tolerance').isVisible());
+  await run();
+  const converged = { mode: 'converged' };
+  const sent = posted.slice(from);
+  assert.ok(sent.length >= 7, sent.map((p) => p.path).join(' '));
+  for (const p of sent) assert.deepEqual(JSON.parse(p.body).accuracy, converged, p.path);
+
+  const takeoff = await post('/v1/takeoff', { aircraft_id: SAMPLE.aircraft_id, conditions: SAMPLE.conditions, rules: SAMPLE.takeoff_rules, accuracy: converged });
+  assert.equal(takeoff.status, 200);
+  assert.deepEqual(takeoff.json.accuracy, { mode: 'converged', tolerance: 1e-8 });
+  const t = takeoff.json.result;
+  assert.equal(number(await shown('balanced-field-ft')), Number(t.balanced_field_length_ft.toFixed(1)));
+  assert.equal(number(await shown('v1-kt')), Number(t.v1_kt.toFixed(2)));
+  assert.equal(await page.getByTestId('takeoff-accuracy').getAttribute('data-mode'), 'converged');
+  assert.equal((await shown('takeoff-accuracy')).trim(), 'converged, tolerance 1e-8');
+  assert.equal(await page.getByTestId('landing-accuracy').getAttribute('data-mode'), 'converged');
+  const landing = await post('/v1/landing', { aircraft_id: SAMPLE.aircraft_id, conditions: SAMPLE.conditions, rules: SAMPLE.landing_rules, accuracy: converged });
+  assert.equal(number(await shown('landing-total-ft')), Number(landing.json.result.total_distance_ft.toFixed(1)));
+  const limit = await post('/v1/takeoff/weight-limit', limitRequest('takeoff', 3200, converged));
+  assert.equal(number(await shown('takeoff-limit-lb')), Math.round(limit.json.weight_limit.weight_lb));
+  assert.equal(await page.getByTestId('limit-accuracy').getAttribute('data-mode'), 'converged');
+  assert.match(await page.locator('#sweep-note').textContent(), /Accuracy: converged, tolerance 1e-8\./);
+
+  await page.locator('#a-mode').selectOption('faithful');
+  assert.ok(!(await page.locator('#a-tolerance').isVisible()));
+  await run();
+  assert.equal((await shown('takeoff-accuracy')).trim(), 'faithful 1973');
+  assert.equal(number(await shown('v1-kt')), 82.49);
+});
+
+test('a problem from the analyses names the field it is about', T, async () => {
+  await page.locator('#w-runway_length_available_ft').fill('-100');
+  await run();
+  const problem = page.locator('[data-testid="problem"][data-kinds~="takeoff-weight-limit"]');
+  await problem.waitFor();
+  const api = await post('/v1/takeoff/weight-limit', limitRequest('takeoff', -100));
+  assert.equal(api.status, 422);
+  assert.equal(api.json.pointer, '/runway_length_available_ft');
+  assert.equal((await problem.getByTestId('problem-detail').textContent()).trim(), api.json.detail);
+  assert.match(await problem.textContent(), /^([A-Za-z ]+ and )?takeoff weight limit( and [a-z ]+)?: 422 /i);
+  assert.match(await problem.textContent(), /field: Runway length available \(ft\)/);
+  const input = page.locator('#w-runway_length_available_ft');
+  assert.equal(await input.getAttribute('aria-invalid'), 'true');
+  assert.equal((await page.locator('#w-runway_length_available_ft-error').textContent()).trim(), api.json.detail);
+  assert.equal(await page.getByTestId('weight-limit-card').getAttribute('data-state'), 'error');
+  // The landing's limit still answered.
+  assert.equal(await page.getByTestId('landing-limit').getAttribute('data-status'), 'found');
+  await input.fill('3200');
+
+  // A converged tolerance out of range: every request refuses it, shown once.
+  await page.locator('#a-mode').selectOption('converged');
+  await page.locator('#a-tolerance').fill('0.5');
+  await run();
+  const tolerance = page.locator('[data-testid="problem"][data-kinds~="takeoff"]');
+  await tolerance.waitFor();
+  const refused = await post('/v1/takeoff', { aircraft_id: SAMPLE.aircraft_id, conditions: SAMPLE.conditions, rules: SAMPLE.takeoff_rules, accuracy: { mode: 'converged', tolerance: 0.5 } });
+  assert.equal(refused.status, 422);
+  assert.equal(refused.json.pointer, '/accuracy/tolerance');
+  assert.equal(await page.locator('[data-testid="problem"]').count(), 1);
+  assert.equal(await tolerance.getAttribute('data-kinds'), 'takeoff landing');
+  assert.equal((await tolerance.getByTestId('problem-detail').textContent()).trim(), refused.json.detail);
+  assert.match(await tolerance.textContent(), /field: Tolerance/);
+  assert.equal(await page.locator('#a-tolerance').getAttribute('aria-invalid'), 'true');
+  assert.equal(await page.getByTestId('weight-limit-card').getAttribute('data-state'), 'skipped');
+  await page.locator('#a-tolerance').fill('');
+  await page.locator('#a-mode').selectOption('faithful');
+  await run();
+  assert.equal(await page.locator('[data-testid="problem"]').count(), 0);
 });
 
 test('a negative weight shows the server\'s problem detail on the weight input', T, async () => {
