@@ -4,6 +4,7 @@
 
 #include "equations_of_motion.hpp"
 #include "flight_state.hpp"
+#include "milstol/analyses.hpp"
 #include "milstol/atmosphere.hpp"
 #include "milstol/constants.hpp"
 #include "milstol/reference_case.hpp"
@@ -62,6 +63,29 @@ void SampleLandingConverged(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(solve_landing(sample(), c, r, o).total_distance_ft);
 }
 BENCHMARK(SampleLandingConverged)->Unit(benchmark::kMicrosecond);
+
+// The planner analyses on the sample: each is a number of solver runs.
+void SampleTakeoffWeightLimit(benchmark::State& state) {
+  WeightLimitQuery q;
+  q.conditions = reference::sample_conditions();
+  q.distance_available_ft = 2500;
+  q.min_weight_lb = 100000;
+  q.max_weight_lb = 200000;
+  const TakeoffRules r = reference::sample_takeoff_rules();
+  int runs = 0;
+  for (auto _ : state) runs = takeoff_weight_limit(sample(), q, r).solver_runs;
+  state.counters["solver_runs"] = runs;
+}
+BENCHMARK(SampleTakeoffWeightLimit)->Unit(benchmark::kMillisecond);
+
+void SampleTakeoffSensitivities(benchmark::State& state) {
+  const Conditions c = reference::sample_conditions();
+  const TakeoffRules r = reference::sample_takeoff_rules();
+  int runs = 0;
+  for (auto _ : state) runs = takeoff_sensitivities(sample(), c, r).solver_runs;
+  state.counters["solver_runs"] = runs;
+}
+BENCHMARK(SampleTakeoffSensitivities)->Unit(benchmark::kMillisecond);
 
 void EquationsOfMotionOnTheGround(benchmark::State& state) {
   const detail::Model m(sample(), sample().definition().takeoff_limits, 25.0, {DayType::hot});
