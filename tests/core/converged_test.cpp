@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "milstol/analyses.hpp"
 #include "milstol/errors.hpp"
 #include "milstol/reference_case.hpp"
 #include "milstol/solver.hpp"
@@ -133,6 +134,24 @@ TEST_F(Converged, TimedSwitchesHappenAtTheirTimes) {
     if (r.time_s > 0.7 + 1e-12) EXPECT_EQ(r.throttle, 0.0) << r.time_s;
   }
   EXPECT_TRUE(row_at_switch);
+}
+
+TEST_F(Converged, TheFieldLimitedWeightFedBackFitsTheRunwayWithinAFoot) {
+  for (double runway_ft : {2300.0, 2500.0}) {
+    WeightLimitQuery q;
+    q.conditions = sample;
+    q.distance_available_ft = runway_ft;
+    q.min_weight_lb = 100000;
+    q.max_weight_lb = 200000;
+    const TakeoffWeightLimit limit = takeoff_weight_limit(*aircraft, q, takeoff_rules, converged(1e-8));
+    ASSERT_EQ(limit.status, WeightLimitStatus::found) << runway_ft;
+    ASSERT_FALSE(limit.distance_jumps) << runway_ft;
+    Conditions c = sample;
+    c.weight_lb = limit.weight_lb;
+    const TakeoffResult t = solve_takeoff(*aircraft, c, takeoff_rules, converged(1e-8));
+    EXPECT_LE(t.balanced_field_length_ft, runway_ft);
+    EXPECT_LE(runway_ft - t.balanced_field_length_ft, 1.0) << runway_ft;
+  }
 }
 
 TEST_F(Converged, ToleranceOutsideItsRangeIsRefused) {
