@@ -3,6 +3,8 @@ find_package(OpenSSL REQUIRED)
 
 add_library(milstol_api
   src/analyses.cpp
+  src/analyses_wire.cpp
+  src/chart_csv.cpp
   src/deck.cpp
   src/hashing.cpp
   src/json_reader.cpp
