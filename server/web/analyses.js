@@ -1,0 +1,178 @@
+// The weight limit and sensitivities panels.
+import { $, setText } from './dom.js';
+import { fmt, ft, lb } from './format.js';
+import { PHASES, PHASE_LIST } from './phases.js';
+
+
+const cap = (s) => s.charAt(0).toUpperCase() + s.slice(1);
+const words = (s) => String(s || '').replaceAll('_', ' ');
+
+export function accuracyText(a) {
+  return a && a.mode === 'converged' ? `converged, tolerance ${a.tolerance}` : 'faithful 1973';
+}
+
+// The accuracy mode that answered, as the response echoes it.
+export function showAccuracy(id, accuracy) {
+  const e = $(id);
+  e.textContent = accuracy ? accuracyText(accuracy) : '';
+  e.dataset.mode = accuracy ? accuracy.mode : '';
+  e.title = !accuracy ? '' : accuracy.mode === 'converged'
+    ? 'Adaptive error-controlled integration, exact events, balance closed to 0.01 ft'
+    : 'The 1973 program: its fixed-step integration and balancing';
+}
+
+export function clearLimit(phase, message = '') {
+  const box = $(`${phase}-limit`);
+  box.dataset.status = '';
+  $(`${phase}-limit-lb`).dataset.value = '';
+  setText(`${phase}-limit-lb`, '—');
+  setText(`${phase}-limit-sub`, '');
+  setText(`${phase}-limit-binding`, '');
+  $(`${phase}-limit-binding`).dataset.binding = '';
+  setText(`${phase}-limit-msg`, message);
+  $(`${phase}-limit-msg`).className = 'limit-msg';
+}
+
+// The binding constraint in plain words. `resp` echoes the query (range, distance, climb rate).
+function bindingText(phase, resp) {
+  const P = PHASES[phase];
+  const w = resp.weight_limit;
+  const none = w.status === 'none_fits';
+  const lead = none ? 'Nothing fits because of' : 'Limited by';
+  const heavier = none ? `even at ${lb(w.next_weight_lb ?? resp.min_weight_lb)} lb` : 'any heavier and';
+  const avail = `${lb(resp[P.available])} ft available`;
+  switch (w.binding_constraint) {
+    case 'field_length':
+      return `${lead} the ${phase === 'takeoff' ? 'runway length' : 'landing distance'}: ${heavier} the ${P.distanceName} ` +
+        `${none ? 'exceeds' : 'would exceed'} the ${avail}.`;
+    case 'climb_rate':
+      return `${lead} the climb rate: ${heavier} the engine-out climb rate at liftoff ${none ? 'is' : 'would be'} below ` +
+        `the ${lb(resp.min_climb_rate_fpm)} ft/min minimum.`;
+    case 'max_weight':
+      return `Limited by the top of the range searched: every weight up to ${lb(resp.max_weight_lb)} lb fits.`;
+    case 'solver_status':
+      return `${lead} the program: ${heavier} the ${phase} has no valid solution ` +
+        `(it ends "${words(w.binding_status)}").`;
+    default:
+      return `${lead} ${words(w.binding_constraint)}.`;
+  }
+}
+
+function limitMessage(phase, resp) {
+  const P = PHASES[phase];
+  const w = resp.weight_limit;
+  const d = w[P.distance], next = w[P.next];
+  switch (w.status) {
+    case 'none_fits':
+      return `No weight from ${lb(resp.min_weight_lb)} to ${lb(resp.max_weight_lb)} lb fits` +
+        (w.binding_constraint === 'field_length' && next != null ? `: at ${lb(w.next_weight_lb)} lb the ${P.distanceName} is ${ft(next)} ft.` : '.');
+    case 'max_weight_fits':
+      return `Every weight in the range fits: at ${lb(w.weight_lb)} lb the ${P.distanceName} is ${ft(d)} ft, ` +
+        `${ft(w.margin_ft)} ft inside the ${P.availableName}. Raise the heaviest weight searched to find the limit.`;
+    case 'deadline_exceeded':
+      return `The server's compute deadline ended the search: ${w.weight_lb != null ? `${lb(w.weight_lb)} lb is the heaviest weight known to fit so far` : 'no weight is known to fit'}.`;
+    default:
+      if (w.distance_jumps)
+        return `No weight puts the field within a foot: the ${P.distanceName} jumps from ${ft(d)} to ${ft(next)} ft ` +
+          `at ${lb(w.next_weight_lb)} lb (${P.jumpCause}).`;
+      return '';
+  }
+}
+
+export function renderLimit(phase, resp) {
+  const P = PHASES[phase];
+  const w = resp.weight_limit;
+  $(`${phase}-limit`).dataset.status = w.status;
+  const value = $(`${phase}-limit-lb`);
+  value.textContent = w.weight_lb == null ? '—' : lb(w.weight_lb);
+  value.dataset.value = w.weight_lb ?? '';
+  const d = w[P.distance];
+  setText(`${phase}-limit-sub`, d == null ? ''
+    : `${cap(P.distanceName)} ${ft(d)} ft of the ${lb(w[P.available])} ft available: margin ${ft(w.margin_ft)} ft; ${w.solver_runs} solver runs`);
+  setText(`${phase}-limit-binding`, bindingText(phase, resp));
+  $(`${phase}-limit-binding`).dataset.binding = w.binding_constraint;
+  const message = limitMessage(phase, resp);
+  setText(`${phase}-limit-msg`, message);
+  $(`${phase}-limit-msg`).className = `limit-msg${message ? ' warn' : ''}`;
+  showAccuracy('limit-accuracy', resp.accuracy);
+}
+
+// [key, row label, value field, unit, step field, step unit, step decimals]
+const SENSITIVITIES = [
+  ['weight', 'Weight', 'ft_per_1000_lb', 'ft per 1,000 lb', 'step_lb', 'lb', 0],
+  ['runway_altitude', 'Runway altitude', 'ft_per_1000_ft', 'ft per 1,000 ft', 'step_ft', 'ft', 0],
+  ['temperature', 'Temperature', 'ft_per_deg_F', 'ft per °F', 'step_deg_F', '°F', 1],
+  ['headwind', 'Headwind', 'ft_per_kt', 'ft per kt', 'step_kt', 'kt', 1],
+];
+
+export function buildSensitivityRows() {
+  const body = $('sens-rows');
+  for (const [key, label, , unit] of SENSITIVITIES) {
+    const tr = document.createElement('tr');
+    const th = document.createElement('th');
+    th.scope = 'row';
+    th.append(label, ' ');
+    const u = document.createElement('small');
+    u.textContent = `(${unit})`;
+    th.append(u);
+    tr.append(th);
+    for (const phase of PHASE_LIST) {
+      const td = document.createElement('td');
+      td.id = `sens-${phase}-${key}-cell`;
+      const b = document.createElement('b');
+      b.id = `sens-${phase}-${key}`;
+      b.dataset.testid = b.id;
+      b.textContent = '—';
+      const how = document.createElement('div');
+      how.className = 'how';
+      how.id = `sens-${phase}-${key}-how`;
+      const flag = document.createElement('div');
+      flag.className = 'flag';
+      flag.id = `sens-${phase}-${key}-flag`;
+      flag.dataset.testid = 'sens-flag';
+      td.append(b, how, flag);
+      tr.append(td);
+    }
+    body.append(tr);
+  }
+}
+
+const signed = (v, decimals) => (v > 0 ? '+' : '') + fmt(v, decimals);
+
+export function clearSensitivities(phase) {
+  setText(`sens-${phase}-base`, '');
+  for (const [key] of SENSITIVITIES) {
+    setText(`sens-${phase}-${key}`, '—');
+    setText(`sens-${phase}-${key}-how`, '');
+    setText(`sens-${phase}-${key}-flag`, '');
+    const cell = $(`sens-${phase}-${key}-cell`);
+    cell.dataset.valid = '';
+    cell.dataset.spansJump = '';
+  }
+}
+
+export function renderSensitivities(phase, resp) {
+  const P = PHASES[phase];
+  const base = resp.base;
+  setText(`sens-${phase}-base`, `${P.title} at ${lb(resp.conditions?.weight_lb)} lb: ${P.distanceName} ` +
+    `${base.valid ? `${ft(base[P.distance])} ft` : 'none'} (${words(base.status)}), ${resp.solver_runs} solver runs.`);
+  for (const [key, , valueKey, , stepKey, stepUnit, decimals] of SENSITIVITIES) {
+    const s = resp.sensitivities[key];
+    const cell = $(`sens-${phase}-${key}-cell`);
+    cell.dataset.valid = String(s.valid);
+    cell.dataset.spansJump = String(s.spans_jump);
+    setText(`sens-${phase}-${key}`, s[valueKey] == null ? '—' : signed(s[valueKey], 2));
+    const step = s[stepKey];
+    const sign = s.scheme === 'central' ? '±' : step < 0 ? '−' : '+';
+    setText(`sens-${phase}-${key}-how`, `${s.scheme} difference, ${sign}${fmt(Math.abs(step), decimals)} ${stepUnit}`);
+    const flag = $(`sens-${phase}-${key}-flag`);
+    flag.replaceChildren();
+    const what = !s.valid ? 'not valid' : s.spans_jump ? 'spans a jump' : '';
+    if (what) {
+      const badge = document.createElement('strong');
+      badge.textContent = what;
+      flag.append(badge, s.note ? `: ${s.note}` : '');
+    }
+  }
+  showAccuracy('sens-accuracy', resp.accuracy);
+}

@@ -1,0 +1,180 @@
+// The takeoff and landing time-history charts.
+import { lineChart } from './chart.js';
+import { $ } from './dom.js';
+import { kt, ft } from './format.js';
+
+// Rows of one segment of the final iteration, as objects.
+function historyRows(history) {
+  const col = Object.fromEntries(history.columns.map((c, i) => [c, i]));
+  const rows = history.rows.map((r) => ({
+    segment: r[col.segment], iteration: r[col.iteration], step: r[col.integration_step], t: r[col.time_s],
+    d: r[col.distance_ft], v: r[col.airspeed_kt], theta: r[col.theta_deg], alpha: r[col.alpha_deg], h: r[col.height_ft],
+  }));
+  const last = rows.reduce((m, r) => Math.max(m, r.iteration), 0);
+  return (segment) => rows.filter((r) => r.segment === segment && r.iteration === last && r.step);
+}
+
+// One segment on the common timeline. The rows' time and distance count from
+// the segment's origin (negative for a backward integration); `duration` and
+// `length` are the summary's, which end the segment exactly where the program
+// interpolated its event. `start` and `end` are the known boundary points in
+// forward order; the rows between them are shifted to begin at (t0, d0).
+function track(rows, { backward, duration, length, t0, d0, start, end }) {
+  const inside = rows
+    .map((r) => ({ ...r, u: backward ? duration + r.t : r.t, x: backward ? length + r.d : r.d }))
+    .filter((r) => r.u > 1e-6 && r.u < duration - 1e-6)
+    .sort((a, b) => a.u - b.u);
+  const nearest = (which) => (inside.length ? inside[which === 'first' ? 0 : inside.length - 1] : {});
+  const pts = [
+    { t: t0, d: d0, v: start.v, theta: start.theta ?? nearest('first').theta ?? 0, alpha: start.alpha ?? nearest('first').alpha ?? 0 },
+    ...inside.map((r) => ({ t: t0 + r.u, d: d0 + r.x, v: r.v, theta: r.theta, alpha: r.alpha })),
+    { t: t0 + duration, d: d0 + length, v: end.v, theta: end.theta ?? nearest('last').theta ?? 0, alpha: end.alpha ?? nearest('last').alpha ?? 0 },
+  ];
+  return pts;
+}
+
+function takeoffTimeline(resp) {
+  const r = resp.result;
+  const s = r.segments;
+  const seg = historyRows(r.history);
+  const hw = Math.max(0, resp.conditions?.headwind_kt ?? 0);
+  const t1 = s.ground_run_to_v1_s, d1 = s.ground_run_to_v1_ft;
+  const t3 = s.v1_to_vr_s, d3 = s.v1_to_vr_ft;
+  const run = track(seg(10), { backward: false, duration: t1, length: d1, t0: 0, d0: 0, start: { v: hw }, end: { v: r.v1_kt } });
+  const continued = track(seg(6), { backward: true, duration: t3, length: d3, t0: t1, d0: d1, start: { v: r.v1_kt }, end: { v: r.vr_kt, theta: 0 } });
+  const rotation = track(seg(4), {
+    backward: true, duration: s.rotation_s, length: s.rotation_ft, t0: t1 + t3, d0: d1 + d3,
+    start: { v: r.vr_kt, theta: 0 }, end: { v: r.vlof_kt, theta: r.liftoff?.alpha_deg, alpha: r.liftoff?.alpha_deg },
+  });
+  const aborted = track(seg(8), { backward: false, duration: s.stop_from_v1_s, length: s.stop_from_v1_ft, t0: t1, d0: d1, start: { v: r.v1_kt }, end: { v: hw } });
+  return { run, engineOut: [...continued, ...rotation.slice(1)], aborted, t1, tr: t1 + t3, tlof: t1 + t3 + s.rotation_s, tstop: t1 + s.stop_from_v1_s };
+}
+
+export function resetPlot(figId, text) {
+  const plot = $(figId).querySelector('.plot');
+  plot.classList.add('empty');
+  plot.textContent = text;
+}
+
+export const C = { run: '#1d5fb4', out: '#d4691c', abort: '#b3261e', ink: '#333', grey: '#6b7280' };
+
+export function renderTakeoffChart(resp) {
+  const fig = $('takeoff-chart');
+  const plot = fig.querySelector('.plot');
+  const r = resp.result;
+  if (!r.history || !(r.continued_time_s > 0 || r.aborted_time_s > 0))
+    return resetPlot('takeoff-chart', `No time history: the takeoff ended with status ${r.status.replaceAll('_', ' ')}.`);
+  const tl = takeoffTimeline(resp);
+  const P = (pts, key) => pts.map((p) => [p.t, p[key]]);
+  const svg = lineChart({
+    title: 'Takeoff time history: speed, distance and attitude against time',
+    width: 820,
+    x: { label: 'Time from brake release (s)' },
+    legend: [
+      { label: 'All engines, 0 to V1', color: C.run },
+      { label: 'Engine out, continued takeoff', color: C.out },
+      { label: 'Aborted, V1 to stop', color: C.abort },
+      { label: 'alpha (dashed)', color: C.grey, dash: '5 3' },
+    ],
+    events: [
+      { x: tl.t1, label: `Engine failure V1 ${kt(r.v1_kt)} kt`, color: C.ink },
+      { x: tl.tr, label: `Rotation VR ${kt(r.vr_kt)} kt`, color: C.out },
+      { x: tl.tlof, label: `Liftoff VLOF ${kt(r.vlof_kt)} kt`, color: C.out },
+      { x: tl.tstop, label: `Stop ${ft(r.aborted_distance_ft)} ft`, color: C.abort },
+    ],
+    panels: [
+      {
+        height: 170, y: { label: 'Airspeed (kt)', short: 'kt', zero: true },
+        series: [
+          { label: 'All engines', color: C.run, points: P(tl.run, 'v') },
+          { label: 'Continued', color: C.out, points: P(tl.engineOut, 'v') },
+          { label: 'Aborted', color: C.abort, points: P(tl.aborted, 'v') },
+        ],
+      },
+      {
+        height: 170, y: { label: 'Distance (ft)', short: 'ft', zero: true },
+        series: [
+          { label: 'All engines', color: C.run, points: P(tl.run, 'd') },
+          { label: 'Continued', color: C.out, points: P(tl.engineOut, 'd') },
+          { label: 'Aborted', color: C.abort, points: P(tl.aborted, 'd') },
+        ],
+      },
+      {
+        height: 120, y: { label: 'Attitude, alpha (deg)', short: 'deg', zero: true },
+        series: [
+          { label: 'Attitude', color: C.out, points: P(tl.engineOut, 'theta') },
+          { label: 'Alpha', color: C.out, dash: '5 3', points: P(tl.engineOut, 'alpha') },
+          { label: 'Alpha, all engines', color: C.run, dash: '5 3', points: P(tl.run, 'alpha'), noReadout: true },
+          { label: 'Alpha, aborted', color: C.abort, dash: '5 3', points: P(tl.aborted, 'alpha'), noReadout: true },
+        ],
+      },
+    ],
+  });
+  plot.classList.remove('empty');
+  plot.replaceChildren(svg);
+}
+
+function landingTimeline(resp) {
+  const r = resp.result;
+  const s = r.segments;
+  const seg = historyRows(r.history);
+  const hw = Math.max(0, resp.conditions?.headwind_kt ?? 0);
+  const td = r.touchdown || {};
+  const obstacleHeight = resp.rules?.obstacle_height_ft ?? 50;
+  const air = [
+    { t: 0, d: 0, v: r.approach_speed_kt, h: obstacleHeight },
+    { t: r.air_time_s, d: r.air_distance_ft, v: r.approach_speed_kt, h: 0 },
+  ];
+  const nose = track(seg(6), {
+    backward: false, duration: s.nosedown_time_s, length: s.nosedown_distance_ft, t0: r.air_time_s, d0: r.air_distance_ft,
+    start: { v: r.approach_speed_kt, theta: td.theta_deg }, end: { v: s.nosedown_speed_kt, theta: 0 },
+  });
+  const brake = track(seg(8), {
+    backward: false, duration: s.braking_time_s, length: s.braking_distance_ft, t0: r.air_time_s + s.nosedown_time_s,
+    d0: r.air_distance_ft + s.nosedown_distance_ft, start: { v: s.nosedown_speed_kt }, end: { v: hw },
+  });
+  return { air, nose, brake, ttd: r.air_time_s, tnd: r.air_time_s + s.nosedown_time_s, tstop: r.total_time_s };
+}
+
+export function renderLandingChart(resp) {
+  const fig = $('landing-chart');
+  const plot = fig.querySelector('.plot');
+  const r = resp.result;
+  if (!r.history || !(r.total_time_s > 0))
+    return resetPlot('landing-chart', `No time history: the landing ended with status ${r.status.replaceAll('_', ' ')}.`);
+  const tl = landingTimeline(resp);
+  const P = (pts, key) => pts.map((p) => [p.t, p[key]]);
+  const ground = [...tl.nose, ...tl.brake.slice(1)];
+  const svg = lineChart({
+    title: 'Landing time history: speed and distance against time from the obstacle',
+    width: 820,
+    x: { label: 'Time from the obstacle (s)' },
+    legend: [
+      { label: 'Air, obstacle to touchdown', color: C.run },
+      { label: 'Ground roll, touchdown to stop', color: C.abort },
+    ],
+    events: [
+      { x: tl.ttd, label: `Touchdown ${ft(r.air_distance_ft)} ft`, color: C.ink },
+      { x: tl.tnd, label: `Nosedown ${kt(r.segments.nosedown_speed_kt)} kt`, color: C.grey },
+      { x: tl.tstop, label: `Stop ${ft(r.total_distance_ft)} ft`, color: C.abort },
+    ],
+    panels: [
+      {
+        height: 170, y: { label: 'Airspeed (kt)', short: 'kt', zero: true },
+        series: [
+          { label: 'Air', color: C.run, points: P(tl.air, 'v') },
+          { label: 'Ground', color: C.abort, points: P(ground, 'v') },
+        ],
+      },
+      {
+        height: 170, y: { label: 'Distance (ft)', short: 'ft', zero: true },
+        series: [
+          { label: 'Air', color: C.run, points: P(tl.air, 'd') },
+          { label: 'Ground', color: C.abort, points: P(ground, 'd') },
+        ],
+      },
+    ],
+  });
+  plot.classList.remove('empty');
+  plot.replaceChildren(svg);
+}

@@ -1,0 +1,130 @@
+// The takeoff and landing summaries.
+import { $, setText } from './dom.js';
+import { fmt, kt, ft, sec, deg } from './format.js';
+
+export const STATUS_OK = new Set(['balanced', 'balanced_at_vmcg', 'ok']);
+
+export function setStatus(id, status) {
+  const e = $(id);
+  e.textContent = status.replaceAll('_', ' ');
+  e.dataset.status = status;
+  e.className = `status ${STATUS_OK.has(status) ? 'good' : 'bad'}`;
+}
+
+function renderWarnings(id, warnings) {
+  const box = $(id);
+  box.replaceChildren();
+  const loud = warnings.filter((w) => w.severity !== 'info');
+  const info = warnings.filter((w) => w.severity === 'info');
+  const item = (w) => {
+    const li = document.createElement('li');
+    li.className = `msg ${w.severity}`;
+    li.dataset.code = w.code;
+    const sev = document.createElement('span');
+    sev.className = 'sev';
+    sev.textContent = w.severity;
+    const code = document.createElement('code');
+    code.textContent = w.code;
+    const m = document.createElement('span');
+    m.textContent = w.message;
+    li.append(sev, code, m);
+    return li;
+  };
+  if (loud.length) {
+    const ul = document.createElement('ul');
+    ul.className = 'loud';
+    loud.forEach((w) => ul.append(item(w)));
+    box.append(ul);
+  }
+  if (info.length) {
+    const d = document.createElement('details');
+    const s = document.createElement('summary');
+    s.textContent = `Program messages (${info.length})`;
+    const ul = document.createElement('ul');
+    info.forEach((w) => ul.append(item(w)));
+    d.append(s, ul);
+    box.append(d);
+  }
+}
+
+export function clearTakeoff() {
+  for (const id of ['v1-kt', 'vr-kt', 'vlof-kt', 'vstall-kt', 'balanced-field-ft', 'balance-iterations', 'continued-distance-ft',
+    'continued-time-s', 'aborted-distance-ft', 'aborted-time-s', 'seg-v1-ft', 'seg-v1-s', 'seg-vr-ft', 'seg-vr-s', 'seg-rot-ft',
+    'seg-rot-s', 'seg-stop-ft', 'seg-stop-s']) setText(id, '—');
+  setText('takeoff-facts', '');
+  $('takeoff-warnings').replaceChildren();
+}
+
+export function clearLanding() {
+  for (const id of ['approach-speed-kt', 'landing-stall-kt', 'glide-slope-deg', 'landing-total-ft', 'landing-total-s', 'landing-air-ft',
+    'landing-air-s', 'landing-ground-ft', 'landing-ground-s', 'nosedown-ft', 'nosedown-s', 'braking-ft', 'braking-s']) setText(id, '—');
+  setText('landing-facts', '');
+  $('landing-warnings').replaceChildren();
+}
+
+// A run that ended without an answer reports zeros: show those as dashes.
+function figures(status) {
+  if (STATUS_OK.has(status)) return { kt, ft, sec, deg };
+  const dash = (f) => (v) => (v === 0 ? '—' : f(v));
+  return { kt: dash(kt), ft: dash(ft), sec: dash(sec), deg: dash(deg) };
+}
+
+export function renderTakeoff(resp) {
+  const r = resp.result;
+  const { kt, ft, sec, deg } = figures(r.status);
+  setStatus('takeoff-status', r.status);
+  setText('v1-kt', kt(r.v1_kt));
+  setText('vr-kt', kt(r.vr_kt));
+  setText('vlof-kt', kt(r.vlof_kt));
+  setText('vstall-kt', kt(r.vstall_kt));
+  setText('balanced-field-ft', ft(r.balanced_field_length_ft));
+  setText('balance-iterations', String(r.balance_iterations));
+  setText('continued-distance-ft', ft(r.continued_distance_ft));
+  setText('continued-time-s', sec(r.continued_time_s));
+  setText('aborted-distance-ft', ft(r.aborted_distance_ft));
+  setText('aborted-time-s', sec(r.aborted_time_s));
+  const s = r.segments;
+  setText('seg-v1-ft', ft(s.ground_run_to_v1_ft));
+  setText('seg-v1-s', sec(s.ground_run_to_v1_s));
+  setText('seg-vr-ft', ft(s.v1_to_vr_ft));
+  setText('seg-vr-s', sec(s.v1_to_vr_s));
+  setText('seg-rot-ft', ft(s.rotation_ft));
+  setText('seg-rot-s', sec(s.rotation_s));
+  setText('seg-stop-ft', ft(s.stop_from_v1_ft));
+  setText('seg-stop-s', sec(s.stop_from_v1_s));
+  const lo = r.liftoff || {};
+  if (!r.vlof_kt) setText('takeoff-facts', '');
+  else setText('takeoff-facts',
+    `Liftoff at ${fmt(lo.speed_factor, 2)} × ${lo.speed_reference === 'vstall' ? 'Vstall' : 'VMCA'}, alpha ${deg(lo.alpha_deg)} deg, ` +
+    `CL ${fmt(lo.cl, 3)}; engine-out climb rate available ${fmt(lo.climb_rate_available_fpm, 0)} ft/min. ` +
+    `VMCG ${kt(r.vmcg_kt)} kt, VMCA ${kt(r.vmca_kt)} kt.`);
+  renderWarnings('takeoff-warnings', r.warnings || []);
+}
+
+export function renderLanding(resp) {
+  const r = resp.result;
+  const { kt, ft, sec, deg } = figures(r.status);
+  setStatus('landing-status', r.status);
+  setText('approach-speed-kt', kt(r.approach_speed_kt));
+  setText('landing-stall-kt', kt(r.stall_speed_kt));
+  setText('glide-slope-deg', deg(r.glide_slope_deg));
+  setText('landing-total-ft', ft(r.total_distance_ft));
+  setText('landing-total-s', sec(r.total_time_s));
+  setText('landing-air-ft', ft(r.air_distance_ft));
+  setText('landing-air-s', sec(r.air_time_s));
+  setText('landing-ground-ft', ft(r.ground_distance_ft));
+  setText('landing-ground-s', sec(r.ground_time_s));
+  const s = r.segments;
+  setText('nosedown-ft', ft(s.nosedown_distance_ft));
+  setText('nosedown-s', sec(s.nosedown_time_s));
+  setText('braking-ft', ft(s.braking_distance_ft));
+  setText('braking-s', sec(s.braking_time_s));
+  setText('obstacle-note', `over a ${fmt(resp.rules?.obstacle_height_ft ?? 50, 0)} ft obstacle`);
+  const td = r.touchdown || {};
+  if (!r.approach_speed_kt) setText('landing-facts', '');
+  else setText('landing-facts',
+    `Approach at ${fmt(r.approach_speed_factor, 3)} × Vstall. Touchdown alpha ${deg(td.alpha_deg)} deg, attitude ${deg(td.theta_deg)} deg, ` +
+    `sink rate ${fmt(td.sink_rate_fpm, 0)} ft/min, throttle ${fmt(td.throttle, 3)}; engine-out climb rate available ` +
+    `${fmt(td.climb_rate_available_fpm, 0)} ft/min at touchdown.`);
+  renderWarnings('landing-warnings', r.warnings || []);
+}
