@@ -9,10 +9,11 @@
 #include <sstream>
 
 #include "milstol/atmosphere.hpp"
-#include "server_process.hpp"
+#include "shared_server.hpp"
 
 using nlohmann::json;
 using milstol::testing_support::ServerProcess;
+using milstol::testing_support::stop_shared_server;
 
 namespace {
 
@@ -23,12 +24,7 @@ const json landing_rules = {{"flap_deg", 50}, {"max_sink_rate_fps", 12}};
 class Analyses : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { server_ = new ServerProcess(); }
-  static void TearDownTestSuite() {
-    const int code = server_->stop();
-    EXPECT_EQ(code, 0) << server_->log().substr(0, 8000);
-    delete server_;
-    server_ = nullptr;
-  }
+  static void TearDownTestSuite() { stop_shared_server(server_); }
   static json post(const std::string& path, const json& body, int status = 200) {
     auto r = server_->client().Post(path.c_str(), body.dump(), "application/json");
     EXPECT_TRUE(r) << path;

@@ -9,10 +9,11 @@
 
 #include "milstol/api/wire.hpp"
 #include "milstol/reference_case.hpp"
-#include "server_process.hpp"
+#include "shared_server.hpp"
 
 using nlohmann::json;
 using milstol::testing_support::ServerProcess;
+using milstol::testing_support::stop_shared_server;
 
 namespace {
 
@@ -21,13 +22,7 @@ class Errors : public ::testing::Test {
   static void SetUpTestSuite() {
     server_ = new ServerProcess({"--max-body-bytes", "200000", "--max-grid-cases", "50"});
   }
-  static void TearDownTestSuite() {
-    // A sanitizer's report, or any failure to stop cleanly, shows here.
-    const int code = server_->stop();
-    EXPECT_EQ(code, 0) << server_->log().substr(0, 8000);
-    delete server_;
-    server_ = nullptr;
-  }
+  static void TearDownTestSuite() { stop_shared_server(server_); }
   static json valid_takeoff() {
     return {{"aircraft", milstol::api::to_json(milstol::reference::sample_aircraft())},
             {"conditions", {{"weight_lb", 135000}, {"runway_altitude_ft", 2500}, {"atmosphere", {{"day", "hot"}}}}},

@@ -10,10 +10,11 @@
 #include "milstol/api/wire.hpp"
 #include "milstol/reference_case.hpp"
 #include "milstol/solver.hpp"
-#include "server_process.hpp"
+#include "shared_server.hpp"
 
 using nlohmann::json;
 using milstol::testing_support::ServerProcess;
+using milstol::testing_support::stop_shared_server;
 
 namespace {
 
@@ -26,13 +27,7 @@ json sample_landing_rules() { return {{"flap_deg", 50}, {"max_sink_rate_fps", 12
 class Http : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { server_ = new ServerProcess(); }
-  static void TearDownTestSuite() {
-    // A sanitizer's report, or any failure to stop cleanly, shows here.
-    const int code = server_->stop();
-    EXPECT_EQ(code, 0) << server_->log().substr(0, 8000);
-    delete server_;
-    server_ = nullptr;
-  }
+  static void TearDownTestSuite() { stop_shared_server(server_); }
 
   static httplib::Result post(const std::string& path, const json& body) {
     return server_->client().Post(path.c_str(), body.dump(), "application/json");
