@@ -75,7 +75,10 @@ struct Trial {
   double error = 0;  // scaled error norm; <= 1 accepts the step
 };
 
-Trial dormand_prince(const Model& m, FlightState& s, const Vec& y, const Vec& k1, double t, double h) {
+// With `estimate_error` false only the solution is formed (the event
+// search's trials need nothing else).
+Trial dormand_prince(const Model& m, FlightState& s, const Vec& y, const Vec& k1, double t, double h,
+                     bool estimate_error = true) {
   const Vec k2 = rates(m, s, combine(y, [&](int i) { return h * a21 * k1[i]; }), t + c2 * h);
   const Vec k3 = rates(m, s, combine(y, [&](int i) { return h * (a31 * k1[i] + a32 * k2[i]); }), t + c3 * h);
   const Vec k4 = rates(m, s, combine(y, [&](int i) { return h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]); }),
@@ -89,6 +92,7 @@ Trial dormand_prince(const Model& m, FlightState& s, const Vec& y, const Vec& k1
                        t + h);
   Trial out;
   out.y = combine(y, [&](int i) { return h * (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]); });
+  if (!estimate_error) return out;
   out.k7 = rates(m, s, out.y, t + h);
   const double tolerance = m.numerics.tolerance;
   for (int i = 0; i < n_vars; ++i) {
@@ -117,7 +121,7 @@ double locate(const Model& m, FlightState& s, const Event& e, const Vec& y, cons
   for (int i = 0; i < max_event_iterations && std::abs(b - a) > 1e-12 * std::max(1.0, std::abs(h)); ++i) {
     double tau = (a * gb - b * ga) / (gb - ga);
     if (!(std::min(a, b) < tau && tau < std::max(a, b))) tau = 0.5 * (a + b);
-    const Vec y_tau = dormand_prince(m, s, y, k1, t, tau).y;
+    const Vec y_tau = dormand_prince(m, s, y, k1, t, tau, false).y;
     const double g = event_value(e, s, y_tau);
     if (g <= 0.0) {
       b = tau;
