@@ -10,6 +10,7 @@ add_library(milstol_api
   src/json_reader.cpp
   src/request_body.cpp
   src/service.cpp
+  src/text.cpp
   src/wire.cpp
 )
 add_library(milstol::api ALIAS milstol_api)

@@ -6,3 +6,7 @@ foreach(target request aircraft deck)
   target_link_libraries(fuzz_${target} PRIVATE milstol::api)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
+# The HTTP layer on raw request bytes.
+add_executable(fuzz_http fuzz_http.cpp)
+target_link_libraries(fuzz_http PRIVATE milstol_http)
+target_link_options(fuzz_http PRIVATE -fsanitize=fuzzer,address,undefined)

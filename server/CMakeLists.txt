@@ -20,14 +20,22 @@ add_custom_command(
   DEPENDS ${MILSTOL_EMBED_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
   COMMENT "Embedding openapi.yaml and the web page")
 
-add_executable(milstol-server
-  src/main.cpp
+# Everything but main(): the server binary, the HTTP fuzz target and the
+# framing tests link it.
+add_library(milstol_http STATIC
+  src/chart_format.cpp
   src/config.cpp
+  src/connection_front.cpp
   src/http_server.cpp
   src/metrics.cpp
+  src/request_framing.cpp
   src/request_log.cpp
+  src/route_table.cpp
   ${embedded_cpp}
 )
-target_include_directories(milstol-server PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(milstol-server PRIVATE milstol::api PkgConfig::HTTPLIB spdlog::spdlog Threads::Threads)
+target_include_directories(milstol_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(milstol_http PUBLIC milstol::api PkgConfig::HTTPLIB spdlog::spdlog Threads::Threads)
+
+add_executable(milstol-server src/main.cpp)
+target_link_libraries(milstol-server PRIVATE milstol_http)
 install(TARGETS milstol-server RUNTIME DESTINATION bin)

@@ -27,6 +27,7 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 if(MILSTOL_BUILD_SERVER)
   add_subdirectory(api)
   add_subdirectory(integration)
+  add_subdirectory(server)
 endif()
 
 # The command-line program on the sample case.

@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "milstol/api/text.hpp"
 #include "milstol/analyses.hpp"
 #include "milstol/errors.hpp"
 #include "request_body.hpp"
@@ -90,7 +91,7 @@ void check_weight(double weight_lb, const Conditions& conditions, const std::str
 // in without parsing them again.
 Response spliced(const json& head, const std::string& analysis, bool hit) {
   Response r;
-  r.body = head.dump();
+  r.body = dump_text(head);
   r.body.pop_back();
   r.body += "," + analysis.substr(1);
   r.headers.emplace_back("X-Cache", hit ? "hit" : "miss");
@@ -99,7 +100,7 @@ Response spliced(const json& head, const std::string& analysis, bool hit) {
 
 template <typename P>
 Response weight_limit_route(Service::Impl& impl, std::string_view body, const std::string& path_id) {
-  const json j = parse_request_body(body, impl.config.max_json_depth);
+  const json j = parse_request_body(body, {impl.config.max_json_depth, impl.config.max_json_values});
   ObjectReader r(j, "");
   const auto aircraft = impl.resolve(r, path_id);
   if (!r.has("conditions")) throw invalid_field("/conditions", "is required");
@@ -131,7 +132,7 @@ Response weight_limit_route(Service::Impl& impl, std::string_view body, const st
   const json rules_json = to_json(rules);
   const Service::Impl::Request req{*aircraft, history, impl.deadline(), accuracy};
   bool hit = false;
-  const auto analysis = impl.cached(P::weight_limit_kind, *aircraft, query.dump(), rules_json.dump(),
+  const auto analysis = impl.cached(P::weight_limit_kind, *aircraft, dump_text(query), dump_text(rules_json),
                                     req.options_key(), &hit, [&] {
     const auto w = [&] {
       try {
@@ -141,10 +142,10 @@ Response weight_limit_route(Service::Impl& impl, std::string_view body, const st
       }
     }();
     impl.count_runs(P::phase, w.solver_runs);
-    std::string text = json{{"weight_limit", to_json(w, q.distance_available_ft)}}.dump();
+    std::string text = dump_text(json{{"weight_limit", to_json(w, q.distance_available_ft)}});
     if (w.result) {
       text.pop_back();
-      text += ",\"result\":" + to_json(*w.result, history).dump() + "}";
+      text += ",\"result\":" + dump_text(to_json(*w.result, history)) + "}";
     }
     const bool cut = w.status == WeightLimitStatus::deadline_exceeded || (w.result && P::cut_short(*w.result)) ||
                      req.expired();
@@ -167,7 +168,7 @@ std::string sensitivities_pointer(const std::string& field) {
 
 template <typename P>
 Response sensitivities_route(Service::Impl& impl, std::string_view body, const std::string& path_id) {
-  const json j = parse_request_body(body, impl.config.max_json_depth);
+  const json j = parse_request_body(body, {impl.config.max_json_depth, impl.config.max_json_values});
   ObjectReader r(j, "");
   const auto aircraft = impl.resolve(r, path_id);
   if (!r.has("conditions")) throw invalid_field("/conditions", "is required");
@@ -183,7 +184,7 @@ Response sensitivities_route(Service::Impl& impl, std::string_view body, const s
   const HistoryOptions no_history;
   const Service::Impl::Request req{*aircraft, no_history, impl.deadline(), accuracy};
   bool hit = false;
-  const auto analysis = impl.cached(P::sensitivities_kind, *aircraft, inputs.dump(), rules_json.dump(),
+  const auto analysis = impl.cached(P::sensitivities_kind, *aircraft, dump_text(inputs), dump_text(rules_json),
                                     req.options_key(), &hit, [&] {
     const SensitivityReport report = [&] {
       try {
@@ -194,7 +195,7 @@ Response sensitivities_route(Service::Impl& impl, std::string_view body, const s
     }();
     impl.count_runs(P::phase, report.solver_runs);
     const bool cut = report.base_status == "deadline_exceeded" || req.expired();
-    return std::pair(to_json(report, P::phase).dump(), !cut);
+    return std::pair(dump_text(to_json(report, P::phase)), !cut);
   });
   json head = std::move(inputs);
   head["aircraft_id"] = aircraft->id;
@@ -231,7 +232,7 @@ Response Service::landing_sensitivities(std::string_view body, const std::string
 }
 
 Response Service::charts(std::string_view body, const std::string& path_id, ChartFormat format) {
-  const json j = parse_request_body(body, config_.max_json_depth);
+  const json j = parse_request_body(body, {config_.max_json_depth, config_.max_json_values});
   ObjectReader r(j, "");
   const auto aircraft = impl_->resolve(r, path_id);
   const Grid g = read_grid_axes(r, HeadwindInput::single);
@@ -284,8 +285,8 @@ Response Service::charts(std::string_view body, const std::string& path_id, Char
     echo["min_weight_lb"] = chart.min_weight_lb;
     echo["max_weight_lb"] = chart.max_weight_lb;
   }
-  const std::string rules_json = (g.takeoff ? to_json(*g.takeoff).dump() : "") + "\n" +
-                                 (g.landing ? to_json(*g.landing).dump() : "");
+  const std::string rules_json = (g.takeoff ? dump_text(to_json(*g.takeoff)) : "") + "\n" +
+                                 (g.landing ? dump_text(to_json(*g.landing)) : "");
   struct Curve {
     double altitude_ft;
     AtmosphereSpec atmosphere;
@@ -309,7 +310,7 @@ Response Service::charts(std::string_view body, const std::string& path_id, Char
     inputs["runway_altitude_ft"] = curves[i].altitude_ft;
     inputs["atmosphere"] = to_json(curves[i].atmosphere);
     bool hit = false;
-    curves[i].text = impl_->cached("chart-curve", *aircraft, inputs.dump(), rules_json, req.options_key(), &hit, [&] {
+    curves[i].text = impl_->cached("chart-curve", *aircraft, dump_text(inputs), rules_json, req.options_key(), &hit, [&] {
       const std::vector<ChartCurve> solved = [&] {
         try {
           return chart_curves(*aircraft->aircraft, one, takeoff_rules, landing_rules, req.options());
@@ -339,7 +340,7 @@ Response Service::charts(std::string_view body, const std::string& path_id, Char
         impl_->count_runs(Phase::landing, c.landing_limit->solver_runs);
         cut = cut || c.landing_limit->status == WeightLimitStatus::deadline_exceeded;
       }
-      return std::pair(to_json(c, one).dump(), !cut);
+      return std::pair(dump_text(to_json(c, one)), !cut);
     });
     hits += hit;
   });
@@ -360,7 +361,7 @@ Response Service::charts(std::string_view body, const std::string& path_id, Char
   head["accuracy"] = to_json(accuracy);
   if (g.takeoff) head["takeoff_rules"] = to_json(*g.takeoff);
   if (g.landing) head["landing_rules"] = to_json(*g.landing);
-  resp.body = head.dump();
+  resp.body = dump_text(head);
   resp.body.pop_back();
   resp.body += ",\"curves\":[";
   for (size_t i = 0; i < curves.size(); ++i) resp.body += (i ? "," : "") + *curves[i].text;

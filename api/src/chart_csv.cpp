@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "milstol/api/text.hpp"
 #include "milstol/api/wire.hpp"
 
 namespace milstol::api {
@@ -30,7 +31,7 @@ std::string csv_cell(const json& parent, const char* key) {
   if (!parent.is_object()) return "";
   const auto it = parent.find(key);
   if (it == parent.end() || it->is_null()) return "";
-  return csv_field(it->is_string() ? it->get<std::string>() : it->dump());
+  return csv_field(it->is_string() ? it->get<std::string>() : dump_text(*it));
 }
 
 std::string csv_row(const std::vector<std::string>& cells) {

@@ -5,6 +5,7 @@
 #include <array>
 #include <stdexcept>
 
+#include "milstol/api/text.hpp"
 #include "milstol/api/wire.hpp"
 
 namespace milstol::api {
@@ -24,7 +25,7 @@ std::string sha256_hex(std::string_view data) {
   return out;
 }
 
-std::string canonical_json(const AircraftDefinition& definition) { return to_json(definition).dump(); }
+std::string canonical_json(const AircraftDefinition& definition) { return dump_text(to_json(definition)); }
 
 std::string aircraft_id(const AircraftDefinition& definition) {
   return sha256_hex(canonical_json(definition)).substr(0, 32);

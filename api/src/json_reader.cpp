@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "milstol/api/text.hpp"
+
 namespace milstol::api {
 
 Problem invalid_field(const std::string& pointer, const std::string& rule) {
@@ -30,6 +32,16 @@ std::string pointer_token(const std::string& key) {
 
 ObjectReader::ObjectReader(const nlohmann::json& j, std::string pointer) : object_(j), pointer_(std::move(pointer)) {
   if (!j.is_object()) throw wrong_type(pointer_, "an object");
+}
+
+bool ObjectReader::has(const char* key) {
+  const auto it = object_.find(key);
+  if (it == object_.end()) return false;
+  if (it->is_null()) {
+    read_.insert(key);
+    return false;
+  }
+  return true;
 }
 
 const nlohmann::json& ObjectReader::raw(const char* key) {
@@ -82,7 +94,7 @@ std::string ObjectReader::string(const char* key, const std::string& fallback, s
   if (it == object_.end() || it->is_null()) return fallback;
   if (!it->is_string()) throw wrong_type(pointer_of(key), "a string");
   const std::string s = it->get<std::string>();
-  if (s.size() > max_length)
+  if (utf8_length(s) > max_length)
     throw invalid_field(pointer_of(key), "must be at most " + std::to_string(max_length) + " characters");
   return s;
 }

@@ -16,13 +16,15 @@ class ObjectReader {
  public:
   ObjectReader(const nlohmann::json& j, std::string pointer);
 
-  bool has(const char* key) const { return object_.contains(key); }
+  // Whether the field is given: null means absent (and is not an unknown field).
+  bool has(const char* key);
   std::string pointer_of(const char* key) const { return pointer_ + "/" + pointer_token(key); }
   const nlohmann::json& raw(const char* key);
 
   double number(const char* key, double fallback);
   double required_number(const char* key);
   std::vector<double> numbers(const char* key, bool required, size_t max_size);
+  // `max_length` counts characters (code points), not bytes.
   std::string string(const char* key, const std::string& fallback, size_t max_length);
   bool boolean(const char* key, bool fallback);
   // Throws for any field not read.

@@ -9,6 +9,7 @@
 #include "milstol/api/deck.hpp"
 #include "milstol/api/hashing.hpp"
 #include "milstol/api/wire.hpp"
+#include "milstol/api/text.hpp"
 #include "milstol/errors.hpp"
 #include "milstol/reference_case.hpp"
 #include "milstol/solver.hpp"
@@ -20,7 +21,7 @@ namespace milstol::api {
 Response json_response(int status, const json& body) {
   Response r;
   r.status = status;
-  r.body = body.dump();
+  r.body = dump_text(body);
   return r;
 }
 
@@ -87,12 +88,12 @@ Response problem_response(const Problem& p) {
   Response r;
   r.status = p.status;
   r.content_type = "application/problem+json";
-  r.body = body.dump();
+  r.body = dump_text(body);
   return r;
 }
 
 Response Service::post_aircraft(std::string_view body) {
-  const json j = parse_request_body(body, config_.max_json_depth);
+  const json j = parse_request_body(body, {config_.max_json_depth, config_.max_json_values});
   bool created = false;
   const auto stored = impl_->store(parse_aircraft(j, ""), "", &created);
   // Larger than the whole store: it was not kept, and its id would be
@@ -162,11 +163,10 @@ PhaseRequest read_common(Service::Impl& impl, ObjectReader& r, const std::string
 }
 
 Response phase_response(const PhaseRequest& p, const json& rules, const std::string& result, bool hit) {
-  std::string body = json{{"aircraft_id", p.aircraft->id},
+  std::string body = dump_text(json{{"aircraft_id", p.aircraft->id},
                           {"accuracy", to_json(p.accuracy)},
                           {"conditions", to_json(p.conditions)},
-                          {"rules", rules}}
-                         .dump();
+                          {"rules", rules}});
   body.pop_back();  // splice the cached result in without parsing it again
   body += ",\"result\":" + result + "}";
   Response r;
@@ -178,7 +178,7 @@ Response phase_response(const PhaseRequest& p, const json& rules, const std::str
 }  // namespace
 
 Response Service::takeoff(std::string_view body, const std::string& path_id) {
-  const json j = parse_request_body(body, config_.max_json_depth);
+  const json j = parse_request_body(body, {config_.max_json_depth, config_.max_json_values});
   ObjectReader r(j, "");
   PhaseRequest p = read_common(*impl_, r, path_id);
   if (!r.has("rules")) throw invalid_field("/rules", "is required (at least \"vmcg_kt\")");
@@ -187,12 +187,12 @@ Response Service::takeoff(std::string_view body, const std::string& path_id) {
   bool hit = false;
   const json rules_json = to_json(rules);
   const Impl::Request q{*p.aircraft, p.history, impl_->deadline(), p.accuracy};
-  const auto result = impl_->takeoff_result(q, p.conditions, rules, rules_json.dump(), &hit);
+  const auto result = impl_->takeoff_result(q, p.conditions, rules, dump_text(rules_json), &hit);
   return phase_response(p, rules_json, *result, hit);
 }
 
 Response Service::landing(std::string_view body, const std::string& path_id) {
-  const json j = parse_request_body(body, config_.max_json_depth);
+  const json j = parse_request_body(body, {config_.max_json_depth, config_.max_json_values});
   ObjectReader r(j, "");
   PhaseRequest p = read_common(*impl_, r, path_id);
   const LandingRules rules = r.has("rules") ? parse_landing_rules(r.raw("rules"), "/rules") : LandingRules{};
@@ -200,7 +200,7 @@ Response Service::landing(std::string_view body, const std::string& path_id) {
   bool hit = false;
   const json rules_json = to_json(rules);
   const Impl::Request q{*p.aircraft, p.history, impl_->deadline(), p.accuracy};
-  const auto result = impl_->landing_result(q, p.conditions, rules, rules_json.dump(), &hit);
+  const auto result = impl_->landing_result(q, p.conditions, rules, dump_text(rules_json), &hit);
   return phase_response(p, rules_json, *result, hit);
 }
 
@@ -311,7 +311,7 @@ namespace {
 // Solves every case of the grid (or finds it cached) and writes the cases
 // array, splicing each cached result in as it is.
 std::string solve_grid(Service::Impl& impl, const StoredAircraft& a, const Grid& g, const AccuracyOptions& accuracy,
-                       unsigned threads, size_t* hits) {
+                       std::chrono::steady_clock::time_point deadline, unsigned threads, size_t* hits) {
   struct Case {
     Conditions conditions;
     std::shared_ptr<const std::string> takeoff, landing;
@@ -322,11 +322,11 @@ std::string solve_grid(Service::Impl& impl, const StoredAircraft& a, const Grid&
     for (double wind : g.headwinds_kt)
       for (double h : g.altitudes_ft)
         for (double w : g.weights_lb) cases.push_back({Conditions{w, h, wind, atm}, nullptr, nullptr});
-  const std::string takeoff_rules = g.takeoff ? to_json(*g.takeoff).dump() : "";
-  const std::string landing_rules = g.landing ? to_json(*g.landing).dump() : "";
+  const std::string takeoff_rules = g.takeoff ? dump_text(to_json(*g.takeoff)) : "";
+  const std::string landing_rules = g.landing ? dump_text(to_json(*g.landing)) : "";
   std::atomic<size_t> hit_count{0};
   const HistoryOptions no_history;
-  const Service::Impl::Request q{a, no_history, impl.deadline(), accuracy};
+  const Service::Impl::Request q{a, no_history, deadline, accuracy};
   parallel_for(cases.size(), threads, [&](size_t i) {
     bool hit = false;
     if (g.takeoff) {
@@ -342,7 +342,7 @@ std::string solve_grid(Service::Impl& impl, const StoredAircraft& a, const Grid&
   std::string out = "[";
   for (const Case& c : cases) {
     if (out.size() > 1) out += ',';
-    std::string item = to_json(c.conditions).dump();
+    std::string item = dump_text(to_json(c.conditions));
     item.pop_back();
     if (c.takeoff) item += ",\"takeoff\":" + *c.takeoff;
     if (c.landing) item += ",\"landing\":" + *c.landing;
@@ -354,7 +354,7 @@ std::string solve_grid(Service::Impl& impl, const StoredAircraft& a, const Grid&
 }  // namespace
 
 Response Service::matrix(std::string_view body, const std::string& path_id) {
-  const json j = parse_request_body(body, config_.max_json_depth);
+  const json j = parse_request_body(body, {config_.max_json_depth, config_.max_json_values});
   ObjectReader r(j, "");
   const auto aircraft = impl_->resolve(r, path_id);
   const Grid g = read_grid(r, config_.max_grid_cases);
@@ -365,14 +365,36 @@ Response Service::matrix(std::string_view body, const std::string& path_id) {
   if (g.takeoff) head["takeoff_rules"] = to_json(*g.takeoff);
   if (g.landing) head["landing_rules"] = to_json(*g.landing);
   Response resp;
-  resp.body = head.dump();
+  resp.body = dump_text(head);
   resp.body.pop_back();
-  resp.body += ",\"cases\":" + solve_grid(*impl_, *aircraft, g, accuracy, impl_->threads(), &hits) + "}";
+  resp.body += ",\"cases\":" + solve_grid(*impl_, *aircraft, g, accuracy, impl_->deadline(), impl_->threads(), &hits) + "}";
   resp.headers.emplace_back("X-Cache-Hits", std::to_string(hits));
   return resp;
 }
 
+namespace {
+
+// A deck is card text: a byte outside UTF-8 is refused with its line and
+// column before the reader sees it.
+void require_utf8_deck(std::string_view body) {
+  const auto bad = first_invalid_utf8(body);
+  if (!bad) return;
+  const size_t line_start = body.rfind('\n', *bad == 0 ? 0 : *bad - 1);
+  const size_t column = *bad - (line_start == std::string_view::npos || *bad == 0 ? 0 : line_start + 1) + 1;
+  const int line = 1 + static_cast<int>(std::count(body.begin(), body.begin() + static_cast<long>(*bad), '\n'));
+  Problem p(400, "invalid-utf8", "The deck is not UTF-8 text",
+            "deck line " + std::to_string(line) + " column " + std::to_string(column) + ": byte " +
+                quoted_for_message(body.substr(*bad, 1)) + " is not valid UTF-8 (a deck is ASCII or UTF-8 text)");
+  p.line = line;
+  throw p;
+}
+
+}  // namespace
+
 Response Service::deck(std::string_view body) {
+  require_utf8_deck(body);
+  // One deadline for the whole deck, as for every other route.
+  const auto deadline = impl_->deadline();
   Deck d;
   try {
     d = read_deck(body);
@@ -421,7 +443,7 @@ Response Service::deck(std::string_view body) {
     json item{{"kind", is_takeoff ? "takeoff" : "landing"}, {"line", run.line}, {"aircraft_id", stored->id}};
     item[is_takeoff ? "takeoff_rules" : "landing_rules"] =
         is_takeoff ? to_json(run.takeoff_rules) : to_json(run.landing_rules);
-    item["cases"] = json::parse(solve_grid(*impl_, *stored, g, AccuracyOptions{}, 1, &hits));
+    item["cases"] = json::parse(solve_grid(*impl_, *stored, g, AccuracyOptions{}, deadline, 1, &hits));
     runs.push_back(std::move(item));
   }
   return json_response(200, json{{"engine_id", d.engine_id},

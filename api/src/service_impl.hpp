@@ -17,6 +17,7 @@
 #include "milstol/api/hashing.hpp"
 #include "milstol/api/service.hpp"
 #include "milstol/api/wire.hpp"
+#include "milstol/api/text.hpp"
 #include "milstol/errors.hpp"
 #include "milstol/solver.hpp"
 
@@ -197,7 +198,7 @@ struct Service::Impl {
       return o;
     }
     // The options a result depends on, for its cache key.
-    std::string options_key() const { return to_json(history).dump() + "\n" + to_json(accuracy).dump(); }
+    std::string options_key() const { return dump_text(to_json(history)) + "\n" + dump_text(to_json(accuracy)); }
     // Past the deadline some run may have been cut short: nothing computed
     // for this request is cached then.
     bool expired() const { return std::chrono::steady_clock::now() >= deadline; }
@@ -205,19 +206,19 @@ struct Service::Impl {
 
   std::shared_ptr<const std::string> takeoff_result(const Request& q, const Conditions& c, const TakeoffRules& rules,
                                                     const std::string& rules_json, bool* hit) {
-    return cached("takeoff", q.aircraft, to_json(c).dump(), rules_json, q.options_key(), hit, [&] {
+    return cached("takeoff", q.aircraft, dump_text(to_json(c)), rules_json, q.options_key(), hit, [&] {
       const TakeoffResult r = solve_takeoff(*q.aircraft.aircraft, c, rules, q.options());
       count(r);
-      return std::pair(to_json(r, q.history).dump(), r.status != TakeoffStatus::deadline_exceeded);
+      return std::pair(dump_text(to_json(r, q.history)), r.status != TakeoffStatus::deadline_exceeded);
     });
   }
 
   std::shared_ptr<const std::string> landing_result(const Request& q, const Conditions& c, const LandingRules& rules,
                                                     const std::string& rules_json, bool* hit) {
-    return cached("landing", q.aircraft, to_json(c).dump(), rules_json, q.options_key(), hit, [&] {
+    return cached("landing", q.aircraft, dump_text(to_json(c)), rules_json, q.options_key(), hit, [&] {
       const LandingResult r = solve_landing(*q.aircraft.aircraft, c, rules, q.options());
       count(r);
-      return std::pair(to_json(r, q.history).dump(), r.status != LandingStatus::deadline_exceeded);
+      return std::pair(dump_text(to_json(r, q.history)), r.status != LandingStatus::deadline_exceeded);
     });
   }
 };

@@ -35,17 +35,37 @@ const Setting settings[] = {
      [](ServerConfig& c, const std::string& n, const std::string& v) {
        c.port = static_cast<int>(parse_integer(n, v, 0, 65535));
      }},
-    {"--threads", "MILSTOL_THREADS", "connection worker threads (64)",
+    {"--threads", "MILSTOL_THREADS", "worker threads, each handling one whole request at a time (16)",
      [](ServerConfig& c, const std::string& n, const std::string& v) {
        c.threads = static_cast<int>(parse_integer(n, v, 1, 4096));
      }},
-    {"--max-body-bytes", "MILSTOL_MAX_BODY_BYTES", "largest request body (8388608)",
+    {"--max-body-bytes", "MILSTOL_MAX_BODY_BYTES", "largest request body (4194304)",
      [](ServerConfig& c, const std::string& n, const std::string& v) {
        c.max_body_bytes = static_cast<size_t>(parse_integer(n, v, 1024, 1LL << 30));
      }},
-    {"--max-in-flight", "MILSTOL_MAX_IN_FLIGHT", "requests in progress before 503 (512)",
+    {"--max-in-flight", "MILSTOL_MAX_IN_FLIGHT", "requests queued or in progress before 503 (512)",
      [](ServerConfig& c, const std::string& n, const std::string& v) {
        c.max_in_flight = static_cast<size_t>(parse_integer(n, v, 1, 1000000));
+     }},
+    {"--max-body-bytes-in-flight", "MILSTOL_MAX_BODY_BYTES_IN_FLIGHT", "request body bytes held at once before 503 (16777216)",
+     [](ServerConfig& c, const std::string& n, const std::string& v) {
+       c.max_body_bytes_in_flight = static_cast<size_t>(parse_integer(n, v, 1024, 1LL << 34));
+     }},
+    {"--max-connections", "MILSTOL_MAX_CONNECTIONS", "open client connections before 503 (4096)",
+     [](ServerConfig& c, const std::string& n, const std::string& v) {
+       c.max_connections = static_cast<size_t>(parse_integer(n, v, 1, 1000000));
+     }},
+    {"--header-timeout-ms", "MILSTOL_HEADER_TIMEOUT_MS", "time for a request's line and headers, from its first byte (10000)",
+     [](ServerConfig& c, const std::string& n, const std::string& v) {
+       c.header_timeout = std::chrono::milliseconds(parse_integer(n, v, 1, 600000));
+     }},
+    {"--body-grace-ms", "MILSTOL_BODY_GRACE_MS", "time before a body must keep the minimum rate (5000)",
+     [](ServerConfig& c, const std::string& n, const std::string& v) {
+       c.body_grace = std::chrono::milliseconds(parse_integer(n, v, 0, 600000));
+     }},
+    {"--min-body-bytes-per-s", "MILSTOL_MIN_BODY_BYTES_PER_S", "slowest average body rate after the grace (16384)",
+     [](ServerConfig& c, const std::string& n, const std::string& v) {
+       c.min_body_bytes_per_s = static_cast<size_t>(parse_integer(n, v, 1, 1LL << 30));
      }},
     {"--aircraft-cache-bytes", "MILSTOL_AIRCRAFT_CACHE_BYTES", "aircraft store size (67108864)",
      [](ServerConfig& c, const std::string& n, const std::string& v) {

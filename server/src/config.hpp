@@ -12,12 +12,16 @@ namespace milstol::server {
 struct ServerConfig {
   std::string host = "0.0.0.0";
   int port = 8080;
-  int threads = 64;                  // connection workers (one per keep-alive connection)
-  size_t max_body_bytes = 8u << 20;  // request body limit, chunked or not
-  size_t max_in_flight = 512;        // beyond it: 503 with Retry-After
-  std::chrono::seconds read_timeout{10};
-  std::chrono::seconds write_timeout{10};
-  std::chrono::seconds keep_alive_timeout{5};
+  int threads = 16;                  // workers: each handles one whole request at a time
+  size_t max_body_bytes = 4u << 20;  // request body limit, chunked or not (docs/api.md, "Limits")
+  size_t max_body_bytes_in_flight = 16u << 20;  // bodies held at once; beyond it: 503
+  size_t max_in_flight = 512;        // requests queued or being handled; beyond it: 503 with Retry-After
+  size_t max_connections = 4096;     // beyond it a new connection gets 503
+  std::chrono::milliseconds header_timeout{10000};  // a request's line and headers, from its first byte
+  std::chrono::milliseconds body_grace{5000};       // then the body must average min_body_bytes_per_s
+  size_t min_body_bytes_per_s = 16384;
+  std::chrono::milliseconds write_timeout{10000};   // plus the answer's size at min_body_bytes_per_s
+  std::chrono::milliseconds keep_alive_timeout{5000};
   int keep_alive_max_requests = 10000;
   std::string log_level = "info";
   std::string static_dir;  // serve the web page from here instead of the embedded copy

@@ -1,20 +1,19 @@
 #pragma once
-// The HTTP process around the service: routes, body and connection limits,
-// load shedding, request ids, one log line per request, metrics, and a
-// graceful stop that lets requests in flight finish.
+// The HTTP process around the service: the connection front (every request
+// read whole, with deadlines and admission limits, before a worker sees it),
+// the routes of the route table, request ids, one log line per request,
+// metrics, security headers, and a graceful stop that lets requests in
+// flight finish.
 #include <atomic>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "config.hpp"
+#include "connection_front.hpp"
 #include "metrics.hpp"
 #include "milstol/api/service.hpp"
-
-namespace httplib {
-class Server;
-struct Request;
-struct Response;
-}  // namespace httplib
+#include "route_table.hpp"
 
 namespace spdlog {
 class logger;
@@ -22,10 +21,12 @@ class logger;
 
 namespace milstol::server {
 
-class HttpServer {
+class Router;
+
+class HttpServer final : private RequestHandler, private ServerState {
  public:
   HttpServer(const ServerConfig& config, api::Service& service, std::shared_ptr<spdlog::logger> log);
-  ~HttpServer();
+  ~HttpServer() override;
 
   // Binds the listening socket; returns the port (the chosen one for port 0),
   // or -1 when the address cannot be bound.
@@ -35,19 +36,34 @@ class HttpServer {
   // Stops accepting, lets requests in flight finish, then run() returns.
   void stop();
 
+  // The whole server on raw bytes, without a socket: the bytes one client
+  // sends on one connection in, every byte the server answers out, through
+  // the same framing, routing, handlers, error paths and logger as a real
+  // connection (the HTTP fuzz target drives it).
+  std::string serve_bytes(std::string_view input);
+
  private:
+  // RequestHandler: what the front calls.
+  bool handle(const FramedRequest& request, std::string& out) override;
+  std::string refusal(const Refusal& refusal) override;
+  bool answer_inline(const RequestHead& head) const override;
+  // ServerState: what the routes read.
+  bool draining() const override { return draining_; }
+  std::string metrics_text() const override;
+  api::Response asset(const std::string& path) const override;
+
   void install_routes();
   void install_hooks();
-  void respond(httplib::Response& res, const api::Response& r) const;
-  std::string read_body(const httplib::Request& req, const void* content_reader) const;
 
   const ServerConfig& config_;
   api::Service& service_;
   std::shared_ptr<spdlog::logger> log_;
-  std::unique_ptr<httplib::Server> http_;
+  std::unique_ptr<Router> router_;
+  std::unique_ptr<ConnectionFront> front_;
   Metrics metrics_;
   std::atomic<size_t> in_flight_{0};
   std::atomic<bool> draining_{false};
+  int listen_fd_ = -1;
 };
 
 }  // namespace milstol::server

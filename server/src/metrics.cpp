@@ -14,7 +14,8 @@ void Metrics::record(const std::string& route, const std::string& method, int st
   h.sum_s += seconds;
 }
 
-std::string Metrics::render(const api::ServiceStats& s, size_t in_flight) const {
+std::string Metrics::render(const api::ServiceStats& s, size_t in_flight, size_t connections,
+                            size_t body_bytes_in_flight) const {
   std::ostringstream out;
   out.precision(9);
   {
@@ -38,13 +39,20 @@ std::string Metrics::render(const api::ServiceStats& s, size_t in_flight) const 
       out << "milstol_http_request_duration_seconds_sum{route=\"" << route << "\"} " << h.sum_s << "\n";
       out << "milstol_http_request_duration_seconds_count{route=\"" << route << "\"} " << h.count << "\n";
     }
-    out << "# HELP milstol_http_requests_shed_total Requests refused with 503 because too many were in flight.\n"
+    out << "# HELP milstol_http_requests_shed_total Requests refused with 503 (connections, requests or body bytes "
+           "over their limit).\n"
            "# TYPE milstol_http_requests_shed_total counter\nmilstol_http_requests_shed_total "
         << shed_ << "\n";
   }
   out << "# HELP milstol_http_requests_in_flight Requests being handled now.\n"
          "# TYPE milstol_http_requests_in_flight gauge\nmilstol_http_requests_in_flight "
-      << in_flight << "\n";
+      << in_flight << "\n"
+      << "# HELP milstol_http_connections Client connections open now.\n"
+         "# TYPE milstol_http_connections gauge\nmilstol_http_connections "
+      << connections << "\n"
+      << "# HELP milstol_http_body_bytes_in_flight Bytes of request bodies held now (read or being handled).\n"
+         "# TYPE milstol_http_body_bytes_in_flight gauge\nmilstol_http_body_bytes_in_flight "
+      << body_bytes_in_flight << "\n";
   auto cache = [&](const char* name, const auto& c) {
     out << "# HELP milstol_" << name << "_cache_hits_total Lookups that found their entry.\n"
         << "# TYPE milstol_" << name << "_cache_hits_total counter\n"

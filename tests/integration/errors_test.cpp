@@ -91,7 +91,12 @@ TEST_F(Errors, NanAndInfinityAreRefused) {
   const auto at = body.find(weight);
   ASSERT_NE(at, std::string::npos);
   expect_problem("/v1/takeoff", std::string(body).replace(at, weight.size(), "\"weight_lb\":NaN"), 400, "");
-  expect_problem("/v1/takeoff", std::string(body).replace(at, weight.size(), "\"weight_lb\":1e999"), 400, "");
+  // A number beyond a double's range is well-formed JSON that no field takes.
+  const json p = expect_problem("/v1/takeoff", std::string(body).replace(at, weight.size(), "\"weight_lb\":1e999"),
+                                422, "/conditions/weight_lb");
+  EXPECT_EQ(p["type"], "urn:milstol:problem:invalid-field");
+  expect_problem("/v1/takeoff", std::string(body).replace(at, weight.size(), "\"weight_lb\":-1e309"), 422,
+                 "/conditions/weight_lb");
 }
 
 TEST_F(Errors, InconsistentTableSizes) {

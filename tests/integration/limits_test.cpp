@@ -83,27 +83,27 @@ TEST(Limits, ComputeDeadlineEndsASolveWithAStatusNotAStuckWorker) {
 
 namespace {
 
-// Connections beyond the worker pool wait their turn (in the listen backlog,
-// until a worker's keep-alive connection closes); none is refused.
-TEST(Limits, ConnectionsBeyondTheWorkerPoolWaitAndAreAllServed) {
-  ServerProcess server({"--threads", "2", "--keep-alive-timeout-s", "1"});
-  // Two clients take both workers and keep their connections open, idle.
+// Idle keep-alive connections hold no worker: the front keeps them, and a
+// worker only ever handles a request already read whole.
+TEST(Limits, IdleKeepAliveConnectionsHoldNoWorker) {
+  ServerProcess server({"--threads", "2", "--keep-alive-timeout-s", "30"});
   std::vector<httplib::Client> holders;
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < 4; ++i) {
     holders.push_back(server.client());
     holders.back().set_keep_alive(true);
     auto r = holders.back().Post("/v1/takeoff", sample_takeoff, "application/json");
     ASSERT_TRUE(r);
     ASSERT_EQ(r->status, 200);
   }
-  // A third connection is served once a worker's keep-alive (1 s) runs out.
+  // Four idle connections stay open on two workers; a fifth client is
+  // served at once, and so is each holder again.
   const auto start = std::chrono::steady_clock::now();
-  auto third = server.client().Post("/v1/takeoff", sample_takeoff, "application/json");
+  auto fifth = server.client().Post("/v1/takeoff", sample_takeoff, "application/json");
   const double waited_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  ASSERT_TRUE(third);
-  EXPECT_EQ(third->status, 200);
-  EXPECT_GE(waited_s, 0.5) << "with both workers held, the third connection must wait";
-  EXPECT_LT(waited_s, 5.0);
+  ASSERT_TRUE(fifth);
+  EXPECT_EQ(fifth->status, 200);
+  EXPECT_LT(waited_s, 1.0) << "idle connections must not hold the workers";
+  for (httplib::Client& c : holders) EXPECT_EQ(c.Get("/healthz")->status, 200);
   holders.clear();
   EXPECT_EQ(server.stop(), 0);
 }

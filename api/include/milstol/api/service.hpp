@@ -21,6 +21,7 @@ struct ServiceConfig {
   size_t result_cache_bytes = 64u << 20;
   size_t max_grid_cases = 2000;  // a chart's weight limit counts as chart_weight_limit_cases
   size_t max_json_depth = 32;
+  size_t max_json_values = 262144;  // a body with more JSON values is refused (413)
   std::chrono::milliseconds compute_deadline{5000};
   unsigned matrix_threads = 0;  // 0: one per core
 };

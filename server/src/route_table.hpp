@@ -1,0 +1,79 @@
+#pragma once
+// Every route the server answers, in one list: it drives the routing, the
+// 404/405 answers with their Allow header, and the metrics labels, and a
+// test holds it against the paths and methods of openapi.yaml both ways.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "milstol/api/service.hpp"
+
+namespace httplib {
+struct Request;
+}
+
+namespace milstol::server {
+
+// What a route's body is: none, JSON (application/json or +json), or an
+// original MILSTOL input deck as text.
+enum class BodyKind { none, json, deck };
+
+// What a handler is given: the request, its body, the {id} of the path.
+struct Call {
+  const httplib::Request& request;
+  std::string_view body;
+  std::string id;
+};
+
+// What handlers reach besides the service: the server's own state.
+class ServerState {
+ public:
+  virtual ~ServerState() = default;
+  virtual bool draining() const = 0;
+  virtual std::string metrics_text() const = 0;
+  // The embedded file served at `path` ("/app.js"), or a 404 problem.
+  virtual api::Response asset(const std::string& path) const = 0;
+};
+
+struct RouteContext {
+  api::Service& service;
+  const ServerState& state;
+};
+
+using RouteHandler = api::Response (*)(RouteContext&, const Call&);
+
+struct Route {
+  const char* method;  // GET (which also answers HEAD) or POST
+  const char* path;    // an OpenAPI path template: /v1/aircraft/{id}
+  BodyKind body;
+  RouteHandler handler;
+  // The same handler under /v1/aircraft/{id}/... (so that a balancer hashing
+  // on the path's id sends it where the aircraft is), or nullptr.
+  const char* by_id_path = nullptr;
+};
+
+// The routes, by-id twins not expanded. Health, readiness and metrics come
+// first: they are answered on the connection front's own thread.
+const std::vector<Route>& route_table();
+
+// One entry per (method, path): the table with every by-id twin expanded.
+struct RouteEntry {
+  std::string method, path;
+  BodyKind body;
+  RouteHandler handler;
+  bool by_id;  // the {id} is the aircraft's, taken from the path
+};
+std::vector<RouteEntry> expanded_routes();
+
+// The path template as a regular expression ({name} matches one segment).
+std::string route_regex(std::string_view path_template);
+
+// The route template that `path` matches, and the methods allowed there
+// ("GET, HEAD" or "POST"); empty when no route matches.
+struct PathMatch {
+  std::string path_template;
+  std::string allow;
+};
+PathMatch match_path(const std::string& path);
+
+}  // namespace milstol::server
