@@ -21,8 +21,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr size_t read_chunk_bytes = 65536;
 constexpr auto scan_interval = std::chrono::milliseconds(100);
-constexpr auto linger_time = std::chrono::seconds(2);  // after a refusal: read and discard, then close
-constexpr size_t linger_bytes = 4u << 20;
+constexpr auto linger_time = std::chrono::seconds(2);  // after the last answer: read and discard, then close
 // After this many body bytes have come and gone, an idle moment gives the
 // freed memory back to the system (the JSON of large bodies is spread over
 // the workers' malloc arenas, which glibc otherwise keeps).
@@ -230,7 +229,8 @@ void ConnectionFront::on_readable(Connection& c) {
   if (n < 0) return;
   if (c.phase == Connection::Phase::draining) {
     c.drained += static_cast<size_t>(n);
-    if (c.drained > linger_bytes) close_connection(c);
+    // A client may still send a whole refused body before it reads the answer.
+    if (c.drained > config_.framing.max_body_bytes + config_.framing.max_head_bytes) close_connection(c);
     return;
   }
   if (c.phase == Connection::Phase::idle) {

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
 #include <regex>
 #include <stdexcept>
 
@@ -84,6 +85,21 @@ int ServerProcess::stop(int signal) {
   exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return exit_code_;
 }
+
+namespace {
+
+long proc_status_kib(int pid, const std::string& field) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(field + ":", 0) == 0) return std::stol(line.substr(field.size() + 1));
+  return -1;
+}
+
+}  // namespace
+
+long ServerProcess::resident_kib() const { return proc_status_kib(pid_, "VmRSS"); }
+long ServerProcess::peak_resident_kib() const { return proc_status_kib(pid_, "VmHWM"); }
 
 std::string ServerProcess::log() const {
   std::lock_guard lock(log_mutex_);

@@ -18,6 +18,10 @@ class ServerProcess {
   ServerProcess& operator=(const ServerProcess&) = delete;
 
   int port() const { return port_; }
+  int pid() const { return pid_; }
+  // The server's resident memory now and at its peak (/proc: VmRSS, VmHWM), in KiB.
+  long resident_kib() const;
+  long peak_resident_kib() const;
   httplib::Client client() const;
   // Sends `signal` and waits; returns the exit code (or 128 + signal).
   int stop(int signal = 15);
