@@ -20,8 +20,8 @@ info:
       exactly what was solved.
     - Request objects are closed: a field the service does not know is refused
       with `422 unknown-field`, so a misspelling never silently becomes a default.
-      A `null` number, string or array is taken as absent (the default applies);
-      a `null` object is a `422 wrong-type`.
+      A `null` value is taken as absent: the default applies to an optional
+      field, and a required one is `422 invalid-field` ("is required").
     - Every run integrates the equations as the 1973 program did
       (`"accuracy": {"mode": "faithful"}`, the default) unless the request asks
       for `{"mode": "converged", "tolerance": 1e-8}` (an adaptive, error-controlled
@@ -30,8 +30,13 @@ info:
     - Response objects may gain fields in later versions; clients should ignore
       fields they do not know.
     - JSON bodies are sent as `application/json` (any `+json` type, no
-      Content-Type, and `application/x-www-form-urlencoded` as `curl -d` sends are
-      accepted too, when the body parses as JSON).
+      Content-Type at all, and `application/x-www-form-urlencoded` as `curl -d`
+      sends are accepted too, when the body parses as JSON). JSON text must be
+      UTF-8 (RFC 8259 section 8.1), and so must the path, the query and every
+      header value once percent-decoded: anything else is `400 invalid-utf8`.
+    - Every response carries `X-Content-Type-Options: nosniff`,
+      `X-Frame-Options: DENY` and a `Content-Security-Policy` that allows only
+      the server's own scripts, styles and data (`frame-ancestors 'none'`).
 
     ## Aircraft ids, caching, routing
 
@@ -59,13 +64,22 @@ info:
     `urn:milstol:problem:<slug>`; `pointer` (a JSON pointer into the request body)
     names the offending field where there is one, and `line` the input deck's line
     for deck errors. Slugs: `malformed-json`, `too-deep`, `incomplete-body`,
-    `invalid-query` (400); `unknown-aircraft`, `not-found` (404);
-    `method-not-allowed` (405, with `Allow`); `body-too-large`, `too-large` (413);
+    `invalid-query`, `invalid-utf8` (400); `unknown-aircraft`, `not-found` (404);
+    `method-not-allowed` (405, with `Allow`); `request-timeout` (408: the request
+    line and headers took longer than 10 s, or the body came slower than 16 KiB/s
+    after its first 5 s); `body-too-large`, `too-large`, `too-many-values` (413);
     `unsupported-media-type` (415); `wrong-type`, `invalid-field`,
     `unknown-field`, `grid-too-large`, `deck-syntax` (422); `internal` (500);
-    `overloaded` (503, with `Retry-After`); and `http-<status>` for what the HTTP
-    layer refuses before a route runs (a malformed request or a header over 8 KiB:
-    `http-400`; a URI over 8 KiB: `http-414`).
+    `overloaded` (503, with `Retry-After`: too many connections, requests or
+    bytes of request bodies at once); and `http-<status>` for what the HTTP layer
+    refuses before a route runs (framing that RFC 9112 does not allow, such as two
+    different `Content-Length` values, `Content-Length` with
+    `Transfer-Encoding`, no `Host`, or a header over 8 KiB: `http-400`; a
+    request line over 8 KiB: `http-414`; an `Expect` other than
+    `100-continue`: `http-417`; more than 32 KiB or 100 header fields:
+    `http-431`; a method or transfer coding the server does not implement:
+    `http-501`; an HTTP version other than 1.0 and 1.1: `http-505`). A refusal
+    made before routing closes the connection.
 
     A path that is not in this document answers `404 not-found`
     (`#/components/responses/NoSuchRoute`); a path that is, with a method it does
@@ -74,13 +88,19 @@ info:
 
     ## Limits (defaults; each is a server option)
 
-    Request body 8 MiB (`--max-body-bytes`); JSON nesting 32 levels; 2000 cases
+    Request body 4 MiB (`--max-body-bytes`; the largest aircraft the table limits
+    allow, written with full precision, is about 1.9 MB); 262144 JSON values per
+    body; 16 MiB of request bodies held at once (`--max-body-bytes-in-flight`,
+    then `503`); 4096 connections (`--max-connections`, then `503`); request line
+    and headers within 10 s of their first byte (`--header-timeout-ms`), bodies at
+    16 KiB/s or faster after their first 5 s; JSON nesting 32 levels; 2000 cases
     per matrix, deck or chart (`--max-grid-cases`; a chart's weight limit counts
     as 30 cases); 1000 values per matrix or chart axis, 20 atmospheres;
     aerodynamic table axes 64 breakpoints, coefficient tables 40000 values,
     propulsion tables 256 values; aircraft name 200 characters; compute time 5 s
-    per request (`--compute-deadline-ms`; a run cut short returns status
-    `deadline_exceeded`); 512 requests in flight (`--max-in-flight`) before `503`.
+    per request, a deck's runs together (`--compute-deadline-ms`; a run cut short
+    returns status `deadline_exceeded`); 512 requests queued or in flight
+    (`--max-in-flight`) before `503`.
   contact:
     name: MILSTOL maintainers
 servers:
@@ -141,6 +161,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -192,6 +214,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -223,6 +247,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
 
   /readyz:
     parameters:
@@ -255,6 +281,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           description: Draining after SIGTERM; take this replica out of rotation. The body is JSON, not a problem.
           headers:
@@ -309,6 +337,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -338,6 +368,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -375,6 +407,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
     post:
@@ -503,6 +537,8 @@ paths:
           $ref: '#/components/responses/UnprocessableJson'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
         '507':
@@ -617,6 +653,8 @@ paths:
           $ref: '#/components/responses/UriTooLong'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -664,6 +702,8 @@ paths:
           $ref: '#/components/responses/UnprocessableJson'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -710,6 +750,8 @@ paths:
           $ref: '#/components/responses/UnprocessableJson'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -755,6 +797,8 @@ paths:
           $ref: '#/components/responses/UnprocessableMatrix'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -804,6 +848,8 @@ paths:
           $ref: '#/components/responses/UnprocessableJson'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -853,6 +899,8 @@ paths:
           $ref: '#/components/responses/UnprocessableJson'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -900,6 +948,8 @@ paths:
           $ref: '#/components/responses/UnprocessableJson'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -947,6 +997,8 @@ paths:
           $ref: '#/components/responses/UnprocessableJson'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -1007,6 +1059,8 @@ paths:
           $ref: '#/components/responses/UnprocessableCharts'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -1073,6 +1127,8 @@ paths:
           $ref: '#/components/responses/UnprocessableJson'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -1125,6 +1181,8 @@ paths:
           $ref: '#/components/responses/UnprocessableJson'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -1180,6 +1238,8 @@ paths:
           $ref: '#/components/responses/UnprocessableMatrix'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -1241,6 +1301,8 @@ paths:
           $ref: '#/components/responses/UnprocessableJson'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -1293,6 +1355,8 @@ paths:
           $ref: '#/components/responses/UnprocessableJson'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -1353,6 +1417,8 @@ paths:
           $ref: '#/components/responses/UnprocessableJson'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -1400,6 +1466,8 @@ paths:
           $ref: '#/components/responses/UnprocessableJson'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -1479,6 +1547,8 @@ paths:
           $ref: '#/components/responses/UnprocessableCharts'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -1742,6 +1812,8 @@ paths:
           $ref: '#/components/responses/UnprocessableDeck'
         '500':
           $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
         '503':
           $ref: '#/components/responses/Overloaded'
 
@@ -3073,6 +3145,7 @@ components:
                       - urn:milstol:problem:malformed-json
                       - urn:milstol:problem:too-deep
                       - urn:milstol:problem:incomplete-body
+                      - urn:milstol:problem:invalid-utf8
                       - urn:milstol:problem:http-400
                       - urn:milstol:problem:invalid-query
                   status:
@@ -3120,7 +3193,7 @@ components:
                 type: urn:milstol:problem:invalid-field
 
     BadHttpRequest:
-      description: The HTTP layer could not read the request (malformed, or a header over 8 KiB). Sent before any route runs, so without `X-Request-Id`.
+      description: The HTTP layer could not read the request (framing RFC 9112 does not allow, or a header over 8 KiB), or the path, the query or a header is not UTF-8 once decoded (`invalid-utf8`).
       content:
         application/problem+json:
           schema:
@@ -3128,7 +3201,9 @@ components:
               - $ref: '#/components/schemas/Problem'
               - properties:
                   type:
-                    const: urn:milstol:problem:http-400
+                    enum:
+                      - urn:milstol:problem:http-400
+                      - urn:milstol:problem:invalid-utf8
                   status:
                     const: 400
     BadRequestJson:
@@ -3151,6 +3226,7 @@ components:
                       - urn:milstol:problem:malformed-json
                       - urn:milstol:problem:too-deep
                       - urn:milstol:problem:incomplete-body
+                      - urn:milstol:problem:invalid-utf8
                       - urn:milstol:problem:http-400
                   status:
                     const: 400
@@ -3181,6 +3257,7 @@ components:
                   type:
                     enum:
                       - urn:milstol:problem:incomplete-body
+                      - urn:milstol:problem:invalid-utf8
                       - urn:milstol:problem:http-400
                   status:
                     const: 400
@@ -3260,7 +3337,8 @@ components:
                 type: urn:milstol:problem:method-not-allowed
     PayloadTooLarge:
       description: |
-        The body is larger than `--max-body-bytes` (`body-too-large`), or one of
+        The body is larger than `--max-body-bytes` (`body-too-large`), holds more
+        than 262144 JSON values (`too-many-values`), or one of
         its arrays has more values than the service accepts (`too-large`, with the
         `pointer` of the array: 64 breakpoints per aerodynamic axis, 40000
         coefficients, 256 propulsion values, 1000 values per matrix or chart
@@ -3278,6 +3356,7 @@ components:
                     enum:
                       - urn:milstol:problem:body-too-large
                       - urn:milstol:problem:too-large
+                      - urn:milstol:problem:too-many-values
                   status:
                     const: 413
           examples:
@@ -3311,7 +3390,7 @@ components:
                   status:
                     const: 413
     UriTooLong:
-      description: The request line is longer than 8 KiB. Sent by the HTTP layer before any route runs, so without `X-Request-Id`.
+      description: The request line is longer than 8 KiB. Sent by the HTTP layer before any route runs.
       content:
         application/problem+json:
           schema:
@@ -3527,8 +3606,50 @@ components:
                     const: urn:milstol:problem:internal
                   status:
                     const: 500
+    Refused:
+      description: |
+        What the HTTP layer refuses before any route runs, and closes the
+        connection after: a request line and headers that took longer than 10 s,
+        or a body slower than 16 KiB/s after its first 5 s (`request-timeout`,
+        408); an `Expect` other than `100-continue` (`http-417`); more than 32 KiB
+        or 100 header fields (`http-431`); a method or transfer coding it does not
+        implement (`http-501`); an HTTP version other than 1.0 and 1.1
+        (`http-505`); more connections, requests or bytes of request bodies at
+        once than its limits (`overloaded`, 503, with `Retry-After`).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        Retry-After:
+          description: Seconds to wait before retrying; with `overloaded` only.
+          required: false
+          schema:
+            type: string
+            pattern: '^[0-9]+$'
+      content:
+        application/problem+json:
+          schema:
+            allOf:
+              - $ref: '#/components/schemas/Problem'
+              - properties:
+                  type:
+                    enum:
+                      - urn:milstol:problem:request-timeout
+                      - urn:milstol:problem:http-417
+                      - urn:milstol:problem:http-431
+                      - urn:milstol:problem:http-501
+                      - urn:milstol:problem:http-505
+                      - urn:milstol:problem:overloaded
+                  status:
+                    enum: [408, 417, 431, 501, 503, 505]
+          examples:
+            request-timeout:
+              value:
+                detail: the request line and headers did not arrive within 10000 ms
+                status: 408
+                title: The request took too long to arrive
+                type: urn:milstol:problem:request-timeout
     Overloaded:
-      description: More than `--max-in-flight` requests are in progress; retry after `Retry-After` seconds. `/healthz` and `/readyz` are never shed.
+      description: More than `--max-in-flight` requests are queued or in progress, more than `--max-connections` connections are open, or more than `--max-body-bytes-in-flight` bytes of request bodies are held; retry after `Retry-After` seconds. `/healthz`, `/readyz` and `/metrics` are answered on the connection front's own thread and never wait behind other requests.
       headers:
         X-Request-Id:
           $ref: '#/components/headers/X-Request-Id'
@@ -3620,7 +3741,7 @@ components:
       required: [configuration, wing_area_ft2, takeoff_limits, landing_limits, aero_tables, propulsion]
       properties:
         name:
-          type: string
+          type: [string, 'null']
           description: A label, part of the content hash. Default `""`.
           maxLength: 200
           default: ''
@@ -3633,31 +3754,35 @@ components:
           description: S, wing reference area (ft²). Must be > 0.
           exclusiveMinimum: 0
         wing_span_ft:
-          type: number
+          type: [number, 'null']
           description: BW, wing span (ft); not used by the equations. Default 0.
           minimum: 0
           default: 0
         quarter_chord_height_ft:
-          type: number
+          type: [number, 'null']
           description: C4HT, height of the wing quarter chord above the ground (ft). Default 0.
           minimum: 0
           default: 0
         wing_incidence_deg:
-          type: number
+          type: [number, 'null']
           description: WINCD, wing incidence to the fuselage reference line (deg), -30 to 30. Default 0.
           minimum: -30
           maximum: 30
           default: 0
         flat_plate_drag_area_ft2:
-          type: number
+          type: [number, 'null']
           description: FBP, equivalent flat-plate drag area added to the table drag (ft²). Default 0.
           minimum: 0
           default: 0
         lift_dumpers:
-          $ref: '#/components/schemas/CoefficientIncrement'
+          oneOf:
+            - $ref: '#/components/schemas/CoefficientIncrement'
+            - type: 'null'
           description: DCLSP, DCDSP, the lift and drag coefficient increments of the lift dumpers (spoilers) deployed on the landing roll. Default 0, 0.
         engine_out_controls:
-          $ref: '#/components/schemas/CoefficientIncrement'
+          oneOf:
+            - $ref: '#/components/schemas/CoefficientIncrement'
+            - type: 'null'
           description: EODCL, EODCD, the lift and drag coefficient increments of the controls trimming an engine failure. Default 0, 0.
         takeoff_limits:
           $ref: '#/components/schemas/AlphaLimits'
@@ -3716,11 +3841,11 @@ components:
       additionalProperties: false
       properties:
         delta_cl:
-          type: number
+          type: [number, 'null']
           description: Lift coefficient increment. Default 0.
           default: 0
         delta_cd:
-          type: number
+          type: [number, 'null']
           description: Drag coefficient increment. Default 0.
           default: 0
     AlphaLimits:
@@ -3802,27 +3927,27 @@ components:
       required: [airspeed_kt, max_gross_thrust_lb, ram_drag_lb, idle_gross_thrust_lb]
       properties:
         engine_count:
-          type: number
+          type: [number, 'null']
           description: ENGNO, the number of engines, a whole number from 2 to 16. Default 4.
           minimum: 2
           maximum: 16
           multipleOf: 1
           default: 4
         scale:
-          type: number
+          type: [number, 'null']
           description: SCALE, the factor applied to every thrust table. Must be > 0. Default 1.
           exclusiveMinimum: 0
           default: 1
         thrust_incidence_deg:
-          type: number
+          type: [number, 'null']
           description: THID, thrust line incidence to the wing chord (deg), -90 to 90. Default 0.
           minimum: -90
           maximum: 90
           default: 0
         reverse_mode:
-          type: string
+          type: [string, 'null']
           description: 'NENG: which engines give reverse thrust on the landing roll: `none`, `all_engines`, or `engine_out_symmetric` (the failed engine and its opposite idle). Default `all_engines`.'
-          enum: [none, all_engines, engine_out_symmetric]
+          enum: [none, all_engines, engine_out_symmetric, null]
           default: all_engines
         airspeed_kt:
           type: array
@@ -3854,21 +3979,21 @@ components:
           minItems: 2
           maxItems: 256
         slot_thrust_lb:
-          type: array
+          type: [array, 'null']
           description: TSLT, slot (internally blown flap) thrust per engine (lb). Optional.
           items:
             type: number
           maxItems: 256
           default: []
         reverse_thrust_lb:
-          type: array
+          type: [array, 'null']
           description: TREV, reverse thrust per engine (lb, negative). Optional.
           items:
             type: number
           maxItems: 256
           default: []
         windmill_drag_lb:
-          type: array
+          type: [array, 'null']
           description: DWME, windmilling drag of a failed engine (lb). Optional.
           items:
             type: number
@@ -3932,12 +4057,12 @@ components:
       additionalProperties: false
       properties:
         day:
-          type: string
+          type: [string, 'null']
           description: 'IATM 0 `standard`, 1 `tropic`, 2 `polar`, 3 `hot`, 4 `cold`, 5 `temperature`. Default `standard`.'
-          enum: [standard, tropic, polar, hot, cold, temperature]
+          enum: [standard, tropic, polar, hot, cold, temperature, null]
           default: standard
         temperature_F:
-          type: number
+          type: [number, 'null']
           description: TEMF, the ambient temperature (°F), -100 to 160; required with, and only allowed with, `"day":"temperature"`.
           minimum: -100
           maximum: 160
@@ -3947,11 +4072,14 @@ components:
           properties:
             day:
               const: temperature
-        - description: A standard or MIL-STD-210A day, without temperature_F.
+            temperature_F:
+              type: number
+        - description: A standard or MIL-STD-210A day, without temperature_F (null is absent).
           properties:
             day:
-              enum: [standard, tropic, polar, hot, cold]
-            temperature_F: false
+              enum: [standard, tropic, polar, hot, cold, null]
+            temperature_F:
+              type: 'null'
     Conditions:
       type: object
       description: Namelist MAIN, one case.
@@ -3964,19 +4092,21 @@ components:
           exclusiveMinimum: 0
           maximum: 5000000
         runway_altitude_ft:
-          type: number
+          type: [number, 'null']
           description: HF, runway pressure altitude (ft), -5000 to 40000. Default 0.
           minimum: -5000
           maximum: 40000
           default: 0
         headwind_kt:
-          type: number
+          type: [number, 'null']
           description: VWK, headwind (knots equivalent airspeed; negative is a tailwind), -50 to 100. Default 0.
           minimum: -50
           maximum: 100
           default: 0
         atmosphere:
-          $ref: '#/components/schemas/Atmosphere'
+          oneOf:
+            - $ref: '#/components/schemas/Atmosphere'
+            - type: 'null'
           description: 'IATM, TEMF. Default `{"day":"standard"}`.'
     TakeoffRules:
       type: object
@@ -3985,30 +4115,30 @@ components:
       required: [vmcg_kt]
       properties:
         flap_deg:
-          type: number
+          type: [number, 'null']
           description: DFLP, takeoff flap deflection (deg), -90 to 90. Default 25.
           minimum: -90
           maximum: 90
           default: 25
         liftoff_speed_ratio:
-          type: number
+          type: [number, 'null']
           description: VSC, the liftoff speed as a ratio of VMCA (or of the stall speed when that is higher), > 0. Default 1.05.
           exclusiveMinimum: 0
           default: 1.05
         liftoff_load_factor_increment:
-          type: number
+          type: [number, 'null']
           description: DGLO, the normal load factor increment (g) available at liftoff, 0 to 5. Default 0.10.
           minimum: 0
           maximum: 5
           default: 0.1
         rolling_friction:
-          type: number
+          type: [number, 'null']
           description: RCOEF, the rolling friction coefficient, 0 to 1. Default 0.10.
           minimum: 0
           maximum: 1
           default: 0.1
         braking_friction:
-          type: number
+          type: [number, 'null']
           description: BCOEF, the braking friction coefficient, 0 to 1. Default 0.30.
           minimum: 0
           maximum: 1
@@ -4019,25 +4149,25 @@ components:
           exclusiveMinimum: 0
           maximum: 400
         vmca_kt:
-          type: number
+          type: [number, 'null']
           description: VMCAK, the minimum control speed in the air (kt), 0 to 400; 0 lets the stall speed govern the liftoff speed. Default 0.
           minimum: 0
           maximum: 400
           default: 0
         rotation_rate_dps:
-          type: number
+          type: [number, 'null']
           description: ROTATN, the pitch rate of the rotation (deg/s), > 0 and at most 60. Default 8.
           exclusiveMinimum: 0
           maximum: 60
           default: 8
         reaction_time_s:
-          type: number
+          type: [number, 'null']
           description: TIMR, the pilot's reaction time after the engine failure before the abort begins (s), 0 to 60. Default 1.
           minimum: 0
           maximum: 60
           default: 1
         braking_delay_s:
-          type: number
+          type: [number, 'null']
           description: TIMB, the time from the end of the reaction time to full braking (s), 0 to 60. Default 2.
           minimum: 0
           maximum: 60
@@ -4048,91 +4178,91 @@ components:
       additionalProperties: false
       properties:
         flap_deg:
-          type: number
+          type: [number, 'null']
           description: DFLP, landing flap deflection (deg), -90 to 90. Default 60.
           minimum: -90
           maximum: 90
           default: 60
         obstacle_height_ft:
-          type: number
+          type: [number, 'null']
           description: HFOB, the obstacle height (ft), > 0 and at most 2000. Default 50.
           exclusiveMinimum: 0
           maximum: 2000
           default: 50
         rotation_rate_dps:
-          type: number
+          type: [number, 'null']
           description: ROTATN, the nose-down pitch rate after touchdown (deg/s), > 0 and at most 60. Default 8.
           exclusiveMinimum: 0
           maximum: 60
           default: 8
         brake_delay_s:
-          type: number
+          type: [number, 'null']
           description: TBRK, the time from nosewheel contact to braking (s), 0 to 60. Default 2.
           minimum: 0
           maximum: 60
           default: 2
         dumper_delay_s:
-          type: number
+          type: [number, 'null']
           description: TSP, the time from nosewheel contact to lift dumper deployment (s), 0 to 60. Default 2.
           minimum: 0
           maximum: 60
           default: 2
         reverse_delay_s:
-          type: number
+          type: [number, 'null']
           description: TREV, the time from nosewheel contact to reverse thrust (s), 0 to 60. Default 2.
           minimum: 0
           maximum: 60
           default: 2
         approach_speed_ratio:
-          type: number
+          type: [number, 'null']
           description: APR, the approach speed as a ratio of the stall speed, > 0 and at most 5 (raised when the limits require it). Default 1.10.
           exclusiveMinimum: 0
           maximum: 5
           default: 1.1
         obstacle_load_factor_increment:
-          type: number
+          type: [number, 'null']
           description: DGTH, the normal load factor increment (g) available at the obstacle, 0 to 5. Default 0.30.
           minimum: 0
           maximum: 5
           default: 0.3
         touchdown_load_factor_increment:
-          type: number
+          type: [number, 'null']
           description: DGTD, the normal load factor increment (g) available at touchdown, 0 to 5. Default 0.15.
           minimum: 0
           maximum: 5
           default: 0.15
         rolling_friction:
-          type: number
+          type: [number, 'null']
           description: RCOEF, the rolling friction coefficient, 0 to 1. Default 0.10.
           minimum: 0
           maximum: 1
           default: 0.1
         braking_friction:
-          type: number
+          type: [number, 'null']
           description: BCOEF, the braking friction coefficient, 0 to 1. Default 0.30.
           minimum: 0
           maximum: 1
           default: 0.3
         glide_slope_deg:
-          type: number
+          type: [number, 'null']
           description: GAMMA, the approach flight path angle (deg), < 0 and at least -45. Default -7.5. Made shallower when it would exceed the sink rate limit.
           minimum: -45
           exclusiveMaximum: 0
           default: -7.5
         max_sink_rate_fps:
-          type: number
+          type: [number, 'null']
           description: RS, the largest rate of sink at touchdown (ft/s), > 0 and at most 100. Default 10.
           exclusiveMinimum: 0
           maximum: 100
           default: 10
         vmcg_kt:
-          type: number
+          type: [number, 'null']
           description: VMCGK, the minimum control speed on the ground (kt), 0 to 400. Default 0.
           minimum: 0
           maximum: 400
           default: 0
         vmca_kt:
-          type: number
+          type: [number, 'null']
           description: VMCAK, the minimum control speed in the air (kt), 0 to 400; the approach speed is not below it. Default 0.
           minimum: 0
           maximum: 400
@@ -4143,7 +4273,7 @@ components:
       additionalProperties: false
       properties:
         history:
-          type: string
+          type: [string, 'null']
           description: |
             `none`: no history. `conditions`: every condition the 1973 program
             printed (report Tables 4-8, 4-9). `all`: those and every integration
@@ -4151,7 +4281,7 @@ components:
           enum: [none, conditions, all]
           default: none
         history_interval_s:
-          type: number
+          type: [number, 'null']
           description: With `all`, keep an integration step only when it is at least this many seconds after the last one kept in its segment (the first step of each segment is always kept), 0 to 100. Default 0 (every step).
           minimum: 0
           maximum: 100
@@ -4163,78 +4293,122 @@ components:
       required: [conditions, rules]
       properties:
         aircraft:
-          $ref: '#/components/schemas/AircraftDefinition'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftDefinition'
+            - type: 'null'
           description: The aircraft inline; it is stored as if posted to /v1/aircraft.
         aircraft_id:
-          $ref: '#/components/schemas/AircraftIdString'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftIdString'
+            - type: 'null'
           description: The id of a stored or built-in aircraft.
         conditions:
           $ref: '#/components/schemas/Conditions'
         rules:
           $ref: '#/components/schemas/TakeoffRules'
         options:
-          $ref: '#/components/schemas/HistoryOptions'
+          oneOf:
+            - $ref: '#/components/schemas/HistoryOptions'
+            - type: 'null'
         accuracy:
-          $ref: '#/components/schemas/Accuracy'
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
       oneOf:
         - required: [aircraft]
+          properties:
+            aircraft:
+              not: {type: 'null'}
         - required: [aircraft_id]
+          properties:
+            aircraft_id:
+              not: {type: 'null'}
     TakeoffByIdRequest:
       type: object
       additionalProperties: false
       required: [conditions, rules]
       properties:
         aircraft_id:
-          $ref: '#/components/schemas/AircraftIdString'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftIdString'
+            - type: 'null'
           description: Optional; must equal the id in the path.
         conditions:
           $ref: '#/components/schemas/Conditions'
         rules:
           $ref: '#/components/schemas/TakeoffRules'
         options:
-          $ref: '#/components/schemas/HistoryOptions'
+          oneOf:
+            - $ref: '#/components/schemas/HistoryOptions'
+            - type: 'null'
         accuracy:
-          $ref: '#/components/schemas/Accuracy'
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
     LandingRequest:
       type: object
       additionalProperties: false
       required: [conditions]
       properties:
         aircraft:
-          $ref: '#/components/schemas/AircraftDefinition'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftDefinition'
+            - type: 'null'
           description: The aircraft inline; it is stored as if posted to /v1/aircraft.
         aircraft_id:
-          $ref: '#/components/schemas/AircraftIdString'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftIdString'
+            - type: 'null'
           description: The id of a stored or built-in aircraft.
         conditions:
           $ref: '#/components/schemas/Conditions'
         rules:
-          $ref: '#/components/schemas/LandingRules'
+          oneOf:
+            - $ref: '#/components/schemas/LandingRules'
+            - type: 'null'
           description: 'Default: every landing rule at its default.'
         options:
-          $ref: '#/components/schemas/HistoryOptions'
+          oneOf:
+            - $ref: '#/components/schemas/HistoryOptions'
+            - type: 'null'
         accuracy:
-          $ref: '#/components/schemas/Accuracy'
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
       oneOf:
         - required: [aircraft]
+          properties:
+            aircraft:
+              not: {type: 'null'}
         - required: [aircraft_id]
+          properties:
+            aircraft_id:
+              not: {type: 'null'}
     LandingByIdRequest:
       type: object
       additionalProperties: false
       required: [conditions]
       properties:
         aircraft_id:
-          $ref: '#/components/schemas/AircraftIdString'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftIdString'
+            - type: 'null'
           description: Optional; must equal the id in the path.
         conditions:
           $ref: '#/components/schemas/Conditions'
         rules:
-          $ref: '#/components/schemas/LandingRules'
+          oneOf:
+            - $ref: '#/components/schemas/LandingRules'
+            - type: 'null'
           description: 'Default: every landing rule at its default.'
         options:
-          $ref: '#/components/schemas/HistoryOptions'
+          oneOf:
+            - $ref: '#/components/schemas/HistoryOptions'
+            - type: 'null'
         accuracy:
-          $ref: '#/components/schemas/Accuracy'
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
     WeightsAxis:
       type: array
       description: WTL, gross weights (lb), each > 0 and at most 5,000,000.
@@ -4278,34 +4452,62 @@ components:
       required: [weights_lb]
       properties:
         aircraft:
-          $ref: '#/components/schemas/AircraftDefinition'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftDefinition'
+            - type: 'null'
           description: The aircraft inline; it is stored as if posted to /v1/aircraft.
         aircraft_id:
-          $ref: '#/components/schemas/AircraftIdString'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftIdString'
+            - type: 'null'
           description: The id of a stored or built-in aircraft.
         weights_lb:
           $ref: '#/components/schemas/WeightsAxis'
         runway_altitudes_ft:
-          $ref: '#/components/schemas/AltitudesAxis'
+          oneOf:
+            - $ref: '#/components/schemas/AltitudesAxis'
+            - type: 'null'
         headwinds_kt:
-          $ref: '#/components/schemas/HeadwindsAxis'
+          oneOf:
+            - $ref: '#/components/schemas/HeadwindsAxis'
+            - type: 'null'
         atmospheres:
-          $ref: '#/components/schemas/AtmospheresAxis'
+          oneOf:
+            - $ref: '#/components/schemas/AtmospheresAxis'
+            - type: 'null'
         takeoff_rules:
-          $ref: '#/components/schemas/TakeoffRules'
+          oneOf:
+            - $ref: '#/components/schemas/TakeoffRules'
+            - type: 'null'
           description: Solve a takeoff for every case with these rules.
         landing_rules:
-          $ref: '#/components/schemas/LandingRules'
+          oneOf:
+            - $ref: '#/components/schemas/LandingRules'
+            - type: 'null'
           description: Solve a landing for every case with these rules.
         accuracy:
-          $ref: '#/components/schemas/Accuracy'
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
       allOf:
         - oneOf:
             - required: [aircraft]
+              properties:
+                aircraft:
+                  not: {type: 'null'}
             - required: [aircraft_id]
+              properties:
+                aircraft_id:
+                  not: {type: 'null'}
         - anyOf:
             - required: [takeoff_rules]
+              properties:
+                takeoff_rules:
+                  not: {type: 'null'}
             - required: [landing_rules]
+              properties:
+                landing_rules:
+                  not: {type: 'null'}
     MatrixByIdRequest:
       type: object
       description: As MatrixRequest, with the aircraft named by the path.
@@ -4313,27 +4515,47 @@ components:
       required: [weights_lb]
       properties:
         aircraft_id:
-          $ref: '#/components/schemas/AircraftIdString'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftIdString'
+            - type: 'null'
           description: Optional; must equal the id in the path.
         weights_lb:
           $ref: '#/components/schemas/WeightsAxis'
         runway_altitudes_ft:
-          $ref: '#/components/schemas/AltitudesAxis'
+          oneOf:
+            - $ref: '#/components/schemas/AltitudesAxis'
+            - type: 'null'
         headwinds_kt:
-          $ref: '#/components/schemas/HeadwindsAxis'
+          oneOf:
+            - $ref: '#/components/schemas/HeadwindsAxis'
+            - type: 'null'
         atmospheres:
-          $ref: '#/components/schemas/AtmospheresAxis'
+          oneOf:
+            - $ref: '#/components/schemas/AtmospheresAxis'
+            - type: 'null'
         takeoff_rules:
-          $ref: '#/components/schemas/TakeoffRules'
+          oneOf:
+            - $ref: '#/components/schemas/TakeoffRules'
+            - type: 'null'
           description: Solve a takeoff for every case with these rules.
         landing_rules:
-          $ref: '#/components/schemas/LandingRules'
+          oneOf:
+            - $ref: '#/components/schemas/LandingRules'
+            - type: 'null'
           description: Solve a landing for every case with these rules.
         accuracy:
-          $ref: '#/components/schemas/Accuracy'
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
       anyOf:
         - required: [takeoff_rules]
+          properties:
+            takeoff_rules:
+              not: {type: 'null'}
         - required: [landing_rules]
+          properties:
+            landing_rules:
+              not: {type: 'null'}
 
     Accuracy:
       type: object
@@ -4349,12 +4571,12 @@ components:
       additionalProperties: false
       properties:
         mode:
-          type: string
+          type: [string, 'null']
           description: '`faithful` or `converged`. Default `faithful`.'
-          enum: [faithful, converged]
+          enum: [faithful, converged, null]
           default: faithful
         tolerance:
-          type: number
+          type: [number, 'null']
           description: The relative local error allowed per integration step, 1e-12 to 1e-3; only with `"mode":"converged"`. Default 1e-8.
           minimum: 1.0e-12
           maximum: 0.001
@@ -4376,11 +4598,17 @@ components:
       additionalProperties: false
       properties:
         runway_altitude_ft:
-          $ref: '#/components/schemas/Conditions/properties/runway_altitude_ft'
+          oneOf:
+            - $ref: '#/components/schemas/Conditions/properties/runway_altitude_ft'
+            - type: 'null'
         headwind_kt:
-          $ref: '#/components/schemas/Conditions/properties/headwind_kt'
+          oneOf:
+            - $ref: '#/components/schemas/Conditions/properties/headwind_kt'
+            - type: 'null'
         atmosphere:
-          $ref: '#/components/schemas/Atmosphere'
+          oneOf:
+            - $ref: '#/components/schemas/Atmosphere'
+            - type: 'null'
           description: 'IATM, TEMF. Default `{"day":"standard"}`.'
     RunwayLengthAvailable:
       type: number
@@ -4415,10 +4643,14 @@ components:
       required: [conditions, rules, runway_length_available_ft, min_weight_lb, max_weight_lb]
       properties:
         aircraft:
-          $ref: '#/components/schemas/AircraftDefinition'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftDefinition'
+            - type: 'null'
           description: The aircraft inline; it is stored as if posted to /v1/aircraft.
         aircraft_id:
-          $ref: '#/components/schemas/AircraftIdString'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftIdString'
+            - type: 'null'
           description: The id of a stored or built-in aircraft.
         conditions:
           $ref: '#/components/schemas/SiteConditions'
@@ -4431,17 +4663,31 @@ components:
         max_weight_lb:
           $ref: '#/components/schemas/MaxWeight'
         weight_tolerance_lb:
-          $ref: '#/components/schemas/WeightTolerance'
+          oneOf:
+            - $ref: '#/components/schemas/WeightTolerance'
+            - type: 'null'
         min_climb_rate_fpm:
-          $ref: '#/components/schemas/MinClimbRate'
+          oneOf:
+            - $ref: '#/components/schemas/MinClimbRate'
+            - type: 'null'
         accuracy:
-          $ref: '#/components/schemas/Accuracy'
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
         options:
-          $ref: '#/components/schemas/HistoryOptions'
+          oneOf:
+            - $ref: '#/components/schemas/HistoryOptions'
+            - type: 'null'
           description: The history of the takeoff at the weight found.
       oneOf:
         - required: [aircraft]
+          properties:
+            aircraft:
+              not: {type: 'null'}
         - required: [aircraft_id]
+          properties:
+            aircraft_id:
+              not: {type: 'null'}
     TakeoffWeightLimitByIdRequest:
       type: object
       description: As TakeoffWeightLimitRequest, with the aircraft named by the path.
@@ -4449,7 +4695,9 @@ components:
       required: [conditions, rules, runway_length_available_ft, min_weight_lb, max_weight_lb]
       properties:
         aircraft_id:
-          $ref: '#/components/schemas/AircraftIdString'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftIdString'
+            - type: 'null'
           description: Optional; must equal the id in the path.
         conditions:
           $ref: '#/components/schemas/SiteConditions'
@@ -4462,13 +4710,21 @@ components:
         max_weight_lb:
           $ref: '#/components/schemas/MaxWeight'
         weight_tolerance_lb:
-          $ref: '#/components/schemas/WeightTolerance'
+          oneOf:
+            - $ref: '#/components/schemas/WeightTolerance'
+            - type: 'null'
         min_climb_rate_fpm:
-          $ref: '#/components/schemas/MinClimbRate'
+          oneOf:
+            - $ref: '#/components/schemas/MinClimbRate'
+            - type: 'null'
         accuracy:
-          $ref: '#/components/schemas/Accuracy'
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
         options:
-          $ref: '#/components/schemas/HistoryOptions'
+          oneOf:
+            - $ref: '#/components/schemas/HistoryOptions'
+            - type: 'null'
           description: The history of the takeoff at the weight found.
     LandingWeightLimitRequest:
       type: object
@@ -4477,15 +4733,21 @@ components:
       required: [conditions, landing_distance_available_ft, min_weight_lb, max_weight_lb]
       properties:
         aircraft:
-          $ref: '#/components/schemas/AircraftDefinition'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftDefinition'
+            - type: 'null'
           description: The aircraft inline; it is stored as if posted to /v1/aircraft.
         aircraft_id:
-          $ref: '#/components/schemas/AircraftIdString'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftIdString'
+            - type: 'null'
           description: The id of a stored or built-in aircraft.
         conditions:
           $ref: '#/components/schemas/SiteConditions'
         rules:
-          $ref: '#/components/schemas/LandingRules'
+          oneOf:
+            - $ref: '#/components/schemas/LandingRules'
+            - type: 'null'
           description: 'Default: every landing rule at its default.'
         landing_distance_available_ft:
           $ref: '#/components/schemas/LandingDistanceAvailable'
@@ -4494,15 +4756,27 @@ components:
         max_weight_lb:
           $ref: '#/components/schemas/MaxWeight'
         weight_tolerance_lb:
-          $ref: '#/components/schemas/WeightTolerance'
+          oneOf:
+            - $ref: '#/components/schemas/WeightTolerance'
+            - type: 'null'
         accuracy:
-          $ref: '#/components/schemas/Accuracy'
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
         options:
-          $ref: '#/components/schemas/HistoryOptions'
+          oneOf:
+            - $ref: '#/components/schemas/HistoryOptions'
+            - type: 'null'
           description: The history of the landing at the weight found.
       oneOf:
         - required: [aircraft]
+          properties:
+            aircraft:
+              not: {type: 'null'}
         - required: [aircraft_id]
+          properties:
+            aircraft_id:
+              not: {type: 'null'}
     LandingWeightLimitByIdRequest:
       type: object
       description: As LandingWeightLimitRequest, with the aircraft named by the path.
@@ -4510,12 +4784,16 @@ components:
       required: [conditions, landing_distance_available_ft, min_weight_lb, max_weight_lb]
       properties:
         aircraft_id:
-          $ref: '#/components/schemas/AircraftIdString'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftIdString'
+            - type: 'null'
           description: Optional; must equal the id in the path.
         conditions:
           $ref: '#/components/schemas/SiteConditions'
         rules:
-          $ref: '#/components/schemas/LandingRules'
+          oneOf:
+            - $ref: '#/components/schemas/LandingRules'
+            - type: 'null'
           description: 'Default: every landing rule at its default.'
         landing_distance_available_ft:
           $ref: '#/components/schemas/LandingDistanceAvailable'
@@ -4524,11 +4802,17 @@ components:
         max_weight_lb:
           $ref: '#/components/schemas/MaxWeight'
         weight_tolerance_lb:
-          $ref: '#/components/schemas/WeightTolerance'
+          oneOf:
+            - $ref: '#/components/schemas/WeightTolerance'
+            - type: 'null'
         accuracy:
-          $ref: '#/components/schemas/Accuracy'
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
         options:
-          $ref: '#/components/schemas/HistoryOptions'
+          oneOf:
+            - $ref: '#/components/schemas/HistoryOptions'
+            - type: 'null'
           description: The history of the landing at the weight found.
     SensitivitySteps:
       type: object
@@ -4536,22 +4820,22 @@ components:
       additionalProperties: false
       properties:
         weight_lb:
-          type: number
+          type: [number, 'null']
           description: The weight step (lb). Default 1000.
           exclusiveMinimum: 0
           default: 1000
         runway_altitude_ft:
-          type: number
+          type: [number, 'null']
           description: The runway altitude step (ft). Default 500.
           exclusiveMinimum: 0
           default: 500
         temperature_F:
-          type: number
+          type: [number, 'null']
           description: The temperature step (°F) about the day's temperature at the runway altitude. Default 5.
           exclusiveMinimum: 0
           default: 5
         headwind_kt:
-          type: number
+          type: [number, 'null']
           description: The headwind step (kt). Default 2.
           exclusiveMinimum: 0
           default: 2
@@ -4562,22 +4846,36 @@ components:
       required: [conditions, rules]
       properties:
         aircraft:
-          $ref: '#/components/schemas/AircraftDefinition'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftDefinition'
+            - type: 'null'
           description: The aircraft inline; it is stored as if posted to /v1/aircraft.
         aircraft_id:
-          $ref: '#/components/schemas/AircraftIdString'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftIdString'
+            - type: 'null'
           description: The id of a stored or built-in aircraft.
         conditions:
           $ref: '#/components/schemas/Conditions'
         rules:
           $ref: '#/components/schemas/TakeoffRules'
         steps:
-          $ref: '#/components/schemas/SensitivitySteps'
+          oneOf:
+            - $ref: '#/components/schemas/SensitivitySteps'
+            - type: 'null'
         accuracy:
-          $ref: '#/components/schemas/Accuracy'
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
       oneOf:
         - required: [aircraft]
+          properties:
+            aircraft:
+              not: {type: 'null'}
         - required: [aircraft_id]
+          properties:
+            aircraft_id:
+              not: {type: 'null'}
     TakeoffSensitivitiesByIdRequest:
       type: object
       description: As TakeoffSensitivitiesRequest, with the aircraft named by the path.
@@ -4585,16 +4883,22 @@ components:
       required: [conditions, rules]
       properties:
         aircraft_id:
-          $ref: '#/components/schemas/AircraftIdString'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftIdString'
+            - type: 'null'
           description: Optional; must equal the id in the path.
         conditions:
           $ref: '#/components/schemas/Conditions'
         rules:
           $ref: '#/components/schemas/TakeoffRules'
         steps:
-          $ref: '#/components/schemas/SensitivitySteps'
+          oneOf:
+            - $ref: '#/components/schemas/SensitivitySteps'
+            - type: 'null'
         accuracy:
-          $ref: '#/components/schemas/Accuracy'
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
     LandingSensitivitiesRequest:
       type: object
       description: As LandingRequest (without `options`), with `steps` and `accuracy`.
@@ -4602,23 +4906,39 @@ components:
       required: [conditions]
       properties:
         aircraft:
-          $ref: '#/components/schemas/AircraftDefinition'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftDefinition'
+            - type: 'null'
           description: The aircraft inline; it is stored as if posted to /v1/aircraft.
         aircraft_id:
-          $ref: '#/components/schemas/AircraftIdString'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftIdString'
+            - type: 'null'
           description: The id of a stored or built-in aircraft.
         conditions:
           $ref: '#/components/schemas/Conditions'
         rules:
-          $ref: '#/components/schemas/LandingRules'
+          oneOf:
+            - $ref: '#/components/schemas/LandingRules'
+            - type: 'null'
           description: 'Default: every landing rule at its default.'
         steps:
-          $ref: '#/components/schemas/SensitivitySteps'
+          oneOf:
+            - $ref: '#/components/schemas/SensitivitySteps'
+            - type: 'null'
         accuracy:
-          $ref: '#/components/schemas/Accuracy'
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
       oneOf:
         - required: [aircraft]
+          properties:
+            aircraft:
+              not: {type: 'null'}
         - required: [aircraft_id]
+          properties:
+            aircraft_id:
+              not: {type: 'null'}
     LandingSensitivitiesByIdRequest:
       type: object
       description: As LandingSensitivitiesRequest, with the aircraft named by the path.
@@ -4626,17 +4946,25 @@ components:
       required: [conditions]
       properties:
         aircraft_id:
-          $ref: '#/components/schemas/AircraftIdString'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftIdString'
+            - type: 'null'
           description: Optional; must equal the id in the path.
         conditions:
           $ref: '#/components/schemas/Conditions'
         rules:
-          $ref: '#/components/schemas/LandingRules'
+          oneOf:
+            - $ref: '#/components/schemas/LandingRules'
+            - type: 'null'
           description: 'Default: every landing rule at its default.'
         steps:
-          $ref: '#/components/schemas/SensitivitySteps'
+          oneOf:
+            - $ref: '#/components/schemas/SensitivitySteps'
+            - type: 'null'
         accuracy:
-          $ref: '#/components/schemas/Accuracy'
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
     ChartsRequest:
       type: object
       description: |
@@ -4648,51 +4976,87 @@ components:
       required: [weights_lb]
       properties:
         aircraft:
-          $ref: '#/components/schemas/AircraftDefinition'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftDefinition'
+            - type: 'null'
           description: The aircraft inline; it is stored as if posted to /v1/aircraft.
         aircraft_id:
-          $ref: '#/components/schemas/AircraftIdString'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftIdString'
+            - type: 'null'
           description: The id of a stored or built-in aircraft.
         weights_lb:
           $ref: '#/components/schemas/WeightsAxis'
           description: The weights of every curve's points (lb), in this order.
         runway_altitudes_ft:
-          $ref: '#/components/schemas/AltitudesAxis'
+          oneOf:
+            - $ref: '#/components/schemas/AltitudesAxis'
+            - type: 'null'
         atmospheres:
-          $ref: '#/components/schemas/AtmospheresAxis'
+          oneOf:
+            - $ref: '#/components/schemas/AtmospheresAxis'
+            - type: 'null'
           description: 'The temperatures of the chart: a curve per runway altitude x atmosphere. Default `[{"day":"standard"}]`.'
         headwind_kt:
-          $ref: '#/components/schemas/Conditions/properties/headwind_kt'
+          oneOf:
+            - $ref: '#/components/schemas/Conditions/properties/headwind_kt'
+            - type: 'null'
         takeoff_rules:
-          $ref: '#/components/schemas/TakeoffRules'
+          oneOf:
+            - $ref: '#/components/schemas/TakeoffRules'
+            - type: 'null'
           description: Chart the takeoff with these rules.
         landing_rules:
-          $ref: '#/components/schemas/LandingRules'
+          oneOf:
+            - $ref: '#/components/schemas/LandingRules'
+            - type: 'null'
           description: Chart the landing with these rules.
         runway_length_available_ft:
-          $ref: '#/components/schemas/RunwayLengthAvailable'
+          oneOf:
+            - $ref: '#/components/schemas/RunwayLengthAvailable'
+            - type: 'null'
           description: The runway available (ft), > 0; gives every curve its takeoff weight limit. Needs `takeoff_rules`, `min_weight_lb` and `max_weight_lb`.
         landing_distance_available_ft:
-          $ref: '#/components/schemas/LandingDistanceAvailable'
+          oneOf:
+            - $ref: '#/components/schemas/LandingDistanceAvailable'
+            - type: 'null'
           description: The landing distance available (ft), > 0; gives every curve its landing weight limit. Needs `landing_rules`, `min_weight_lb` and `max_weight_lb`.
         min_weight_lb:
-          $ref: '#/components/schemas/MinWeight'
+          oneOf:
+            - $ref: '#/components/schemas/MinWeight'
+            - type: 'null'
           description: The lightest weight the weight limits search (lb); only with a distance available.
         max_weight_lb:
-          $ref: '#/components/schemas/MaxWeight'
+          oneOf:
+            - $ref: '#/components/schemas/MaxWeight'
+            - type: 'null'
           description: The heaviest weight the weight limits search (lb), > `min_weight_lb`; only with a distance available.
         accuracy:
-          $ref: '#/components/schemas/Accuracy'
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
       dependentRequired:
         runway_length_available_ft: [takeoff_rules, min_weight_lb, max_weight_lb]
         landing_distance_available_ft: [landing_rules, min_weight_lb, max_weight_lb]
       allOf:
         - oneOf:
             - required: [aircraft]
+              properties:
+                aircraft:
+                  not: {type: 'null'}
             - required: [aircraft_id]
+              properties:
+                aircraft_id:
+                  not: {type: 'null'}
         - anyOf:
             - required: [takeoff_rules]
+              properties:
+                takeoff_rules:
+                  not: {type: 'null'}
             - required: [landing_rules]
+              properties:
+                landing_rules:
+                  not: {type: 'null'}
         - description: The weight range only with a distance available.
           anyOf:
             - required: [runway_length_available_ft]
@@ -4707,45 +5071,73 @@ components:
       required: [weights_lb]
       properties:
         aircraft_id:
-          $ref: '#/components/schemas/AircraftIdString'
+          oneOf:
+            - $ref: '#/components/schemas/AircraftIdString'
+            - type: 'null'
           description: Optional; must equal the id in the path.
         weights_lb:
           $ref: '#/components/schemas/WeightsAxis'
           description: The weights of every curve's points (lb), in this order.
         runway_altitudes_ft:
-          $ref: '#/components/schemas/AltitudesAxis'
+          oneOf:
+            - $ref: '#/components/schemas/AltitudesAxis'
+            - type: 'null'
         atmospheres:
-          $ref: '#/components/schemas/AtmospheresAxis'
+          oneOf:
+            - $ref: '#/components/schemas/AtmospheresAxis'
+            - type: 'null'
           description: 'The temperatures of the chart: a curve per runway altitude x atmosphere. Default `[{"day":"standard"}]`.'
         headwind_kt:
-          $ref: '#/components/schemas/Conditions/properties/headwind_kt'
+          oneOf:
+            - $ref: '#/components/schemas/Conditions/properties/headwind_kt'
+            - type: 'null'
         takeoff_rules:
-          $ref: '#/components/schemas/TakeoffRules'
+          oneOf:
+            - $ref: '#/components/schemas/TakeoffRules'
+            - type: 'null'
           description: Chart the takeoff with these rules.
         landing_rules:
-          $ref: '#/components/schemas/LandingRules'
+          oneOf:
+            - $ref: '#/components/schemas/LandingRules'
+            - type: 'null'
           description: Chart the landing with these rules.
         runway_length_available_ft:
-          $ref: '#/components/schemas/RunwayLengthAvailable'
+          oneOf:
+            - $ref: '#/components/schemas/RunwayLengthAvailable'
+            - type: 'null'
           description: The runway available (ft), > 0; gives every curve its takeoff weight limit. Needs `takeoff_rules`, `min_weight_lb` and `max_weight_lb`.
         landing_distance_available_ft:
-          $ref: '#/components/schemas/LandingDistanceAvailable'
+          oneOf:
+            - $ref: '#/components/schemas/LandingDistanceAvailable'
+            - type: 'null'
           description: The landing distance available (ft), > 0; gives every curve its landing weight limit. Needs `landing_rules`, `min_weight_lb` and `max_weight_lb`.
         min_weight_lb:
-          $ref: '#/components/schemas/MinWeight'
+          oneOf:
+            - $ref: '#/components/schemas/MinWeight'
+            - type: 'null'
           description: The lightest weight the weight limits search (lb); only with a distance available.
         max_weight_lb:
-          $ref: '#/components/schemas/MaxWeight'
+          oneOf:
+            - $ref: '#/components/schemas/MaxWeight'
+            - type: 'null'
           description: The heaviest weight the weight limits search (lb), > `min_weight_lb`; only with a distance available.
         accuracy:
-          $ref: '#/components/schemas/Accuracy'
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
       dependentRequired:
         runway_length_available_ft: [takeoff_rules, min_weight_lb, max_weight_lb]
         landing_distance_available_ft: [landing_rules, min_weight_lb, max_weight_lb]
       allOf:
         - anyOf:
             - required: [takeoff_rules]
+              properties:
+                takeoff_rules:
+                  not: {type: 'null'}
             - required: [landing_rules]
+              properties:
+                landing_rules:
+                  not: {type: 'null'}
         - description: The weight range only with a distance available.
           anyOf:
             - required: [runway_length_available_ft]
@@ -4957,37 +5349,37 @@ components:
           type: boolean
           description: True for `balanced` and `balanced_at_vmcg`.
         v1_kt:
-          type: number
+          type: [number, 'null']
           description: V1, the engine failure speed (kt, true airspeed).
         vr_kt:
-          type: number
+          type: [number, 'null']
           description: VR, the rotation speed (kt).
         vlof_kt:
-          type: number
+          type: [number, 'null']
           description: VLOF (VLO), the liftoff speed (kt).
         vstall_kt:
-          type: number
+          type: [number, 'null']
           description: VSTALL, the stall speed at the takeoff flap (kt).
         vmcg_kt:
-          type: number
+          type: [number, 'null']
           description: VMCG, the minimum control speed on the ground used (kt).
         vmca_kt:
-          type: number
+          type: [number, 'null']
           description: VMCA, the minimum control speed in the air used (kt).
         balanced_field_length_ft:
-          type: number
+          type: [number, 'null']
           description: The balanced field length (ft), the larger of the continued and aborted distances.
         continued_distance_ft:
-          type: number
+          type: [number, 'null']
           description: V=0 to liftoff with an engine failed at V1 (ft).
         continued_time_s:
-          type: number
+          type: [number, 'null']
           description: Its time (s).
         aborted_distance_ft:
-          type: number
+          type: [number, 'null']
           description: V=0 to V1, then to a stop (ft).
         aborted_time_s:
-          type: number
+          type: [number, 'null']
           description: Its time (s).
         segments:
           type: object
@@ -5003,28 +5395,28 @@ components:
             - stop_from_v1_s
           properties:
             ground_run_to_v1_ft:
-              type: number
+              type: [number, 'null']
               description: SEG1, V=0 to V1, all engines (ft).
             ground_run_to_v1_s:
-              type: number
+              type: [number, 'null']
               description: TIME1 (s).
             v1_to_vr_ft:
-              type: number
+              type: [number, 'null']
               description: SEG3, V1 to VR, engine out (ft).
             v1_to_vr_s:
-              type: number
+              type: [number, 'null']
               description: TIME3 (s).
             rotation_ft:
-              type: number
+              type: [number, 'null']
               description: SEG2, VR to liftoff, rotating (ft).
             rotation_s:
-              type: number
+              type: [number, 'null']
               description: TIME2 (s).
             stop_from_v1_ft:
-              type: number
+              type: [number, 'null']
               description: 'SEG5, V1 to a stop: reaction time, braking delay, braking (ft).'
             stop_from_v1_s:
-              type: number
+              type: [number, 'null']
               description: TIME5 (s).
         balance_iterations:
           type: integer
@@ -5036,23 +5428,23 @@ components:
           required: [alpha_deg, cl, cd, speed_factor, speed_reference, climb_rate_available_fpm]
           properties:
             alpha_deg:
-              type: number
+              type: [number, 'null']
               description: Angle of attack at liftoff (deg).
             cl:
-              type: number
+              type: [number, 'null']
               description: Lift coefficient at liftoff.
             cd:
-              type: number
+              type: [number, 'null']
               description: Drag coefficient at liftoff.
             speed_factor:
-              type: number
+              type: [number, 'null']
               description: VLOF over the reference speed (VSC, raised when the liftoff alpha would touch the ground).
             speed_reference:
               type: string
               description: 'ILOF: the speed VLOF is a multiple of, `vmca` or `vstall` (the higher governs).'
               enum: [vmca, vstall]
             climb_rate_available_fpm:
-              type: number
+              type: [number, 'null']
               description: Rate of climb available at liftoff with one engine out (ft/min).
         stall_iterations:
           type: integer
@@ -5105,16 +5497,16 @@ components:
             - integration_limit
             - deadline_exceeded
         approach_speed_kt:
-          type: number
+          type: [number, 'null']
           description: VAPF, the approach speed (kt, true airspeed).
         stall_speed_kt:
-          type: number
+          type: [number, 'null']
           description: VSF, the stall speed at the landing flap (kt).
         approach_speed_factor:
-          type: number
+          type: [number, 'null']
           description: APV, the approach speed over the stall speed (APR, raised when the limits require it).
         glide_slope_deg:
-          type: number
+          type: [number, 'null']
           description: GAMMA flown (deg); shallower than asked when the sink rate limit RS required it (warning GAMMA_RESET).
         touchdown:
           type: object
@@ -5122,19 +5514,19 @@ components:
           required: [alpha_deg, theta_deg, sink_rate_fpm, throttle, climb_rate_available_fpm]
           properties:
             alpha_deg:
-              type: number
+              type: [number, 'null']
               description: Angle of attack at touchdown (deg).
             theta_deg:
-              type: number
+              type: [number, 'null']
               description: Pitch attitude at touchdown (deg).
             sink_rate_fpm:
-              type: number
+              type: [number, 'null']
               description: Rate of climb at touchdown (ft/min; negative, descending).
             throttle:
-              type: number
+              type: [number, 'null']
               description: Throttle setting on the approach, a ratio of maximum thrust.
             climb_rate_available_fpm:
-              type: number
+              type: [number, 'null']
               description: Rate of climb available at touchdown with one engine out (ft/min).
         obstacle:
           type: object
@@ -5142,28 +5534,28 @@ components:
           required: [alpha_deg, climb_rate_available_fpm]
           properties:
             alpha_deg:
-              type: number
+              type: [number, 'null']
               description: Angle of attack at the obstacle (deg).
             climb_rate_available_fpm:
-              type: number
+              type: [number, 'null']
               description: Rate of climb available at the obstacle with one engine out (ft/min).
         air_distance_ft:
-          type: number
+          type: [number, 'null']
           description: Obstacle to touchdown (ft).
         air_time_s:
-          type: number
+          type: [number, 'null']
           description: Its time (s).
         ground_distance_ft:
-          type: number
+          type: [number, 'null']
           description: Touchdown to a stop (ft), the nosedown and braking segments.
         ground_time_s:
-          type: number
+          type: [number, 'null']
           description: Its time (s).
         total_distance_ft:
-          type: number
+          type: [number, 'null']
           description: Obstacle to a stop (ft), the landing distance.
         total_time_s:
-          type: number
+          type: [number, 'null']
           description: Its time (s).
         segments:
           type: object
@@ -5176,19 +5568,19 @@ components:
             - braking_time_s
           properties:
             nosedown_distance_ft:
-              type: number
+              type: [number, 'null']
               description: Touchdown to nosewheel contact (ft).
             nosedown_time_s:
-              type: number
+              type: [number, 'null']
               description: Its time (s).
             nosedown_speed_kt:
-              type: number
+              type: [number, 'null']
               description: Speed at nosewheel contact (kt).
             braking_distance_ft:
-              type: number
+              type: [number, 'null']
               description: Nosewheel contact to a stop, with dumpers, brakes and reverse thrust as the delays allow (ft).
             braking_time_s:
-              type: number
+              type: [number, 'null']
               description: Its time (s).
         stall_iterations:
           type: integer

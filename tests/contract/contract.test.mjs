@@ -716,6 +716,120 @@ describe('errors', () => {
   });
 });
 
+// ------------------------------------------------------------------ hardening
+
+// Sends raw bytes on a connection of its own and reads until the server
+// closes it (or `ms` pass); the status line's code, or 0.
+function rawStatus(port, bytes, ms = 3000) {
+  return new Promise((resolve) => {
+    const socket = net.connect(port, '127.0.0.1');
+    let text = '';
+    const done = () => {
+      socket.destroy();
+      resolve(Number((/^HTTP\/1\.1 (\d{3})/.exec(text) ?? [])[1] ?? 0));
+    };
+    socket.on('data', (d) => (text += d.toString('latin1')));
+    socket.on('end', done);
+    socket.on('error', done);
+    setTimeout(done, ms);
+    socket.write(Buffer.from(bytes, 'latin1'));
+  });
+}
+
+describe('hardening', () => {
+  test('every run that ends without a solution still answers a body that matches the schema', async () => {
+    // Light and heavy weights and fast control speeds reach every failure
+    // status of the sample aircraft: trim_failed, liftoff_attitude_negative,
+    // integration_limit, gamma_not_negative, approach_speed_not_found,
+    // nosewheel_first. checkExchange validates each 200 body.
+    const statuses = new Set();
+    for (const weight_lb of [20000, 50000, 300000])
+      for (const vmcg_kt of [65, 150, 250]) {
+        const conditions = { weight_lb, runway_altitude_ft: 2500, atmosphere: { day: 'hot' } };
+        const t = await main.request('POST', '/v1/takeoff', { json: { aircraft_id: SAMPLE, conditions, rules: { vmcg_kt, vmca_kt: 85 } } });
+        const l = await main.request('POST', '/v1/landing', { json: { aircraft_id: SAMPLE, conditions, rules: { vmcg_kt, vmca_kt: 85 } } });
+        assert.equal(t.status, 200);
+        assert.equal(l.status, 200);
+        statuses.add(t.body.result.status).add(l.body.result.status);
+      }
+    for (const s of ['trim_failed', 'liftoff_attitude_negative', 'integration_limit', 'gamma_not_negative'])
+      assert.ok(statuses.has(s), `${s} not reached: ${[...statuses]}`);
+  });
+
+  test('null is absent for every optional field, and the schema says so', async () => {
+    const withNulls = {
+      aircraft_id: SAMPLE,
+      aircraft: null,
+      conditions: { weight_lb: 135000, runway_altitude_ft: null, headwind_kt: null, atmosphere: null },
+      rules: { vmcg_kt: 65, vmca_kt: 85, flap_deg: null, braking_friction: null },
+      options: null,
+      accuracy: null,
+    };
+    assertRequestSchema('/v1/takeoff', 'post', withNulls, true);
+    const a = await main.request('POST', '/v1/takeoff', { json: withNulls });
+    const b = await main.request('POST', '/v1/takeoff', {
+      json: { aircraft_id: SAMPLE, conditions: { weight_lb: 135000 }, rules: { vmcg_kt: 65, vmca_kt: 85 } },
+    });
+    assert.equal(a.status, 200, a.text);
+    assert.deepEqual(a.body, b.body);
+    // "aircraft_id": null beside an inline aircraft is the aircraft alone.
+    const inline = { aircraft_id: null, aircraft: examples.aircraft, conditions: { weight_lb: 135000 }, rules: { vmcg_kt: 65 } };
+    assertRequestSchema('/v1/takeoff', 'post', inline, true);
+    assert.equal((await main.request('POST', '/v1/takeoff', { json: inline })).status, 200);
+  });
+
+  test('a body without Content-Type is taken as JSON', async () => {
+    const r = await main.request('POST', '/v1/takeoff', { body: JSON.stringify(examples.takeoff), fresh: true });
+    assert.equal(r.status, 200, r.text);
+  });
+
+  test('names are limited in characters, as the schema says, not in bytes', async () => {
+    const named = (name) => ({ ...clone(examples.aircraft), name });
+    assertRequestSchema('/v1/aircraft', 'post', named('é'.repeat(200)), true);
+    assert.ok([200, 201].includes((await main.request('POST', '/v1/aircraft', { json: named('é'.repeat(200)) })).status));
+    assertRequestSchema('/v1/aircraft', 'post', named('é'.repeat(201)), false);
+    const r = await main.request('POST', '/v1/aircraft', { json: named('é'.repeat(201)) });
+    assertProblem(r, 422, 'invalid-field', '/name');
+  });
+
+  test('text that is not UTF-8 is a 400 invalid-utf8 wherever it comes', async () => {
+    for (const p of ['/%FF', '/v1/aircraft/%FF']) assertProblem(await main.request('GET', p), 400, 'invalid-utf8');
+    assertProblem(await main.request('POST', '/v1/aircraft/%C0%AF/takeoff', { json: {} }), 400, 'invalid-utf8');
+    assertProblem(await main.request('POST', '/v1/charts?format=%FF', { json: examples.charts }), 400, 'invalid-utf8');
+    const bad = Buffer.concat([Buffer.from('{"aircraft_id":"'), Buffer.from([0xff]), Buffer.from('"}')]);
+    assertProblem(await main.request('POST', '/v1/takeoff', { body: bad, headers: { 'Content-Type': 'application/json' } }), 400, 'invalid-utf8');
+    const deck = Buffer.concat([Buffer.from('TITLE '), Buffer.from([0xe9]), Buffer.from('\n')]);
+    const d = await main.request('POST', '/v1/decks', { body: deck, headers: { 'Content-Type': 'text/plain' } });
+    assertProblem(d, 400, 'invalid-utf8');
+    assert.equal(d.body.line, 1);
+  });
+
+  test('a number beyond a double is a 422 naming the field', async () => {
+    const body = JSON.stringify(examples.takeoff).replace('"weight_lb":135000', '"weight_lb":1e309');
+    assert.notEqual(body, JSON.stringify(examples.takeoff));
+    assertProblem(await main.request('POST', '/v1/takeoff', { body, headers: { 'Content-Type': 'application/json' } }), 422,
+      'invalid-field', '/conditions/weight_lb');
+  });
+
+  test('an id that is one segment as sent is an unknown aircraft', async () => {
+    assertProblem(await main.request('GET', '/v1/aircraft/..%2F'), 404, 'unknown-aircraft');
+  });
+
+  test('framing RFC 9112 refuses is refused before routing, and the server stays up', async () => {
+    const host = 'Host: t\r\n';
+    assert.equal(await rawStatus(main.port, `POST /v1/takeoff HTTP/1.1\r\n${host}Content-Length: 2\r\nContent-Length: 3\r\n\r\n{}`), 400);
+    assert.equal(await rawStatus(main.port, `POST /v1/takeoff HTTP/1.1\r\n${host}Content-Length: -1\r\n\r\n`), 400);
+    assert.equal(await rawStatus(main.port, `POST /v1/takeoff HTTP/1.1\r\n${host}Transfer-Encoding: chunked\r\nContent-Length: 2\r\n\r\n`), 400);
+    assert.equal(await rawStatus(main.port, `GET /healthz HTTP/1.1\r\n\r\n`), 400);
+    assert.equal(await rawStatus(main.port, `BREW /healthz HTTP/1.1\r\n${host}\r\n`), 501);
+    assert.equal(await rawStatus(main.port, `GET /healthz HTTP/3.0\r\n${host}\r\n`), 505);
+    assert.equal(await rawStatus(main.port, `GET /healthz HTTP/1.1\r\n${host}X: ${'v'.repeat(33000)}\r\n\r\n`), 431);
+    // Through fetch, so that each answer is checked against the document.
+    assertProblem(await main.request('TRACE', '/v1/takeoff', { fresh: true }), 405, 'method-not-allowed');
+    assert.equal((await main.request('GET', '/healthz')).status, 200);
+  });
+});
+
 // ------------------------------------------------------------------ limits
 
 describe('limits', () => {
