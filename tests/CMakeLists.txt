@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(milstol_test_support STATIC support/test_aircraft.cpp)
+add_library(milstol_test_support STATIC support/test_aircraft.cpp support/summary_figures.cpp)
 target_include_directories(milstol_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(milstol_test_support PUBLIC milstol::core)
 
@@ -19,9 +19,15 @@ add_executable(core_tests
   core/property_test.cpp
   core/converged_test.cpp
   core/analyses_test.cpp
+  core/summary_figures_test.cpp
 )
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(core_tests PRIVATE milstol_test_support GTest::gtest_main)
+target_compile_definitions(core_tests PRIVATE MILSTOL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+
+# Prints tests/data/summary-figures.txt (built against the code whose figures it is to hold).
+add_executable(milstol_print_summary_figures tools/print_summary_figures.cpp)
+target_link_libraries(milstol_print_summary_figures PRIVATE milstol_test_support)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 if(MILSTOL_BUILD_SERVER)
