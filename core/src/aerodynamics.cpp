@@ -20,6 +20,8 @@ void evaluate_clmax(const Model& m, FlightState& s) {
   double ct = 0.0;
   if (s.clmax_first_call_done)
     ct = (thrust_coefficient_from_slot(m) ? s.slot_thrust_lb : s.gross_thrust_lb) / s.qs_lb;
+  // Not through s.aero_rows: a few calls a run, at the stall alpha, would
+  // only evict the rows the ground segments keep.
   s.clmax = m.aircraft.aero_table().lookup(m.stall_alpha_deg, ct, m.flap_stencil).cl;
   if (s.engine_mode == 2) s.clmax += m.aircraft.definition().engine_out_controls.delta_cl;
   if (s.clmax_first_call_done) return;
@@ -35,7 +37,7 @@ void evaluate_lift_drag(const Model& m, FlightState& s) {
   double ct = 0.0;
   if (!(at_rest || s.reverse_on))
     ct = (thrust_coefficient_from_slot(m) ? s.slot_thrust_lb : s.gross_thrust_lb) / s.qs_lb;
-  const LiftDrag table = m.aircraft.aero_table().lookup(alpha_deg, ct, m.flap_stencil);
+  const LiftDrag table = s.aero_rows.lookup(m.aircraft.aero_table(), m.flap_stencil, alpha_deg, ct);
 
   if (m.configuration == Configuration::externally_blown_flap && !s.reverse_on) {
     // The EBF data include the direct thrust; AEQFM adds it again, so take it out.

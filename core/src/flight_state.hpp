@@ -4,6 +4,7 @@
 // here is shared between runs. The listing's names are given beside ours.
 #include <limits>
 
+#include "aero_rows.hpp"
 #include "milstol/aircraft.hpp"
 #include "milstol/atmosphere.hpp"
 #include "milstol/solver.hpp"
@@ -90,6 +91,7 @@ struct FlightState {
   // LIST5, cached per altitude
   AirState air;
   double air_altitude_ft = std::numeric_limits<double>::quiet_NaN();
+  KeptAeroRows aero_rows;      // AERO2's lookup, kept while alpha stays put
   // LIST8
   double friction = 0;         // COEF
   double gn = 1, gt = 0;       // GN, GT load factors the trims aim at

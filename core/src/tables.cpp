@@ -153,11 +153,14 @@ LiftDrag AeroTable::lookup(double alpha_deg, double thrust_coefficient, const St
     const double nan = std::numeric_limits<double>::quiet_NaN();
     return {nan, nan};
   }
+  return across_thrust_coefficient(c, rows(a, c, flap));
+}
+
+// LOOK's order: alpha innermost, then flap, then thrust coefficient.
+AeroTable::Rows AeroTable::rows(const Stencil& a, const Stencil& c, const Stencil& flap) const {
   const size_t nx = alpha_.values().size(), ny = ct_.values().size();
-  // LOOK's order: alpha innermost, then flap, then thrust coefficient.
-  LiftDrag out;
+  Rows out{};
   for (size_t j = 0; j < 4; ++j) {
-    double cl_j = 0.0, cd_j = 0.0;
     for (size_t k = 0; k < 4; ++k) {
       const LiftDrag* row = cells_.data() + static_cast<size_t>(a.first) +
                             nx * (static_cast<size_t>(c.first) + j + ny * (static_cast<size_t>(flap.first) + k));
@@ -165,11 +168,18 @@ LiftDrag AeroTable::lookup(double alpha_deg, double thrust_coefficient, const St
                           a.weight[3] * row[3].cl;
       const double cd_k = a.weight[0] * row[0].cd + a.weight[1] * row[1].cd + a.weight[2] * row[2].cd +
                           a.weight[3] * row[3].cd;
-      cl_j += flap.weight[k] * cl_k;
-      cd_j += flap.weight[k] * cd_k;
+      out[j].cl += flap.weight[k] * cl_k;
+      out[j].cd += flap.weight[k] * cd_k;
     }
-    out.cl += c.weight[j] * cl_j;
-    out.cd += c.weight[j] * cd_j;
+  }
+  return out;
+}
+
+LiftDrag AeroTable::across_thrust_coefficient(const Stencil& c, const Rows& rows) {
+  LiftDrag out;
+  for (size_t j = 0; j < 4; ++j) {
+    out.cl += c.weight[j] * rows[j].cl;
+    out.cd += c.weight[j] * rows[j].cd;
   }
   return out;
 }

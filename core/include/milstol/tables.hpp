@@ -90,6 +90,16 @@ class AeroTable {
   LiftDrag lookup(double alpha_deg, double thrust_coefficient, const Stencil& flap) const;
   Stencil flap_stencil(double flap_deg) const { return flap_.look(flap_deg); }
 
+  // The steps of lookup, for a caller that keeps the ones alpha alone
+  // decides: CL and CD interpolated over alpha and flap at each of the four
+  // thrust-coefficient breakpoints in use, then over the thrust coefficient.
+  // Stencils of a NaN argument hold fewer than four points: lookup gives NaN.
+  using Rows = std::array<LiftDrag, 4>;
+  Stencil alpha_stencil(double alpha_deg) const { return alpha_.look(alpha_deg); }
+  Stencil thrust_coefficient_stencil(double ct) const { return ct_.look(ct); }
+  Rows rows(const Stencil& alpha, const Stencil& ct, const Stencil& flap) const;
+  static LiftDrag across_thrust_coefficient(const Stencil& ct, const Rows& rows);
+
  private:
   Axis alpha_, ct_, flap_;
   std::vector<LiftDrag> cells_;  // CL and CD side by side, alpha fastest
