@@ -32,6 +32,7 @@ void evaluate_clmax(const Model& m, FlightState& s) {
 void evaluate_lift_drag(const Model& m, FlightState& s) {
   const AircraftDefinition& d = m.aircraft.definition();
   s.thrust_alpha_rad = s.alpha_rad - m.wing_incidence_rad + m.thrust_incidence_rad;
+  s.thrust_alpha_trig.at(s.thrust_alpha_rad);
   const double alpha_deg = s.alpha_rad * constants::degrees_per_radian;
   const bool at_rest = s.airspeed_fps <= 1.0;
   double ct = 0.0;
@@ -41,8 +42,8 @@ void evaluate_lift_drag(const Model& m, FlightState& s) {
 
   if (m.configuration == Configuration::externally_blown_flap && !s.reverse_on) {
     // The EBF data include the direct thrust; AEQFM adds it again, so take it out.
-    s.cl = table.cl - ct * std::sin(s.thrust_alpha_rad);
-    s.cd = table.cd + ct * std::cos(s.thrust_alpha_rad) + m.flat_plate_cd;
+    s.cl = table.cl - ct * s.thrust_alpha_trig.sin();
+    s.cd = table.cd + ct * s.thrust_alpha_trig.cos() + m.flat_plate_cd;
   } else if (at_rest && m.configuration == Configuration::internally_blown_flap && !s.reverse_on) {
     // Label 63: at rest the blown flap gives only the slot thrust's components.
     const double angle = s.alpha_rad + m.flap_deg * constants::radians_per_degree;

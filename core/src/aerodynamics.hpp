@@ -9,7 +9,8 @@ namespace milstol::detail {
 void evaluate_clmax(const Model& m, FlightState& s);
 
 // AERO2: CL, CD, lift and drag at the current alpha, thrust coefficient and
-// flap, with lift dumper or engine-out increments and flat-plate drag.
+// flap, with lift dumper or engine-out increments and flat-plate drag. Sets
+// the thrust axis angle ALTHR and its sine and cosine (thrust_alpha_trig).
 void evaluate_lift_drag(const Model& m, FlightState& s);
 
 }  // namespace milstol::detail

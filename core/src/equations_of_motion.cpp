@@ -26,20 +26,21 @@ struct Residuals {
 // Labels 120-180: forces and accelerations at the current state.
 Residuals evaluate(const Model& m, FlightState& s, EomMode mode, double target_gt, double target_gn) {
   const double g_per_weight = constants::gravity_fps2 / s.weight_lb;  // RECPM
-  s.thrust_alpha_rad = s.alpha_rad - m.wing_incidence_rad + m.thrust_incidence_rad;
-  const double sin_th = std::sin(s.thrust_alpha_rad);
-  const double cos_th = std::cos(s.thrust_alpha_rad);
   evaluate_thrust(m, s);
-  evaluate_lift_drag(m, s);
+  evaluate_lift_drag(m, s);  // sets thrust_alpha_rad and its sine and cosine
+  const double sin_th = s.thrust_alpha_trig.sin();
+  const double cos_th = s.thrust_alpha_trig.cos();
   const double along_path = s.gross_thrust_lb * cos_th - s.drag_lb - s.ram_drag_lb;  // TMIND
-  double sin_gamma;
+  double sin_gamma, cos_gamma;
   if (mode == EomMode::solve_alpha_gamma) {
     sin_gamma = along_path / s.weight_lb - target_gt;
     s.gamma_rad = std::asin(sin_gamma);
+    cos_gamma = std::cos(s.gamma_rad);
   } else {
-    sin_gamma = std::sin(s.gamma_rad);
+    s.gamma_trig.at(s.gamma_rad);
+    sin_gamma = s.gamma_trig.sin();
+    cos_gamma = s.gamma_trig.cos();
   }
-  const double cos_gamma = std::cos(s.gamma_rad);
   s.excess_lift_lb = s.lift_lb + s.gross_thrust_lb * sin_th - s.weight_lb * cos_gamma;
   s.an_fps2 = s.excess_lift_lb * g_per_weight;
   const double friction =

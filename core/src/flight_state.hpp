@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "aero_rows.hpp"
+#include "kept_sincos.hpp"
 #include "milstol/aircraft.hpp"
 #include "milstol/atmosphere.hpp"
 #include "milstol/solver.hpp"
@@ -92,6 +93,7 @@ struct FlightState {
   AirState air;
   double air_altitude_ft = std::numeric_limits<double>::quiet_NaN();
   KeptAeroRows aero_rows;      // AERO2's lookup, kept while alpha stays put
+  KeptSinCos thrust_alpha_trig, gamma_trig;  // of ALTHR and GAMR
   // LIST8
   double friction = 0;         // COEF
   double gn = 1, gt = 0;       // GN, GT load factors the trims aim at

@@ -8,7 +8,13 @@
 namespace milstol::detail {
 
 void evaluate_at_state(const Model& m, FlightState& s, EomMode mode) {
-  s.gamma_rad = (s.xe_dot == 0.0) ? 0.0 : std::atan(s.ze_dot / s.xe_dot);
+  if (s.xe_dot == 0.0) {
+    s.gamma_rad = 0.0;
+  } else {
+    // On the ground the ratio is +-0, whose arc tangent is itself.
+    const double slope = s.ze_dot / s.xe_dot;
+    s.gamma_rad = slope == 0.0 ? slope : std::atan(slope);
+  }
   const double v_squared = s.xe_dot * s.xe_dot + s.ze_dot * s.ze_dot;
   s.airspeed_fps = std::sqrt(v_squared);
   s.alpha_rad = s.theta_rad - s.gamma_rad + m.wing_incidence_rad;
