@@ -20,6 +20,7 @@ add_executable(core_tests
   core/converged_test.cpp
   core/analyses_test.cpp
   core/summary_figures_test.cpp
+  core/evaluation_count_test.cpp
 )
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(core_tests PRIVATE milstol_test_support GTest::gtest_main)

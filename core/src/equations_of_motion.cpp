@@ -25,6 +25,7 @@ struct Residuals {
 
 // Labels 120-180: forces and accelerations at the current state.
 Residuals evaluate(const Model& m, FlightState& s, EomMode mode, double target_gt, double target_gn) {
+  ++s.equation_evaluations;
   const double g_per_weight = constants::gravity_fps2 / s.weight_lb;  // RECPM
   evaluate_thrust(m, s);
   evaluate_lift_drag(m, s);  // sets thrust_alpha_rad and its sine and cosine

@@ -114,6 +114,9 @@ struct FlightState {
   GillRegisters gill;
   int trim_failures = 0;       // IERR = 3 events
   bool trim_singular = false;
+  // What the run has cost: evaluations of the forces and accelerations
+  // (AEQFM's labels 120-180), each trim iteration and integration pass one.
+  int equation_evaluations = 0;
 };
 
 // ATMOS at `altitude_ft`, evaluated only when the altitude changes.

@@ -66,7 +66,7 @@ class LandingRun : PhaseRun<LandingResult, LandingStatus> {
   void report_speeds();
   LandingResult stopped() {
     report_speeds();
-    return out_;
+    return finished();
   }
   void raise_approach_speed();
 
@@ -426,7 +426,7 @@ LandingResult LandingRun::run() {
   if (touchdown_to_nosedown() == Next::stop) return stopped();
   if (nosedown_to_stop() == Next::stop) return stopped();
   summarize();
-  return out_;
+  return finished();
 }
 
 }  // namespace

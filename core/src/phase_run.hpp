@@ -26,6 +26,12 @@ class PhaseRun {
     if (c.headwind_kt < 0.0) log_.warn("TAILWIND", Severity::warning, tailwind_note);
   }
 
+  // The result to return, with what the run cost.
+  const Result& finished() {
+    out_.equation_evaluations = s_.equation_evaluations;
+    return out_;
+  }
+
   // Ends the run with `status`, or with deadline_exceeded when that is why.
   // Only the first failure of a run is reported.
   void fail(Status status, const char* code, std::string message) {

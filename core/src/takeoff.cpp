@@ -65,7 +65,7 @@ class TakeoffRun : PhaseRun<TakeoffResult, TakeoffStatus> {
   void report_speeds();
   TakeoffResult stopped() {
     report_speeds();
-    return out_;
+    return finished();
   }
 
   const TakeoffRules& rules_;
@@ -226,7 +226,9 @@ Next TakeoffRun::integrate_rotation() {
 // (bit for bit what computing it again gives).
 Next TakeoffRun::liftoff_to_rotation() {
   if (memo_.valid && memo_.vlof_fps == vlof_fps_) {
+    const int evaluations = s_.equation_evaluations;  // the stored outcome costs none
     s_ = memo_.state;
+    s_.equation_evaluations = evaluations;
     liftoff_alpha_rad_ = memo_.liftoff_alpha_rad;
     vr_fps_ = memo_.vr_fps;
     rotation_back_s_ = memo_.rotation_back_s;
@@ -543,7 +545,7 @@ TakeoffResult TakeoffRun::run() {
   }
   if (ground_run_to_v1() == Next::stop) return stopped();
   summarize();
-  return out_;
+  return finished();
 }
 
 }  // namespace

@@ -63,6 +63,10 @@ struct TakeoffResult {
   bool liftoff_speed_set_by_stall = false;  // ILOF
   double climb_rate_at_liftoff_fpm = 0;    // R/C available, one engine out
   int stall_iterations = 0;
+  // What the run cost, not a result: evaluations of the equations of motion
+  // (forces and accelerations at one state), each integration pass and trim
+  // iteration one. For benchmarks; the wire format does not carry it.
+  int equation_evaluations = 0;
   std::vector<Warning> warnings;
   std::vector<HistoryRow> history;
 };
@@ -82,6 +86,7 @@ struct LandingResult {
   double ground_distance_ft = 0, ground_time_s = 0;
   double total_distance_ft = 0, total_time_s = 0;
   int stall_iterations = 0;
+  int equation_evaluations = 0;  // the run's cost, as TakeoffResult's
   std::vector<Warning> warnings;
   std::vector<HistoryRow> history;
 };
