@@ -98,9 +98,10 @@ Stencil Axis::find(double x) const {
   if (std::isnan(x)) return not_a_number();
   if (x < x_.front()) return linear(0, x);
   if (x > x_.back()) return linear(n - 2, x);
-  // DO 10: the first interval [XC(I), XC(I+1)] holding x (1-based I).
+  // DO 10: the first interval [XC(I), XC(I+1)] holding x (1-based I). With
+  // x within the table that is the first I whose upper end is not below x.
   int i = 1;
-  while (i < n - 1 && !(x >= x_[static_cast<size_t>(i) - 1] && x <= x_[static_cast<size_t>(i)])) ++i;
+  while (x > x_[static_cast<size_t>(i)]) ++i;
   if (x == x_[static_cast<size_t>(i) - 1]) return exact(i - 1);
   if (x == x_[static_cast<size_t>(i)]) return exact(i);
   // Fewer than four points: FIND's label 50, a line (docs/method.md).
@@ -171,15 +172,6 @@ AeroTable::Rows AeroTable::rows(const Stencil& a, const Stencil& c, const Stenci
       out[j].cl += flap.weight[k] * cl_k;
       out[j].cd += flap.weight[k] * cd_k;
     }
-  }
-  return out;
-}
-
-LiftDrag AeroTable::across_thrust_coefficient(const Stencil& c, const Rows& rows) {
-  LiftDrag out;
-  for (size_t j = 0; j < 4; ++j) {
-    out.cl += c.weight[j] * rows[j].cl;
-    out.cd += c.weight[j] * rows[j].cd;
   }
   return out;
 }

@@ -98,7 +98,14 @@ class AeroTable {
   Stencil alpha_stencil(double alpha_deg) const { return alpha_.look(alpha_deg); }
   Stencil thrust_coefficient_stencil(double ct) const { return ct_.look(ct); }
   Rows rows(const Stencil& alpha, const Stencil& ct, const Stencil& flap) const;
-  static LiftDrag across_thrust_coefficient(const Stencil& ct, const Rows& rows);
+  static LiftDrag across_thrust_coefficient(const Stencil& ct, const Rows& rows) {
+    LiftDrag out;
+    for (size_t j = 0; j < 4; ++j) {
+      out.cl += ct.weight[j] * rows[j].cl;
+      out.cd += ct.weight[j] * rows[j].cd;
+    }
+    return out;
+  }
 
  private:
   Axis alpha_, ct_, flap_;
