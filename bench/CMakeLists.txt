@@ -1,8 +1,10 @@
 # Google Benchmark figures for docs/performance.md. Built by the normal build;
-# CI runs each once briefly (.ci/run), the figures come from .ci/benchmarks.
+# CI runs each once briefly (.ci/run) and does not time them. The figures in
+# the docs come from runs of milstol_bench on a quiet machine; the solver's
+# ("Solver floor") are printed by solver_figures.sh, which also compares two
+# builds side by side. The benchmarks use the public headers only.
 find_package(benchmark REQUIRED)
 add_executable(milstol_bench solver_bench.cpp service_bench.cpp)
-target_include_directories(milstol_bench PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(milstol_bench PRIVATE milstol::api benchmark::benchmark_main)
 
 # The discretization error table of docs/method.md ("Converged accuracy").

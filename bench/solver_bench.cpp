@@ -1,12 +1,10 @@
-// The solver's costs: a whole takeoff and landing, and the pieces every
-// integration step repeats.
+// The solver's costs: a whole takeoff and landing (with their equation-of-
+// motion evaluations and the time per evaluation), and the table lookups.
+// Public API only.
 #include <benchmark/benchmark.h>
 
-#include "equations_of_motion.hpp"
-#include "flight_state.hpp"
 #include "milstol/analyses.hpp"
 #include "milstol/atmosphere.hpp"
-#include "milstol/constants.hpp"
 #include "milstol/reference_case.hpp"
 #include "milstol/solver.hpp"
 
@@ -19,28 +17,26 @@ const Aircraft& sample() {
   return *aircraft;
 }
 
-void SampleTakeoff(benchmark::State& state) {
-  const Conditions c = reference::sample_conditions();
-  const TakeoffRules r = reference::sample_takeoff_rules();
-  for (auto _ : state) benchmark::DoNotOptimize(solve_takeoff(sample(), c, r).balanced_field_length_ft);
+// Runs `solve` (a takeoff or a landing) and reports its equation-of-motion
+// evaluations and the time per evaluation: the run's whole time over them.
+template <typename Solve>
+void solve_counted(benchmark::State& state, Solve solve) {
+  int evaluations = 0;
+  for (auto _ : state) {
+    const auto result = solve();
+    benchmark::DoNotOptimize(result.status);
+    evaluations = result.equation_evaluations;
+  }
+  state.counters["evaluations"] = evaluations;
+  state.counters["time_per_evaluation"] =
+      benchmark::Counter(evaluations, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(SampleTakeoff)->Unit(benchmark::kMicrosecond);
 
-void SampleTakeoffWithHistory(benchmark::State& state) {
-  const Conditions c = reference::sample_conditions();
-  const TakeoffRules r = reference::sample_takeoff_rules();
+SolveOptions with_history() {
   SolveOptions o;
   o.record_history = true;
-  for (auto _ : state) benchmark::DoNotOptimize(solve_takeoff(sample(), c, r, o).history.size());
+  return o;
 }
-BENCHMARK(SampleTakeoffWithHistory)->Unit(benchmark::kMicrosecond);
-
-void SampleLanding(benchmark::State& state) {
-  const Conditions c = reference::sample_conditions();
-  const LandingRules r = reference::sample_landing_rules();
-  for (auto _ : state) benchmark::DoNotOptimize(solve_landing(sample(), c, r).total_distance_ft);
-}
-BENCHMARK(SampleLanding)->Unit(benchmark::kMicrosecond);
 
 SolveOptions converged() {
   SolveOptions o;
@@ -48,11 +44,33 @@ SolveOptions converged() {
   return o;
 }
 
+void SampleTakeoff(benchmark::State& state) {
+  const Conditions c = reference::sample_conditions();
+  const TakeoffRules r = reference::sample_takeoff_rules();
+  solve_counted(state, [&] { return solve_takeoff(sample(), c, r); });
+}
+BENCHMARK(SampleTakeoff)->Unit(benchmark::kMicrosecond);
+
+void SampleTakeoffWithHistory(benchmark::State& state) {
+  const Conditions c = reference::sample_conditions();
+  const TakeoffRules r = reference::sample_takeoff_rules();
+  const SolveOptions o = with_history();
+  solve_counted(state, [&] { return solve_takeoff(sample(), c, r, o); });
+}
+BENCHMARK(SampleTakeoffWithHistory)->Unit(benchmark::kMicrosecond);
+
+void SampleLanding(benchmark::State& state) {
+  const Conditions c = reference::sample_conditions();
+  const LandingRules r = reference::sample_landing_rules();
+  solve_counted(state, [&] { return solve_landing(sample(), c, r); });
+}
+BENCHMARK(SampleLanding)->Unit(benchmark::kMicrosecond);
+
 void SampleTakeoffConverged(benchmark::State& state) {
   const Conditions c = reference::sample_conditions();
   const TakeoffRules r = reference::sample_takeoff_rules();
   const SolveOptions o = converged();
-  for (auto _ : state) benchmark::DoNotOptimize(solve_takeoff(sample(), c, r, o).balanced_field_length_ft);
+  solve_counted(state, [&] { return solve_takeoff(sample(), c, r, o); });
 }
 BENCHMARK(SampleTakeoffConverged)->Unit(benchmark::kMicrosecond);
 
@@ -60,7 +78,7 @@ void SampleLandingConverged(benchmark::State& state) {
   const Conditions c = reference::sample_conditions();
   const LandingRules r = reference::sample_landing_rules();
   const SolveOptions o = converged();
-  for (auto _ : state) benchmark::DoNotOptimize(solve_landing(sample(), c, r, o).total_distance_ft);
+  solve_counted(state, [&] { return solve_landing(sample(), c, r, o); });
 }
 BENCHMARK(SampleLandingConverged)->Unit(benchmark::kMicrosecond);
 
@@ -86,24 +104,6 @@ void SampleTakeoffSensitivities(benchmark::State& state) {
   state.counters["solver_runs"] = runs;
 }
 BENCHMARK(SampleTakeoffSensitivities)->Unit(benchmark::kMillisecond);
-
-void EquationsOfMotionOnTheGround(benchmark::State& state) {
-  const detail::Model m(sample(), sample().definition().takeoff_limits, 25.0, {DayType::hot});
-  detail::FlightState s;
-  detail::set_altitude(m, s, 2500.0);
-  s.weight_lb = 135000;
-  s.engines_operating = 3;
-  s.engine_mode = 2;
-  s.throttle = 1.0;
-  s.friction = 0.1;
-  s.airspeed_fps = 140.0;
-  s.qs_lb = detail::half_rho_s(m, s) * 140.0 * 140.0;
-  for (auto _ : state) {
-    detail::equations_of_motion(m, s, detail::EomMode::ground);
-    benchmark::DoNotOptimize(s.at_fps2);
-  }
-}
-BENCHMARK(EquationsOfMotionOnTheGround)->Unit(benchmark::kNanosecond);
 
 void AeroTableLookup(benchmark::State& state) {
   const AeroTable& t = sample().aero_table();
