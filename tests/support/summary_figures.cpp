@@ -105,18 +105,6 @@ void record(Recorder& r, const LandingResult& l) {
   r.warnings(l.warnings);
 }
 
-SolveOptions with_history() {
-  SolveOptions o;
-  o.record_history = true;
-  return o;
-}
-
-SolveOptions converged() {
-  SolveOptions o;
-  o.accuracy.mode = Accuracy::converged;
-  return o;
-}
-
 std::vector<Case> cases(const Aircraft& sample, const Aircraft& mechanical, const Aircraft& blown) {
   const Conditions c = reference::sample_conditions();
   const TakeoffRules t = reference::sample_takeoff_rules();
@@ -146,19 +134,22 @@ std::vector<Case> cases(const Aircraft& sample, const Aircraft& mechanical, cons
   Conditions between_c = test_c;
   between_c.weight_lb = 110000;
 
+  SolveOptions with_history, converged;
+  with_history.record_history = true;
+  converged.accuracy.mode = Accuracy::converged;
   std::vector<Case> out = {
-      {"sample", &sample, c, t, l, with_history()},
-      {"sample-converged", &sample, c, t, l, converged()},
+      {"sample", &sample, c, t, l, with_history},
+      {"sample-converged", &sample, c, t, l, converged},
       {"sample-flaps-on-breakpoints", &sample, c, t_on_breakpoint, l_on_breakpoint, {}},
       {"sample-tailwind", &sample, tailwind, t, l, {}},
       {"sample-heavy", &sample, heavy, t, l, {}},
       {"sample-stall-sets-liftoff", &sample, c, stall_set_liftoff_rules(), l, {}},
-      {"mechanical-flap", &mechanical, mechanical_c, test_t, test_l, with_history()},
+      {"mechanical-flap", &mechanical, mechanical_c, test_t, test_l, with_history},
       {"mechanical-flap-between-breakpoints", &mechanical, between_c, test_t_between, test_l_between, {}},
-      {"mechanical-flap-converged", &mechanical, mechanical_c, test_t, test_l, converged()},
-      {"internally-blown", &blown, blown_c, test_t, test_l, with_history()},
+      {"mechanical-flap-converged", &mechanical, mechanical_c, test_t, test_l, converged},
+      {"internally-blown", &blown, blown_c, test_t, test_l, with_history},
       {"internally-blown-between-breakpoints", &blown, between_c, test_t_between, test_l_between, {}},
-      {"internally-blown-converged", &blown, blown_c, test_t, test_l, converged()},
+      {"internally-blown-converged", &blown, blown_c, test_t, test_l, converged},
   };
   Draw d(31);
   for (int i = 0; i < 9; ++i) {
