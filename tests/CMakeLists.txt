@@ -32,6 +32,9 @@ target_link_libraries(milstol_print_summary_figures PRIVATE milstol_test_support
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 if(MILSTOL_BUILD_SERVER)
+  # Slow clients against a running server (tests/scaling/slow_clients.sh, docs/reliability.md).
+  add_executable(milstol-slow-clients load/slow_clients.cpp)
+  target_link_libraries(milstol-slow-clients PRIVATE Threads::Threads)
   add_subdirectory(api)
   add_subdirectory(integration)
   add_subdirectory(server)

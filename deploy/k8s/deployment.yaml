@@ -25,9 +25,8 @@ spec:
         app.kubernetes.io/name: milstol
         app.kubernetes.io/component: server
     spec:
-      # SIGTERM: the server stops accepting, finishes the requests in flight
-      # (an idle keep-alive connection can hold it for up to
-      # MILSTOL_KEEP_ALIVE_TIMEOUT_S) and exits 0.
+      # SIGTERM: the server stops accepting, closes its idle connections,
+      # finishes the requests in flight and exits 0; nginx drains the same way.
       terminationGracePeriodSeconds: 30
       automountServiceAccountToken: false
       securityContext:
@@ -44,25 +43,30 @@ spec:
             matchLabels:
               app.kubernetes.io/name: milstol
               app.kubernetes.io/component: server
+      # The server listens on the pod's loopback only; nginx (the front,
+      # deploy/k8s/nginx-front.conf) takes the clients on 8080 and hands the
+      # server whole requests (docs/deployment.md, "The nginx front").
       containers:
         - name: milstol
           image: milstol:latest   # your registry's copy of docker/Dockerfile's image
           imagePullPolicy: IfNotPresent
-          ports:
-            - name: http
-              containerPort: 8080
-              protocol: TCP
           env:
             - name: MILSTOL_HOST
-              value: "0.0.0.0"
+              value: "127.0.0.1"
             - name: MILSTOL_PORT
-              value: "8080"
+              value: "8081"
             - name: MILSTOL_THREADS
-              value: "64"
+              value: "16"
             - name: MILSTOL_MAX_IN_FLIGHT
               value: "512"
             - name: MILSTOL_MAX_BODY_BYTES
-              value: "8388608"
+              value: "4194304"
+            - name: MILSTOL_MAX_BODY_BYTES_IN_FLIGHT
+              value: "16777216"
+            - name: MILSTOL_MAX_CONNECTIONS
+              value: "4096"
+            - name: MILSTOL_HEADER_TIMEOUT_MS
+              value: "10000"
             - name: MILSTOL_AIRCRAFT_CACHE_BYTES
               value: "67108864"
             - name: MILSTOL_RESULT_CACHE_BYTES
@@ -76,30 +80,25 @@ spec:
             - name: MILSTOL_LOG_LEVEL
               value: info
           resources:
-            # The two caches (64 MiB each) plus threads and buffers.
+            # The two caches (64 MiB each), 16 MiB of request bodies with
+            # their parsed JSON, threads and buffers
+            # (tests/integration/attacks_test.cpp holds 64 maximum-size
+            # bodies at once under 512 MiB).
             requests:
               cpu: 250m
               memory: 192Mi
             limits:
               cpu: "2"
               memory: 512Mi
+          # Probed on the loopback from inside the container.
           startupProbe:
-            httpGet:
-              path: /healthz
-              port: http
+            exec:
+              command: ["busybox", "wget", "-q", "-O", "/dev/null", "http://127.0.0.1:8081/healthz"]
             periodSeconds: 1
             failureThreshold: 30
-          readinessProbe:
-            httpGet:
-              path: /readyz
-              port: http
-            periodSeconds: 5
-            timeoutSeconds: 2
-            failureThreshold: 2
           livenessProbe:
-            httpGet:
-              path: /healthz
-              port: http
+            exec:
+              command: ["busybox", "wget", "-q", "-O", "/dev/null", "http://127.0.0.1:8081/healthz"]
             periodSeconds: 10
             timeoutSeconds: 3
             failureThreshold: 3
@@ -114,3 +113,59 @@ spec:
             readOnlyRootFilesystem: true
             capabilities:
               drop: ["ALL"]
+        - name: nginx
+          image: nginx:1.22
+          imagePullPolicy: IfNotPresent
+          command: ["nginx", "-c", "/etc/nginx/milstol/nginx-front.conf", "-g", "daemon off;"]
+          ports:
+            - name: http
+              containerPort: 8080
+              protocol: TCP
+          volumeMounts:
+            - name: nginx-front
+              mountPath: /etc/nginx/milstol
+              readOnly: true
+            - name: nginx-tmp
+              mountPath: /tmp
+          resources:
+            requests:
+              cpu: 50m
+              memory: 32Mi
+            limits:
+              cpu: "1"
+              memory: 128Mi
+          # Ready when the server answers through the front.
+          readinessProbe:
+            httpGet:
+              path: /readyz
+              port: http
+            periodSeconds: 5
+            timeoutSeconds: 2
+            failureThreshold: 2
+          livenessProbe:
+            httpGet:
+              path: /nginx-health
+              port: http
+            periodSeconds: 10
+            timeoutSeconds: 3
+            failureThreshold: 3
+          lifecycle:
+            preStop:
+              # nginx stays until the server has finished (it gets SIGTERM with it).
+              exec:
+                command: ["sleep", "5"]
+          securityContext:
+            runAsUser: 101  # the image's nginx user
+            runAsGroup: 101
+            allowPrivilegeEscalation: false
+            readOnlyRootFilesystem: true
+            capabilities:
+              drop: ["ALL"]
+      volumes:
+        - name: nginx-front
+          configMap:
+            name: milstol-nginx-front
+        - name: nginx-tmp
+          emptyDir:
+            medium: Memory
+            sizeLimit: 64Mi

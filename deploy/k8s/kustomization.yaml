@@ -6,6 +6,11 @@ resources:
   - service.yaml
   - pdb.yaml
   - hpa.yaml
+# The nginx front's configuration, also what docker/compose.yaml mounts.
+configMapGenerator:
+  - name: milstol-nginx-front
+    files:
+      - nginx-front.conf
 images:
   - name: milstol
     newName: milstol

@@ -84,7 +84,6 @@ struct ConnectionFront::Connection {
   size_t drained = 0;
   bool close_after_write = false;
   bool linger = false;
-  uint32_t armed = 0;
   Clock::time_point since;     // the phase's start
   Clock::time_point deadline;  // for writing and draining
 };
@@ -143,9 +142,15 @@ void ConnectionFront::run(int listen_fd) {
       for (Connection* c : idle) close_connection(*c);
     }
     if (!listening && connections_.empty()) break;
-    const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(next_scan - Clock::now()).count();
+    auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(next_scan - Clock::now()).count();
+    loop_waiting_ = true;
+    {
+      std::lock_guard lock(done_mutex_);
+      if (!done_.empty()) wait = 0;
+    }
     const int n = epoll_wait(epoll_fd_, events.data(), static_cast<int>(events.size()),
                              static_cast<int>(std::max<long long>(0, wait)));
+    loop_waiting_ = false;
     for (int i = 0; i < n; ++i) {
       const uint64_t id = events[static_cast<size_t>(i)].data.u64;
       const uint32_t what = events[static_cast<size_t>(i)].events;
@@ -159,6 +164,7 @@ void ConnectionFront::run(int listen_fd) {
         if (it == connections_.end()) continue;  // closed earlier in this batch
         if (what & EPOLLOUT) on_writable(*it->second);
         else on_readable(*it->second);
+        settle(id);
       }
     }
     take_completions();
@@ -191,7 +197,10 @@ void ConnectionFront::accept_all() {
     peer_of(fd, c.remote_ip, c.remote_port);
     connections_[c.id] = std::move(owned);
     ++connection_count_;
-    arm(c, EPOLLIN);
+    epoll_event e{};
+    e.events = EPOLLIN | EPOLLONESHOT;
+    e.data.u64 = c.id;
+    epoll_ctl(epoll_fd_, EPOLL_CTL_ADD, fd, &e);
     // Over the limit: answered at once (a refused connection lingers only
     // briefly, and past twice the limit it is simply closed).
     if (connections_.size() > config_.max_connections) {
@@ -203,20 +212,24 @@ void ConnectionFront::accept_all() {
                              "the server holds its limit of " + std::to_string(config_.max_connections) +
                                  " connections; retry shortly"),
                  1, nullptr});
+      settle(c.id);
     }
   }
 }
 
-// A connection a worker holds is out of the epoll set altogether: epoll
-// reports a hang-up even for a descriptor that asks for no events.
-void ConnectionFront::arm(Connection& c, uint32_t events) {
-  if (c.armed == events) return;
+// Every descriptor is registered one-shot: epoll reports it once, then not
+// again (not even a hang-up) until it is armed anew. So a connection a worker
+// holds gets no event, and each pass of the loop over a connection ends by
+// arming it for what its phase waits for.
+void ConnectionFront::settle(uint64_t id) {
+  const auto it = connections_.find(id);
+  if (it == connections_.end()) return;  // closed
+  Connection& c = *it->second;
+  if (c.phase == Connection::Phase::busy) return;
   epoll_event e{};
-  e.events = events;
+  e.events = (c.phase == Connection::Phase::writing ? EPOLLOUT : EPOLLIN) | EPOLLONESHOT;
   e.data.u64 = c.id;
-  if (events == 0) epoll_ctl(epoll_fd_, EPOLL_CTL_DEL, c.fd, nullptr);
-  else epoll_ctl(epoll_fd_, c.armed == 0 ? EPOLL_CTL_ADD : EPOLL_CTL_MOD, c.fd, &e);
-  c.armed = events;
+  epoll_ctl(epoll_fd_, EPOLL_CTL_MOD, c.fd, &e);
 }
 
 void ConnectionFront::on_readable(Connection& c) {
@@ -326,8 +339,7 @@ void ConnectionFront::dispatch(Connection& c, FramedRequest request) {
                1, &request.head});
     return;
   }
-  c.phase = Connection::Phase::busy;
-  arm(c, 0);
+  c.phase = Connection::Phase::busy;  // disarmed since its event: no event until it is settled
   ++dispatched_;
   {
     std::lock_guard lock(jobs_mutex_);
@@ -366,8 +378,11 @@ void ConnectionFront::worker_loop() {
       std::lock_guard lock(done_mutex_);
       done_.push_back(&c);
     }
-    const uint64_t one = 1;
-    [[maybe_unused]] const ssize_t n = ::write(wake_fd_, &one, sizeof one);
+    // The loop takes completions at every pass: wake it only if it sleeps.
+    if (loop_waiting_.exchange(false)) {
+      const uint64_t one = 1;
+      [[maybe_unused]] const ssize_t n = ::write(wake_fd_, &one, sizeof one);
+    }
   }
 }
 
@@ -387,10 +402,10 @@ void ConnectionFront::take_completions() {
       c->phase = Connection::Phase::writing;
       c->deadline = Clock::now() + config_.write_timeout +
                     std::chrono::seconds((c->out.size() - c->out_sent) / std::max<size_t>(1, config_.min_body_bytes_per_s));
-      arm(*c, EPOLLOUT);
     } else {
       finish_output(*c);
     }
+    settle(c->id);
   }
 }
 
@@ -421,7 +436,6 @@ void ConnectionFront::flush(Connection& c) {
       c.deadline = Clock::now() + config_.write_timeout +
                    std::chrono::seconds(c.out.size() / std::max<size_t>(1, config_.min_body_bytes_per_s));
     }
-    arm(c, EPOLLOUT);
     return;
   }
   finish_output(c);
@@ -441,19 +455,17 @@ void ConnectionFront::finish_output(Connection& c) {
     c.phase = Connection::Phase::draining;
     c.deadline = Clock::now() + linger_time;
     c.in.clear();
-    arm(c, EPOLLIN);
     return;
   }
   c.phase = Connection::Phase::idle;
   c.since = Clock::now();
-  arm(c, EPOLLIN);
   if (!c.in.empty()) advance(c);  // a pipelined request already here
 }
 
 void ConnectionFront::close_connection(Connection& c) {
   release_body_bytes(c.reserved);
   c.reserved = 0;
-  if (c.armed != 0) epoll_ctl(epoll_fd_, EPOLL_CTL_DEL, c.fd, nullptr);
+  epoll_ctl(epoll_fd_, EPOLL_CTL_DEL, c.fd, nullptr);
   ::close(c.fd);
   --connection_count_;
   connections_.erase(c.id);  // destroys c
@@ -490,6 +502,7 @@ void ConnectionFront::check_deadlines() {
   for (Connection* c : expired_idle) close_connection(*c);
   for (Connection* c : expired_io) close_connection(*c);
   for (Connection* c : expired_request) {
+    const uint64_t id = c->id;
     const bool in_head = c->phase == Phase::head;
     refuse(*c, {front_error(408, "request-timeout", "The request took too long to arrive",
                             in_head ? "the request line and headers did not arrive within " +
@@ -497,6 +510,7 @@ void ConnectionFront::check_deadlines() {
                                     : "the body arrived slower than " + std::to_string(config_.min_body_bytes_per_s) +
                                           " bytes per second"),
                 0, in_head ? nullptr : &c->request.head()});
+    settle(id);
   }
 }
 

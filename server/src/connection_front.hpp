@@ -93,7 +93,7 @@ class ConnectionFront {
   void flush(Connection& c);
   void finish_output(Connection& c);
   void close_connection(Connection& c);
-  void arm(Connection& c, uint32_t events);
+  void settle(uint64_t id);
   void check_deadlines();
   void take_completions();
   void worker_loop();
@@ -117,6 +117,7 @@ class ConnectionFront {
   bool workers_stop_ = false;
   std::vector<std::thread> workers_;
 
+  std::atomic<bool> loop_waiting_{false};  // in epoll_wait: a completion must wake it
   std::mutex done_mutex_;
   std::vector<Connection*> done_;  // handed back by the workers
 };

@@ -42,6 +42,7 @@ struct RequestContext {
   std::string route = "unmatched";
   bool counted = false;
   bool response_closes = false;
+  PathMatch match;  // what the pre-routing hook found for the path
 };
 thread_local RequestContext current;
 
@@ -249,7 +250,7 @@ api::Response HttpServer::asset(const std::string& path) const {
 
 void HttpServer::install_hooks() {
   router_->set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    current = RequestContext{Clock::now(), "unmatched", true, false};
+    current = RequestContext{Clock::now(), "unmatched", true, false, {}};
     ++in_flight_;
     try {
       const std::string given = req.get_header_value("X-Request-Id");
@@ -259,7 +260,8 @@ void HttpServer::install_hooks() {
                                       where + " is not valid UTF-8"));
         return httplib::Server::HandlerResponse::Handled;
       }
-      const PathMatch match = match_path(req.path);
+      current.match = match_path(req.path);
+      const PathMatch& match = current.match;
       if (match.path_template.empty()) {
         set_problem(res, no_route(req));
         return httplib::Server::HandlerResponse::Handled;
@@ -335,47 +337,44 @@ void HttpServer::install_hooks() {
   });
 }
 
+// One handler per method: the pre-routing hook has matched the path against
+// the route table and refused what it does not route, so the handler only
+// runs the route it found.
 void HttpServer::install_routes() {
-  for (const RouteEntry& entry : expanded_routes()) {
-    const std::string pattern = route_regex(entry.path);
-    const std::string label = entry.path;
-    const BodyKind body = entry.body;
-    const RouteHandler handler = entry.handler;
-    const bool by_id = entry.by_id;
-    auto answer = [this, handler, by_id](const httplib::Request& req, httplib::Response& res, std::string_view content) {
-      RouteContext context{service_, *this};
-      try {
-        const api::Response r = handler(context, Call{req, content, by_id ? std::string(req.matches[1]) : ""});
-        res.status = r.status;
-        for (const auto& [name, value] : r.headers) res.set_header(name, value);
-        if (!r.content_type.empty()) res.set_content(r.body, r.content_type.c_str());
-      } catch (const api::Problem& p) {
-        set_problem(res, p);
-      }
-    };
-    if (entry.method == "GET") {
-      router_->Get(pattern, [answer](const httplib::Request& req, httplib::Response& res) { answer(req, res, {}); });
-      continue;
+  const auto answer = [this](const RouteEntry& entry, const httplib::Request& req, httplib::Response& res,
+                             std::string_view content) {
+    RouteContext context{service_, *this};
+    try {
+      const api::Response r = entry.handler(context, Call{req, content, entry.by_id ? current.match.id : ""});
+      res.status = r.status;
+      for (const auto& [name, value] : r.headers) res.set_header(name, value);
+      if (!r.content_type.empty()) res.set_content(r.body, r.content_type.c_str());
+    } catch (const api::Problem& p) {
+      set_problem(res, p);
     }
-    // The front has read the whole body and framed it with one Content-Length
-    // within the limit: reading it here cannot block or overrun.
-    router_->Post(pattern, [answer, body](const httplib::Request& req, httplib::Response& res,
-                                          const httplib::ContentReader& reader) {
-      try {
-        require_media_type(req, body);
-      } catch (const api::Problem& p) {
-        set_problem(res, p);
-        return;
-      }
-      std::string content;
-      if (req.has_header("Content-Length"))
-        reader([&](const char* data, size_t length) {
-          content.append(data, length);
-          return true;
-        });
-      answer(req, res, content);
-    });
-  }
+  };
+  router_->Get(".*", [answer](const httplib::Request& req, httplib::Response& res) {
+    answer(*current.match.get, req, res, {});
+  });
+  // The front has read the whole body and framed it with one Content-Length
+  // within the limit: reading it here cannot block or overrun.
+  router_->Post(".*", [answer](const httplib::Request& req, httplib::Response& res,
+                               const httplib::ContentReader& reader) {
+    const RouteEntry& entry = *current.match.post;
+    try {
+      require_media_type(req, entry.body);
+    } catch (const api::Problem& p) {
+      set_problem(res, p);
+      return;
+    }
+    std::string content;
+    if (req.has_header("Content-Length"))
+      reader([&](const char* data, size_t length) {
+        content.append(data, length);
+        return true;
+      });
+    answer(entry, req, res, content);
+  });
 }
 
 int HttpServer::bind() {

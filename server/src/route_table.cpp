@@ -3,7 +3,6 @@
 #include <httplib.h>
 
 #include <algorithm>
-#include <regex>
 
 #include "chart_format.hpp"
 
@@ -86,54 +85,74 @@ std::vector<RouteEntry> expanded_routes() {
   return out;
 }
 
-std::string route_regex(std::string_view path_template) {
-  std::string out;
-  for (size_t i = 0; i < path_template.size(); ++i) {
-    const char c = path_template[i];
-    if (c == '{') {
-      i = path_template.find('}', i);
-      out += "([^/]+)";
-    } else if (std::string_view(".+*?^$()[]|\\").find(c) != std::string_view::npos) {
-      out += '\\';
-      out += c;
-    } else {
-      out += c;
-    }
+namespace {
+
+std::vector<std::string_view> segments_of(std::string_view path) {
+  std::vector<std::string_view> out;
+  size_t start = 1;  // after the leading "/"
+  while (start <= path.size()) {
+    size_t end = path.find('/', start);
+    if (end == std::string_view::npos) end = path.size();
+    out.push_back(path.substr(start, end - start));
+    start = end + 1;
   }
   return out;
 }
 
-PathMatch match_path(const std::string& path) {
-  struct Compiled {
-    std::string path_template;
-    std::regex pattern;
-    std::string allow;
-  };
-  // Built once, read-only afterwards: one pattern per path with the methods
-  // of every route there.
-  static const std::vector<Compiled> compiled = [] {
-    std::vector<Compiled> list;
-    for (const RouteEntry& e : expanded_routes()) {
-      auto it = std::find_if(list.begin(), list.end(), [&](const Compiled& c) { return c.path_template == e.path; });
+bool is_parameter(std::string_view segment) { return !segment.empty() && segment.front() == '{'; }
+
+struct CompiledPath {
+  std::string path_template;
+  std::vector<std::string> segments;
+  bool literal;
+  std::string allow;
+  const RouteEntry* get = nullptr;
+  const RouteEntry* post = nullptr;
+};
+
+// Built once from the table, read-only afterwards.
+const std::vector<CompiledPath>& compiled_paths() {
+  static const std::vector<RouteEntry> entries = expanded_routes();
+  static const std::vector<CompiledPath> paths = [] {
+    std::vector<CompiledPath> list;
+    for (const RouteEntry& e : entries) {
+      auto it = std::find_if(list.begin(), list.end(), [&](const CompiledPath& c) { return c.path_template == e.path; });
       if (it == list.end()) {
-        list.push_back({e.path, std::regex(route_regex(e.path)), ""});
+        CompiledPath c{e.path, {}, e.path.find('{') == std::string::npos, "", nullptr, nullptr};
+        for (std::string_view s : segments_of(e.path)) c.segments.emplace_back(s);
+        list.push_back(std::move(c));
         it = list.end() - 1;
       }
+      (e.method == "GET" ? it->get : it->post) = &e;
       const std::string methods = e.method == "GET" ? "GET, HEAD" : e.method;
       it->allow = it->allow.empty() ? methods : it->allow + ", " + methods;
     }
+    std::stable_partition(list.begin(), list.end(), [](const CompiledPath& c) { return c.literal; });
     return list;
   }();
-  // Literal paths win over templates ("/openapi.yaml" before "/{asset}").
-  const Compiled* best = nullptr;
-  for (const Compiled& c : compiled) {
-    if (!std::regex_match(path, c.pattern)) continue;
-    const bool literal = c.path_template.find('{') == std::string::npos;
-    if (!best || literal) best = &c;
-    if (literal) break;
+  return paths;
+}
+
+}  // namespace
+
+PathMatch match_path(std::string_view path) {
+  if (path.empty() || path.front() != '/') return {};
+  const std::vector<std::string_view> segments = segments_of(path);
+  for (const CompiledPath& c : compiled_paths()) {
+    if (c.segments.size() != segments.size()) continue;
+    std::string_view id;
+    bool matches = true;
+    for (size_t i = 0; i < segments.size() && matches; ++i) {
+      if (is_parameter(c.segments[i])) {
+        matches = !segments[i].empty();
+        id = segments[i];
+      } else {
+        matches = c.segments[i] == segments[i];
+      }
+    }
+    if (matches) return {c.path_template, c.allow, std::string(id), c.get, c.post};
   }
-  if (!best) return {};
-  return {best->path_template, best->allow};
+  return {};
 }
 
 }  // namespace milstol::server

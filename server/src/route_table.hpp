@@ -65,15 +65,17 @@ struct RouteEntry {
 };
 std::vector<RouteEntry> expanded_routes();
 
-// The path template as a regular expression ({name} matches one segment).
-std::string route_regex(std::string_view path_template);
-
-// The route template that `path` matches, and the methods allowed there
-// ("GET, HEAD" or "POST"); empty when no route matches.
+// What a path matches: its template, the methods allowed there ("GET, HEAD",
+// "POST", "GET, HEAD, POST"), the segment its {...} stands for, and the route
+// of each method. No template: no route there. Segment by segment, literal
+// templates before those with a {...} ("/openapi.yaml" before "/{asset}").
 struct PathMatch {
   std::string path_template;
   std::string allow;
+  std::string id;
+  const RouteEntry* get = nullptr;
+  const RouteEntry* post = nullptr;
 };
-PathMatch match_path(const std::string& path);
+PathMatch match_path(std::string_view path);
 
 }  // namespace milstol::server

@@ -46,7 +46,9 @@ TEST_F(RawBytes, PathsThatAreNotUtf8AreA400ForEveryMethod) {
     for (const std::string method : {"GET", "POST", "PUT", "DELETE", "OPTIONS", "PATCH", "TRACE", "HEAD"}) {
       const std::string r = serve(method + " " + target + " HTTP/1.1\r\nHost: t\r\nContent-Length: 0\r\n\r\n");
       ASSERT_EQ(status_of(r), 400) << method << " " << target << "\n" << r;
-      if (method != "HEAD") EXPECT_EQ(body_of(r)["type"], "urn:milstol:problem:invalid-utf8") << r;
+      if (method != "HEAD") {
+        EXPECT_EQ(body_of(r)["type"], "urn:milstol:problem:invalid-utf8") << r;
+      }
     }
   }
   // The server still answers.

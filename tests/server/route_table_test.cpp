@@ -68,9 +68,18 @@ TEST(RouteTable, PathsMatchTheirTemplateAndSayWhatIsAllowed) {
   EXPECT_TRUE(match_path("/v1/nothing").path_template.empty());
 }
 
-TEST(RouteTable, TemplatesBecomeAnchoredSegmentPatterns) {
-  EXPECT_EQ(route_regex("/v1/aircraft/{id}/takeoff"), "/v1/aircraft/([^/]+)/takeoff");
-  EXPECT_EQ(route_regex("/openapi.yaml"), "/openapi\\.yaml");
+TEST(RouteTable, AMatchNamesTheSegmentOfItsIdAndTheRouteOfEachMethod) {
+  const PathMatch m = match_path("/v1/aircraft/abc123/charts");
+  EXPECT_EQ(m.id, "abc123");
+  ASSERT_NE(m.post, nullptr);
+  EXPECT_EQ(m.post->path, "/v1/aircraft/{id}/charts");
+  EXPECT_TRUE(m.post->by_id);
+  EXPECT_EQ(m.get, nullptr);
+  const PathMatch both = match_path("/v1/aircraft");
+  ASSERT_NE(both.get, nullptr);
+  ASSERT_NE(both.post, nullptr);
+  EXPECT_TRUE(match_path("/v1/aircraft/").path_template.empty());  // an empty segment is no id
+  EXPECT_TRUE(match_path("").path_template.empty());
 }
 
 }  // namespace
