@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "http_server.hpp"
+#include "route_table.hpp"
 
 using nlohmann::json;
 using namespace milstol;
@@ -123,6 +124,45 @@ TEST_F(RawBytes, PipelinedRequestsAreAnsweredInOrderWithSecurityHeaders) {
   EXPECT_NE(r.find("Content-Security-Policy: default-src 'self'"), std::string::npos);
   EXPECT_NE(r.find("X-Content-Type-Options: nosniff"), std::string::npos);
   EXPECT_NE(r.find("frame-ancestors 'none'"), std::string::npos);
+}
+
+
+// Every route, every kind of client text: a byte that is not UTF-8 in the
+// path's {...} segment, a query parameter, a header, a JSON string and a JSON
+// key (or a deck) is a 400 invalid-utf8, never a 500 and never a crash.
+TEST_F(RawBytes, EveryRouteRefusesTextThatIsNotUtf8InEveryPlace) {
+  int checked = 0;
+  for (const server::RouteEntry& route : server::expanded_routes()) {
+    std::string path = route.path;
+    const auto brace = path.find('{');
+    const bool post = route.method == "POST";
+    const auto request = [&](const std::string& target, const std::string& header, const std::string& body) {
+      std::string r = route.method + " " + target + " HTTP/1.1\r\nHost: t\r\n" + header;
+      if (post) r += "Content-Type: " + std::string(route.body == server::BodyKind::deck ? "text/plain" : "application/json") +
+                     "\r\nContent-Length: " + std::to_string(body.size()) + "\r\n";
+      return r + "\r\n" + (post ? body : "");
+    };
+    if (brace != std::string::npos) path.replace(brace, path.find('}') - brace + 1, "x");
+    std::vector<std::string> attempts = {request(path + "?format=%C3", "", "{}"),
+                                         request(path, "X-Note: caf\xE9\r\n", "{}")};
+    if (brace != std::string::npos) {
+      std::string bad = route.path;
+      bad.replace(brace, bad.find('}') - brace + 1, "%ED%A0%80");
+      attempts.push_back(request(bad, "", "{}"));
+    }
+    if (post && route.body == server::BodyKind::json) {
+      attempts.push_back(request(path, "", "{\"aircraft_id\":\"\xC0\xAF\"}"));
+      attempts.push_back(request(path, "", "{\"\xFF\":1}"));
+    }
+    if (post && route.body == server::BodyKind::deck) attempts.push_back(request(path, "", "TITLE \xE9\n"));
+    for (const std::string& a : attempts) {
+      const std::string r = serve(a);
+      ASSERT_EQ(status_of(r), 400) << route.method << " " << route.path << "\n" << a.substr(0, 200) << "\n" << r;
+      EXPECT_NE(r.find("urn:milstol:problem:invalid-utf8"), std::string::npos) << r;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 80);
 }
 
 }  // namespace

@@ -1,0 +1,3 @@
+GET /openapi.yaml%FF HTTP/1.1
+Host: fuzz
+
