@@ -13,6 +13,7 @@ add_library(milstol_core
   src/equations_of_motion.cpp
   src/executive.cpp
   src/flight_state.cpp
+  src/input_fields.cpp
   src/integration.cpp
   src/landing.cpp
   src/matrix.cpp

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "field_wire.hpp"
 #include "json_reader.hpp"
-#include "wire_number.hpp"
 #include "milstol/errors.hpp"
+#include "milstol/input_fields.hpp"
+#include "wire_number.hpp"
 
 namespace milstol::api {
 namespace {
@@ -32,24 +34,8 @@ const char* enum_name(Enum value, const std::pair<Enum, const char*> (&names)[N]
   return "unknown";
 }
 
-constexpr std::pair<Configuration, const char*> configuration_names[] = {
-    {Configuration::mechanical_flap_vectored_thrust, "mechanical_flap_vectored_thrust"},
-    {Configuration::externally_blown_flap, "externally_blown_flap"},
-    {Configuration::internally_blown_flap, "internally_blown_flap"},
-};
-constexpr std::pair<ReverseMode, const char*> reverse_mode_names[] = {
-    {ReverseMode::none, "none"},
-    {ReverseMode::all_engines, "all_engines"},
-    {ReverseMode::engine_out_symmetric, "engine_out_symmetric"},
-};
-constexpr std::pair<DayType, const char*> day_names[] = {
-    {DayType::standard, "standard"}, {DayType::tropic, "tropic"}, {DayType::polar, "polar"},
-    {DayType::hot, "hot"},           {DayType::cold, "cold"},     {DayType::user_temperature, "temperature"},
-};
 constexpr std::pair<HistoryDetail, const char*> history_names[] = {
     {HistoryDetail::none, "none"}, {HistoryDetail::conditions, "conditions"}, {HistoryDetail::all, "all"}};
-constexpr std::pair<Accuracy, const char*> accuracy_names[] = {{Accuracy::faithful, "faithful"},
-                                                              {Accuracy::converged, "converged"}};
 
 // Runs a core validator and reports its complaint under `pointer`.
 template <typename F>
@@ -65,9 +51,7 @@ AlphaLimits parse_limits(ObjectReader& parent, const char* key) {
   if (!parent.has(key)) throw invalid_field(parent.pointer_of(key), "is required");
   ObjectReader r(parent.raw(key), parent.pointer_of(key));
   AlphaLimits l;
-  l.stall_alpha_deg = r.required_number("stall_alpha_deg");
-  l.max_alpha_deg = r.required_number("max_alpha_deg");
-  l.ground_contact_alpha_deg = r.required_number("ground_contact_alpha_deg");
+  read_fields(r, l, input::alpha_limit_fields());
   r.finish();
   return l;
 }
@@ -75,8 +59,7 @@ AlphaLimits parse_limits(ObjectReader& parent, const char* key) {
 CoefficientIncrement parse_increment(ObjectReader& parent, const char* key) {
   ObjectReader r(parent.raw(key), parent.pointer_of(key));
   CoefficientIncrement inc;
-  inc.delta_cl = r.number("delta_cl", 0.0);
-  inc.delta_cd = r.number("delta_cd", 0.0);
+  read_fields(r, inc, input::increment_fields());
   r.finish();
   return inc;
 }
@@ -102,11 +85,8 @@ PropulsionData parse_propulsion(ObjectReader& parent) {
   if (!parent.has("propulsion")) throw invalid_field(parent.pointer_of("propulsion"), "is required");
   ObjectReader r(parent.raw("propulsion"), parent.pointer_of("propulsion"));
   PropulsionData p;
-  p.engine_count = r.number("engine_count", p.engine_count);
-  p.scale = r.number("scale", p.scale);
-  p.thrust_incidence_deg = r.number("thrust_incidence_deg", 0.0);
-  if (r.has("reverse_mode"))
-    p.reverse_mode = parse_enum(r.string("reverse_mode", "", 40), reverse_mode_names, r.pointer_of("reverse_mode"));
+  read_fields(r, p, input::propulsion_fields());
+  read_choice(r, p, input::reverse_mode_field());
   p.airspeed_kt = r.numbers("airspeed_kt", true, max_propulsion_points);
   p.max_gross_thrust_lb = r.numbers("max_gross_thrust_lb", true, max_propulsion_points);
   p.ram_drag_lb = r.numbers("ram_drag_lb", true, max_propulsion_points);
@@ -120,21 +100,16 @@ PropulsionData parse_propulsion(ObjectReader& parent) {
 
 }  // namespace
 
-const char* to_string(Configuration c) { return enum_name(c, configuration_names); }
-const char* to_string(DayType d) { return enum_name(d, day_names); }
+const char* to_string(Configuration c) { return input::choice_name(input::configuration_field().choices, c); }
+const char* to_string(DayType d) { return input::choice_name(input::day_field().choices, d); }
 
 AircraftDefinition parse_aircraft(const json& j, const std::string& pointer) {
   ObjectReader r(j, pointer);
   AircraftDefinition a;
   a.name = r.string("name", "", max_name_length);
   if (!r.has("configuration")) throw invalid_field(r.pointer_of("configuration"), "is required");
-  a.configuration =
-      parse_enum(r.string("configuration", "", 60), configuration_names, r.pointer_of("configuration"));
-  a.wing_area_ft2 = r.required_number("wing_area_ft2");
-  a.wing_span_ft = r.number("wing_span_ft", 0.0);
-  a.quarter_chord_height_ft = r.number("quarter_chord_height_ft", 0.0);
-  a.wing_incidence_deg = r.number("wing_incidence_deg", 0.0);
-  a.flat_plate_drag_area_ft2 = r.number("flat_plate_drag_area_ft2", 0.0);
+  read_choice(r, a, input::configuration_field());
+  read_fields(r, a, input::aircraft_fields());
   a.lift_dumpers = optional_increment(r, "lift_dumpers");
   a.engine_out_controls = optional_increment(r, "engine_out_controls");
   a.takeoff_limits = parse_limits(r, "takeoff_limits");
@@ -149,9 +124,9 @@ AircraftDefinition parse_aircraft(const json& j, const std::string& pointer) {
 AtmosphereSpec parse_atmosphere(const json& j, const std::string& pointer) {
   ObjectReader r(j, pointer);
   AtmosphereSpec a;
-  a.day = parse_enum(r.string("day", "standard", 40), day_names, r.pointer_of("day"));
+  read_choice(r, a, input::day_field());
   if (a.day == DayType::user_temperature) {
-    a.temperature_F = r.required_number("temperature_F");
+    read_fields(r, a, input::atmosphere_fields());
   } else if (r.has("temperature_F")) {
     throw invalid_field(r.pointer_of("temperature_F"), "is only for \"day\": \"temperature\"");
   }
@@ -165,10 +140,11 @@ namespace {
 Conditions read_conditions(const json& j, const std::string& pointer, const std::string& weight_rule) {
   ObjectReader r(j, pointer);
   Conditions c;
-  if (weight_rule.empty()) c.weight_lb = r.required_number("weight_lb");
-  else if (r.has("weight_lb")) throw invalid_field(r.pointer_of("weight_lb"), weight_rule);
-  c.runway_altitude_ft = r.number("runway_altitude_ft", 0.0);
-  c.headwind_kt = r.number("headwind_kt", 0.0);
+  if (!weight_rule.empty() && r.has("weight_lb")) throw invalid_field(r.pointer_of("weight_lb"), weight_rule);
+  for (const input::NumberField<Conditions>& f : input::condition_fields()) {
+    if (!weight_rule.empty() && f.member == &Conditions::weight_lb) continue;  // the analysis finds it
+    c.*f.member = f.presence == input::Presence::required ? r.required_number(f.name) : r.number(f.name, c.*f.member);
+  }
   if (r.has("atmosphere")) c.atmosphere = parse_atmosphere(r.raw("atmosphere"), r.pointer_of("atmosphere"));
   r.finish();
   Conditions checked = c;
@@ -188,16 +164,7 @@ Conditions parse_conditions_without_weight(const json& j, const std::string& poi
 TakeoffRules parse_takeoff_rules(const json& j, const std::string& pointer) {
   ObjectReader r(j, pointer);
   TakeoffRules t;
-  t.flap_deg = r.number("flap_deg", t.flap_deg);
-  t.liftoff_speed_ratio = r.number("liftoff_speed_ratio", t.liftoff_speed_ratio);
-  t.liftoff_load_factor_increment = r.number("liftoff_load_factor_increment", t.liftoff_load_factor_increment);
-  t.rolling_friction = r.number("rolling_friction", t.rolling_friction);
-  t.braking_friction = r.number("braking_friction", t.braking_friction);
-  t.vmcg_kt = r.required_number("vmcg_kt");
-  t.vmca_kt = r.number("vmca_kt", t.vmca_kt);
-  t.rotation_rate_dps = r.number("rotation_rate_dps", t.rotation_rate_dps);
-  t.reaction_time_s = r.number("reaction_time_s", t.reaction_time_s);
-  t.braking_delay_s = r.number("braking_delay_s", t.braking_delay_s);
+  read_fields(r, t, input::takeoff_rule_fields());
   r.finish();
   validated(pointer, [&] { validate(t); });
   return t;
@@ -206,22 +173,7 @@ TakeoffRules parse_takeoff_rules(const json& j, const std::string& pointer) {
 LandingRules parse_landing_rules(const json& j, const std::string& pointer) {
   ObjectReader r(j, pointer);
   LandingRules l;
-  l.flap_deg = r.number("flap_deg", l.flap_deg);
-  l.obstacle_height_ft = r.number("obstacle_height_ft", l.obstacle_height_ft);
-  l.rotation_rate_dps = r.number("rotation_rate_dps", l.rotation_rate_dps);
-  l.brake_delay_s = r.number("brake_delay_s", l.brake_delay_s);
-  l.dumper_delay_s = r.number("dumper_delay_s", l.dumper_delay_s);
-  l.reverse_delay_s = r.number("reverse_delay_s", l.reverse_delay_s);
-  l.approach_speed_ratio = r.number("approach_speed_ratio", l.approach_speed_ratio);
-  l.obstacle_load_factor_increment = r.number("obstacle_load_factor_increment", l.obstacle_load_factor_increment);
-  l.touchdown_load_factor_increment =
-      r.number("touchdown_load_factor_increment", l.touchdown_load_factor_increment);
-  l.rolling_friction = r.number("rolling_friction", l.rolling_friction);
-  l.braking_friction = r.number("braking_friction", l.braking_friction);
-  l.glide_slope_deg = r.number("glide_slope_deg", l.glide_slope_deg);
-  l.max_sink_rate_fps = r.number("max_sink_rate_fps", l.max_sink_rate_fps);
-  l.vmcg_kt = r.number("vmcg_kt", l.vmcg_kt);
-  l.vmca_kt = r.number("vmca_kt", l.vmca_kt);
+  read_fields(r, l, input::landing_rule_fields());
   r.finish();
   validated(pointer, [&] { validate(l); });
   return l;
@@ -241,9 +193,9 @@ HistoryOptions parse_history_options(const json& j, const std::string& pointer) 
 AccuracyOptions parse_accuracy(const json& j, const std::string& pointer) {
   ObjectReader r(j, pointer);
   AccuracyOptions a;
-  a.mode = parse_enum(r.string("mode", "faithful", 20), accuracy_names, r.pointer_of("mode"));
+  read_choice(r, a, input::accuracy_mode_field());
   if (a.mode == Accuracy::converged) {
-    a.tolerance = r.number("tolerance", a.tolerance);
+    read_fields(r, a, input::accuracy_fields());
   } else if (r.has("tolerance")) {
     throw invalid_field(r.pointer_of("tolerance"), "is only for \"mode\": \"converged\"");
   }
@@ -253,8 +205,9 @@ AccuracyOptions parse_accuracy(const json& j, const std::string& pointer) {
 }
 
 json to_json(const AccuracyOptions& a) {
-  json j{{"mode", enum_name(a.mode, accuracy_names)}};
-  if (a.mode == Accuracy::converged) j["tolerance"] = a.tolerance;
+  json j;
+  write_choice(j, a, input::accuracy_mode_field());
+  if (a.mode == Accuracy::converged) write_fields(j, a, input::accuracy_fields());
   return j;
 }
 
@@ -286,22 +239,29 @@ json to_json(const HistoryOptions& h) {
 }
 
 json to_json(const AircraftDefinition& a) {
-  auto limits = [](const AlphaLimits& l) {
-    return json{{"stall_alpha_deg", l.stall_alpha_deg},
-                {"max_alpha_deg", l.max_alpha_deg},
-                {"ground_contact_alpha_deg", l.ground_contact_alpha_deg}};
+  const auto limits = [](const AlphaLimits& l) {
+    json j;
+    write_fields(j, l, input::alpha_limit_fields());
+    return j;
   };
-  auto increment = [](const CoefficientIncrement& i) { return json{{"delta_cl", i.delta_cl}, {"delta_cd", i.delta_cd}}; };
+  const auto increment = [](const CoefficientIncrement& i) {
+    json j;
+    write_fields(j, i, input::increment_fields());
+    return j;
+  };
   const AeroTableData& t = a.aero_tables;
   const PropulsionData& p = a.propulsion;
-  return json{
+  json propulsion{{"airspeed_kt", p.airspeed_kt},
+                  {"max_gross_thrust_lb", p.max_gross_thrust_lb},
+                  {"ram_drag_lb", p.ram_drag_lb},
+                  {"idle_gross_thrust_lb", p.idle_gross_thrust_lb},
+                  {"slot_thrust_lb", p.slot_thrust_lb},
+                  {"reverse_thrust_lb", p.reverse_thrust_lb},
+                  {"windmill_drag_lb", p.windmill_drag_lb}};
+  write_fields(propulsion, p, input::propulsion_fields());
+  write_choice(propulsion, p, input::reverse_mode_field());
+  json j{
       {"name", a.name},
-      {"configuration", to_string(a.configuration)},
-      {"wing_area_ft2", a.wing_area_ft2},
-      {"wing_span_ft", a.wing_span_ft},
-      {"quarter_chord_height_ft", a.quarter_chord_height_ft},
-      {"wing_incidence_deg", a.wing_incidence_deg},
-      {"flat_plate_drag_area_ft2", a.flat_plate_drag_area_ft2},
       {"lift_dumpers", increment(a.lift_dumpers)},
       {"engine_out_controls", increment(a.engine_out_controls)},
       {"takeoff_limits", limits(a.takeoff_limits)},
@@ -312,32 +272,24 @@ json to_json(const AircraftDefinition& a) {
         {"flap_deg", t.flap_deg},
         {"lift_coefficient", t.lift_coefficient},
         {"drag_coefficient", t.drag_coefficient}}},
-      {"propulsion",
-       {{"engine_count", p.engine_count},
-        {"scale", p.scale},
-        {"thrust_incidence_deg", p.thrust_incidence_deg},
-        {"reverse_mode", enum_name(p.reverse_mode, reverse_mode_names)},
-        {"airspeed_kt", p.airspeed_kt},
-        {"max_gross_thrust_lb", p.max_gross_thrust_lb},
-        {"ram_drag_lb", p.ram_drag_lb},
-        {"idle_gross_thrust_lb", p.idle_gross_thrust_lb},
-        {"slot_thrust_lb", p.slot_thrust_lb},
-        {"reverse_thrust_lb", p.reverse_thrust_lb},
-        {"windmill_drag_lb", p.windmill_drag_lb}}},
+      {"propulsion", std::move(propulsion)},
   };
+  write_choice(j, a, input::configuration_field());
+  write_fields(j, a, input::aircraft_fields());
+  return j;
 }
 
 json to_json(const AtmosphereSpec& a) {
-  json j{{"day", to_string(a.day)}};
-  if (a.day == DayType::user_temperature) j["temperature_F"] = a.temperature_F;
+  json j;
+  write_choice(j, a, input::day_field());
+  if (a.day == DayType::user_temperature) write_fields(j, a, input::atmosphere_fields());
   return j;
 }
 
 json to_json(const Conditions& c) {
-  return {{"weight_lb", c.weight_lb},
-          {"runway_altitude_ft", c.runway_altitude_ft},
-          {"headwind_kt", c.headwind_kt},
-          {"atmosphere", to_json(c.atmosphere)}};
+  json j{{"atmosphere", to_json(c.atmosphere)}};
+  write_fields(j, c, input::condition_fields());
+  return j;
 }
 
 json to_json_without_weight(const Conditions& c) {
@@ -347,34 +299,15 @@ json to_json_without_weight(const Conditions& c) {
 }
 
 json to_json(const TakeoffRules& t) {
-  return {{"flap_deg", t.flap_deg},
-          {"liftoff_speed_ratio", t.liftoff_speed_ratio},
-          {"liftoff_load_factor_increment", t.liftoff_load_factor_increment},
-          {"rolling_friction", t.rolling_friction},
-          {"braking_friction", t.braking_friction},
-          {"vmcg_kt", t.vmcg_kt},
-          {"vmca_kt", t.vmca_kt},
-          {"rotation_rate_dps", t.rotation_rate_dps},
-          {"reaction_time_s", t.reaction_time_s},
-          {"braking_delay_s", t.braking_delay_s}};
+  json j = json::object();
+  write_fields(j, t, input::takeoff_rule_fields());
+  return j;
 }
 
 json to_json(const LandingRules& l) {
-  return {{"flap_deg", l.flap_deg},
-          {"obstacle_height_ft", l.obstacle_height_ft},
-          {"rotation_rate_dps", l.rotation_rate_dps},
-          {"brake_delay_s", l.brake_delay_s},
-          {"dumper_delay_s", l.dumper_delay_s},
-          {"reverse_delay_s", l.reverse_delay_s},
-          {"approach_speed_ratio", l.approach_speed_ratio},
-          {"obstacle_load_factor_increment", l.obstacle_load_factor_increment},
-          {"touchdown_load_factor_increment", l.touchdown_load_factor_increment},
-          {"rolling_friction", l.rolling_friction},
-          {"braking_friction", l.braking_friction},
-          {"glide_slope_deg", l.glide_slope_deg},
-          {"max_sink_rate_fps", l.max_sink_rate_fps},
-          {"vmcg_kt", l.vmcg_kt},
-          {"vmca_kt", l.vmca_kt}};
+  json j = json::object();
+  write_fields(j, l, input::landing_rule_fields());
+  return j;
 }
 
 json to_json(const Warning& w) {

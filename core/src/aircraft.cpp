@@ -3,21 +3,11 @@
 #include <cmath>
 
 #include "milstol/errors.hpp"
+#include "milstol/input_fields.hpp"
 #include "validation.hpp"
 
 namespace milstol {
 namespace {
-
-void validate_limits(const AlphaLimits& limits, const std::string& field) {
-  check::within(limits.stall_alpha_deg, -90.0, 90.0, field + "/stall_alpha_deg");
-  check::within(limits.max_alpha_deg, -90.0, 90.0, field + "/max_alpha_deg");
-  check::within(limits.ground_contact_alpha_deg, 0.0, 90.0, field + "/ground_contact_alpha_deg");
-}
-
-void validate_increment(const CoefficientIncrement& inc, const std::string& field) {
-  check::finite(inc.delta_cl, field + "/delta_cl");
-  check::finite(inc.delta_cd, field + "/delta_cd");
-}
 
 void validate_aero_tables(const AeroTableData& t) {
   check_breakpoints(t.alpha_deg, 4, "aero_tables/alpha_deg");
@@ -33,11 +23,7 @@ void validate_optional_table(const std::vector<double>& values, size_t size, con
 }
 
 void validate_propulsion(const PropulsionData& p) {
-  check::within(p.engine_count, 2.0, 16.0, "propulsion/engine_count");
-  if (p.engine_count != std::floor(p.engine_count))
-    throw InvalidInput("propulsion/engine_count", "must be a whole number");
-  check::positive(p.scale, "propulsion/scale");
-  check::within(p.thrust_incidence_deg, -90.0, 90.0, "propulsion/thrust_incidence_deg");
+  input::check_fields(p, input::propulsion_fields(), "propulsion/");
   check_breakpoints(p.airspeed_kt, 2, "propulsion/airspeed_kt");
   const size_t n = p.airspeed_kt.size();
   check_values(p.max_gross_thrust_lb, n, "propulsion/max_gross_thrust_lb");
@@ -59,20 +45,15 @@ Table1D table_or_zero(const std::vector<double>& x, const std::vector<double>& y
 
 }  // namespace
 
+// The scalars' ranges are the field lists' (milstol/input_fields.hpp).
 void validate(const AircraftDefinition& d) {
-  if (d.configuration != Configuration::mechanical_flap_vectored_thrust &&
-      d.configuration != Configuration::externally_blown_flap &&
-      d.configuration != Configuration::internally_blown_flap)
+  if (!*input::choice_name(input::configuration_field().choices, d.configuration))
     throw InvalidInput("configuration", "must be one of the three powered-lift configurations");
-  check::positive(d.wing_area_ft2, "wing_area_ft2");
-  check::non_negative(d.wing_span_ft, "wing_span_ft");
-  check::non_negative(d.quarter_chord_height_ft, "quarter_chord_height_ft");
-  check::within(d.wing_incidence_deg, -30.0, 30.0, "wing_incidence_deg");
-  check::non_negative(d.flat_plate_drag_area_ft2, "flat_plate_drag_area_ft2");
-  validate_increment(d.lift_dumpers, "lift_dumpers");
-  validate_increment(d.engine_out_controls, "engine_out_controls");
-  validate_limits(d.takeoff_limits, "takeoff_limits");
-  validate_limits(d.landing_limits, "landing_limits");
+  input::check_fields(d, input::aircraft_fields());
+  input::check_fields(d.lift_dumpers, input::increment_fields(), "lift_dumpers/");
+  input::check_fields(d.engine_out_controls, input::increment_fields(), "engine_out_controls/");
+  input::check_fields(d.takeoff_limits, input::alpha_limit_fields(), "takeoff_limits/");
+  input::check_fields(d.landing_limits, input::alpha_limit_fields(), "landing_limits/");
   validate_aero_tables(d.aero_tables);
   validate_propulsion(d.propulsion);
 }

@@ -42,7 +42,7 @@ TEST(InvalidAircraft, NamesTheField) {
 
   d = reference::sample_aircraft();
   d.propulsion.engine_count = 2.5;
-  EXPECT_EQ(field_of([&] { Aircraft::build(d); }), "propulsion/engine_count: must be a whole number");
+  EXPECT_EQ(field_of([&] { Aircraft::build(d); }), "propulsion/engine_count: must be a whole number from 2 to 16");
 
   d = reference::sample_aircraft();
   d.propulsion.reverse_thrust_lb = {1, 2, 3};
@@ -54,7 +54,7 @@ TEST(InvalidConditions, NamesTheField) {
   Conditions c = reference::sample_conditions();
   c.weight_lb = -135000;
   EXPECT_EQ(field_of([&] { solve_takeoff(*aircraft, c, reference::sample_takeoff_rules()); }),
-            "weight_lb: must be > 0");
+            "weight_lb: must be > 0 and at most 5000000");
   c = reference::sample_conditions();
   c.headwind_kt = std::nan("");
   EXPECT_EQ(field_of([&] { solve_landing(*aircraft, c, reference::sample_landing_rules()); }),
@@ -65,11 +65,11 @@ TEST(InvalidConditions, NamesTheField) {
             "runway_altitude_ft: must be a finite number");
   TakeoffRules r = reference::sample_takeoff_rules();
   r.vmcg_kt = 0;
-  EXPECT_EQ(field_of([&] { solve_takeoff(*aircraft, reference::sample_conditions(), r); }), "vmcg_kt: must be > 0");
+  EXPECT_EQ(field_of([&] { solve_takeoff(*aircraft, reference::sample_conditions(), r); }), "vmcg_kt: must be > 0 and at most 400");
   LandingRules l = reference::sample_landing_rules();
   l.glide_slope_deg = 3;
   EXPECT_EQ(field_of([&] { solve_landing(*aircraft, reference::sample_conditions(), l); }),
-            "glide_slope_deg: must be between -45 and 0");
+            "glide_slope_deg: must be >= -45 and < 0");
 }
 
 TEST(Unsolvable, TooHeavyToLiftOffWithinTheGroundContactAngle) {

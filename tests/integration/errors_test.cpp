@@ -75,7 +75,7 @@ TEST_F(Errors, OutOfRangeNumbers) {
   json b = valid_takeoff();
   b["conditions"]["weight_lb"] = -5;
   EXPECT_EQ(expect_problem("/v1/takeoff", b.dump(), 422, "/conditions/weight_lb")["detail"],
-            "/conditions/weight_lb: must be > 0");
+            "/conditions/weight_lb: must be > 0 and at most 5000000");
   b = valid_takeoff();
   b["conditions"]["runway_altitude_ft"] = 250000;
   expect_problem("/v1/takeoff", b.dump(), 422, "/conditions/runway_altitude_ft");

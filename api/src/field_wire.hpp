@@ -1,0 +1,47 @@
+#pragma once
+// The field lists (milstol/input_fields.hpp) on the JSON wire: each listed
+// number read (its default when absent, "is required" when it must be given)
+// and written back, each choice read by its name.
+#include <nlohmann/json.hpp>
+#include <span>
+#include <string>
+
+#include "json_reader.hpp"
+#include "milstol/input_fields.hpp"
+
+namespace milstol::api {
+
+template <class Struct>
+void read_fields(ObjectReader& r, Struct& s, std::span<const input::NumberField<Struct>> fields) {
+  for (const input::NumberField<Struct>& f : fields)
+    s.*f.member = f.presence == input::Presence::required ? r.required_number(f.name) : r.number(f.name, s.*f.member);
+}
+
+template <class Struct>
+void write_fields(nlohmann::json& j, const Struct& s, std::span<const input::NumberField<Struct>> fields) {
+  for (const input::NumberField<Struct>& f : fields) j[f.name] = s.*f.member;
+}
+
+// The choice named by `text`, or a 422 naming the field and the choices.
+template <class Enum>
+Enum choice_named(const std::string& text, std::span<const input::Choice<Enum>> choices, const std::string& pointer) {
+  std::string allowed;
+  for (const input::Choice<Enum>& c : choices) {
+    if (text == c.name) return c.value;
+    allowed += (allowed.empty() ? "" : ", ") + std::string(c.name);
+  }
+  throw invalid_field(pointer, "must be one of " + allowed);
+}
+
+// Reads the choice field (its current value when absent).
+template <class Struct, class Enum>
+void read_choice(ObjectReader& r, Struct& s, const input::ChoiceField<Struct, Enum>& f) {
+  if (r.has(f.name)) s.*f.member = choice_named(r.string(f.name, "", 60), f.choices, r.pointer_of(f.name));
+}
+
+template <class Struct, class Enum>
+void write_choice(nlohmann::json& j, const Struct& s, const input::ChoiceField<Struct, Enum>& f) {
+  j[f.name] = input::choice_name(f.choices, s.*f.member);
+}
+
+}  // namespace milstol::api

@@ -1,0 +1,196 @@
+#include "milstol/input_fields.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "milstol/errors.hpp"
+
+namespace milstol::input {
+namespace {
+
+using P = Presence;
+
+constexpr NumberField<Conditions> conditions[] = {
+    {"weight_lb", &Conditions::weight_lb, "lb", "WT", above_up_to(0, 5e6), P::required, "Gross weight"},
+    {"runway_altitude_ft", &Conditions::runway_altitude_ft, "ft", "HF", from_to(-5000, 40000), P::optional,
+     "Runway altitude"},
+    {"headwind_kt", &Conditions::headwind_kt, "kt", "VWK", from_to(-50, 100), P::optional, "Headwind"},
+};
+
+constexpr NumberField<TakeoffRules> takeoff_rules[] = {
+    {"flap_deg", &TakeoffRules::flap_deg, "deg", "DFLP", from_to(-90, 90), P::optional, "Flap deflection"},
+    {"liftoff_speed_ratio", &TakeoffRules::liftoff_speed_ratio, "", "VSC", above(0), P::optional,
+     "Liftoff speed / VMCA"},
+    {"liftoff_load_factor_increment", &TakeoffRules::liftoff_load_factor_increment, "g", "DGLO", from_to(0, 5),
+     P::optional, "Liftoff load factor incr."},
+    {"rolling_friction", &TakeoffRules::rolling_friction, "", "RCOEF", from_to(0, 1), P::optional,
+     "Rolling friction"},
+    {"braking_friction", &TakeoffRules::braking_friction, "", "BCOEF", from_to(0, 1), P::optional,
+     "Braking friction"},
+    {"vmcg_kt", &TakeoffRules::vmcg_kt, "kt", "VMCGK", above_up_to(0, 400), P::required,
+     "VMCG, min. control ground"},
+    {"vmca_kt", &TakeoffRules::vmca_kt, "kt", "VMCAK", from_to(0, 400), P::optional, "VMCA, min. control air"},
+    {"rotation_rate_dps", &TakeoffRules::rotation_rate_dps, "deg/s", "ROTATN", above_up_to(0, 60), P::optional,
+     "Rotation rate"},
+    {"reaction_time_s", &TakeoffRules::reaction_time_s, "s", "TIMR", from_to(0, 60), P::optional, "Reaction time"},
+    {"braking_delay_s", &TakeoffRules::braking_delay_s, "s", "TIMB", from_to(0, 60), P::optional,
+     "Braking delay after reaction"},
+};
+
+constexpr NumberField<LandingRules> landing_rules[] = {
+    {"flap_deg", &LandingRules::flap_deg, "deg", "DFLP", from_to(-90, 90), P::optional, "Flap deflection"},
+    {"obstacle_height_ft", &LandingRules::obstacle_height_ft, "ft", "HFOB", above_up_to(0, 2000), P::optional,
+     "Obstacle height"},
+    {"rotation_rate_dps", &LandingRules::rotation_rate_dps, "deg/s", "ROTATN", above_up_to(0, 60), P::optional,
+     "Nosedown rate"},
+    {"brake_delay_s", &LandingRules::brake_delay_s, "s", "TBRK", from_to(0, 60), P::optional, "Brake delay"},
+    {"dumper_delay_s", &LandingRules::dumper_delay_s, "s", "TSP", from_to(0, 60), P::optional, "Lift dumper delay"},
+    {"reverse_delay_s", &LandingRules::reverse_delay_s, "s", "TREV", from_to(0, 60), P::optional,
+     "Reverse thrust delay"},
+    {"approach_speed_ratio", &LandingRules::approach_speed_ratio, "", "APR", above_up_to(0, 5), P::optional,
+     "Approach speed ratio"},
+    {"obstacle_load_factor_increment", &LandingRules::obstacle_load_factor_increment, "g", "DGTH", from_to(0, 5),
+     P::optional, "Obstacle load factor incr."},
+    {"touchdown_load_factor_increment", &LandingRules::touchdown_load_factor_increment, "g", "DGTD", from_to(0, 5),
+     P::optional, "Touchdown load factor incr."},
+    {"rolling_friction", &LandingRules::rolling_friction, "", "RCOEF", from_to(0, 1), P::optional,
+     "Rolling friction"},
+    {"braking_friction", &LandingRules::braking_friction, "", "BCOEF", from_to(0, 1), P::optional,
+     "Braking friction"},
+    {"glide_slope_deg", &LandingRules::glide_slope_deg, "deg", "GAMMA", from_below(-45, 0), P::optional,
+     "Glide slope"},
+    {"max_sink_rate_fps", &LandingRules::max_sink_rate_fps, "ft/s", "RS", above_up_to(0, 100), P::optional,
+     "Max. sink rate"},
+    {"vmcg_kt", &LandingRules::vmcg_kt, "kt", "VMCGK", from_to(0, 400), P::optional, "VMCG"},
+    {"vmca_kt", &LandingRules::vmca_kt, "kt", "VMCAK", from_to(0, 400), P::optional, "VMCA"},
+};
+
+constexpr NumberField<AtmosphereSpec> atmosphere[] = {
+    {"temperature_F", &AtmosphereSpec::temperature_F, "°F", "TEMF", from_to(-100, 160), P::required,
+     "Temperature"},
+};
+
+constexpr Choice<DayType> days[] = {
+    {DayType::standard, "standard"}, {DayType::tropic, "tropic"}, {DayType::polar, "polar"},
+    {DayType::hot, "hot"},           {DayType::cold, "cold"},     {DayType::user_temperature, "temperature"},
+};
+constexpr ChoiceField<AtmosphereSpec, DayType> day = {"day", &AtmosphereSpec::day, "IATM", days, "Atmosphere"};
+
+constexpr NumberField<AccuracyOptions> accuracy[] = {
+    {"tolerance", &AccuracyOptions::tolerance, "", "", from_to(1e-12, 1e-3), P::optional, "Tolerance"},
+};
+constexpr Choice<Accuracy> accuracy_modes[] = {{Accuracy::faithful, "faithful"}, {Accuracy::converged, "converged"}};
+constexpr ChoiceField<AccuracyOptions, Accuracy> accuracy_mode = {"mode", &AccuracyOptions::mode, "", accuracy_modes,
+                                                                  "Integration"};
+
+constexpr NumberField<AircraftDefinition> aircraft[] = {
+    {"wing_area_ft2", &AircraftDefinition::wing_area_ft2, "ft2", "S", above(0), P::required, "Wing area"},
+    {"wing_span_ft", &AircraftDefinition::wing_span_ft, "ft", "BW", at_least(0), P::optional, "Wing span"},
+    {"quarter_chord_height_ft", &AircraftDefinition::quarter_chord_height_ft, "ft", "C4HT", at_least(0),
+     P::optional, "Quarter-chord height"},
+    {"wing_incidence_deg", &AircraftDefinition::wing_incidence_deg, "deg", "WINCD", from_to(-30, 30), P::optional,
+     "Wing incidence"},
+    {"flat_plate_drag_area_ft2", &AircraftDefinition::flat_plate_drag_area_ft2, "ft2", "FBP", at_least(0),
+     P::optional, "Flat-plate drag area"},
+};
+constexpr Choice<Configuration> configurations[] = {
+    {Configuration::mechanical_flap_vectored_thrust, "mechanical_flap_vectored_thrust"},
+    {Configuration::externally_blown_flap, "externally_blown_flap"},
+    {Configuration::internally_blown_flap, "internally_blown_flap"},
+};
+constexpr ChoiceField<AircraftDefinition, Configuration> configuration = {
+    "configuration", &AircraftDefinition::configuration, "JFIG", configurations, "Configuration"};
+
+constexpr NumberField<AlphaLimits> alpha_limits[] = {
+    {"stall_alpha_deg", &AlphaLimits::stall_alpha_deg, "deg", "ACLMD", from_to(-90, 90), P::required,
+     "Stall angle of attack"},
+    {"max_alpha_deg", &AlphaLimits::max_alpha_deg, "deg", "ALPMX", from_to(-90, 90), P::required,
+     "Max. angle of attack"},
+    {"ground_contact_alpha_deg", &AlphaLimits::ground_contact_alpha_deg, "deg", "GALMX", from_to(0, 90),
+     P::required, "Ground-contact angle"},
+};
+
+constexpr NumberField<CoefficientIncrement> increments[] = {
+    {"delta_cl", &CoefficientIncrement::delta_cl, "", "", any(), P::optional, "Lift coefficient increment"},
+    {"delta_cd", &CoefficientIncrement::delta_cd, "", "", any(), P::optional, "Drag coefficient increment"},
+};
+
+constexpr NumberField<PropulsionData> propulsion[] = {
+    {"engine_count", &PropulsionData::engine_count, "", "ENGNO", whole_from_to(2, 16), P::optional, "Engines"},
+    {"scale", &PropulsionData::scale, "", "SCALE", above(0), P::optional, "Thrust scale"},
+    {"thrust_incidence_deg", &PropulsionData::thrust_incidence_deg, "deg", "THID", from_to(-90, 90), P::optional,
+     "Thrust incidence"},
+};
+constexpr Choice<ReverseMode> reverse_modes[] = {
+    {ReverseMode::none, "none"},
+    {ReverseMode::all_engines, "all_engines"},
+    {ReverseMode::engine_out_symmetric, "engine_out_symmetric"},
+};
+constexpr ChoiceField<PropulsionData, ReverseMode> reverse_mode = {"reverse_mode", &PropulsionData::reverse_mode,
+                                                                   "NENG", reverse_modes, "Reverse thrust"};
+
+// A bound as the messages print it: 400, 0.1, 1e-12, 5000000.
+std::string number_text(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.15g", v);
+  return text;
+}
+
+}  // namespace
+
+std::span<const NumberField<Conditions>> condition_fields() { return conditions; }
+std::span<const NumberField<TakeoffRules>> takeoff_rule_fields() { return takeoff_rules; }
+std::span<const NumberField<LandingRules>> landing_rule_fields() { return landing_rules; }
+std::span<const NumberField<AtmosphereSpec>> atmosphere_fields() { return atmosphere; }
+const ChoiceField<AtmosphereSpec, DayType>& day_field() { return day; }
+std::span<const NumberField<AccuracyOptions>> accuracy_fields() { return accuracy; }
+const ChoiceField<AccuracyOptions, Accuracy>& accuracy_mode_field() { return accuracy_mode; }
+std::span<const NumberField<AircraftDefinition>> aircraft_fields() { return aircraft; }
+const ChoiceField<AircraftDefinition, Configuration>& configuration_field() { return configuration; }
+std::span<const NumberField<AlphaLimits>> alpha_limit_fields() { return alpha_limits; }
+std::span<const NumberField<CoefficientIncrement>> increment_fields() { return increments; }
+std::span<const NumberField<PropulsionData>> propulsion_fields() { return propulsion; }
+const ChoiceField<PropulsionData, ReverseMode>& reverse_mode_field() { return reverse_mode; }
+
+std::string rule_text(const Range& r) {
+  const std::string lo = number_text(r.min), hi = number_text(r.max);
+  if (r.whole) return "must be a whole number from " + lo + " to " + hi;
+  if (r.lower == Bound::inclusive && r.upper == Bound::inclusive) return "must be between " + lo + " and " + hi;
+  std::string text;
+  if (r.lower != Bound::none) text = (r.lower == Bound::exclusive ? "> " : ">= ") + lo;
+  if (r.upper != Bound::none)
+    text += (text.empty() ? "" : " and ") + std::string(r.upper == Bound::exclusive ? "< " : "at most ") + hi;
+  return text.empty() ? "must be a finite number" : "must be " + text;
+}
+
+bool keeps(const Range& r, double v) {
+  if (!std::isfinite(v)) return false;
+  if (r.lower == Bound::inclusive && v < r.min) return false;
+  if (r.lower == Bound::exclusive && !(v > r.min)) return false;
+  if (r.upper == Bound::inclusive && v > r.max) return false;
+  if (r.upper == Bound::exclusive && !(v < r.max)) return false;
+  return !r.whole || v == std::floor(v);
+}
+
+template <class Struct>
+void check_fields(const Struct& s, std::span<const NumberField<Struct>> fields, const std::string& prefix) {
+  for (const NumberField<Struct>& f : fields) {
+    const double v = s.*f.member;
+    if (!std::isfinite(v)) throw InvalidInput(prefix + f.name, "must be a finite number");
+    if (!keeps(f.range, v)) throw InvalidInput(prefix + f.name, rule_text(f.range));
+  }
+}
+
+template void check_fields(const Conditions&, std::span<const NumberField<Conditions>>, const std::string&);
+template void check_fields(const TakeoffRules&, std::span<const NumberField<TakeoffRules>>, const std::string&);
+template void check_fields(const LandingRules&, std::span<const NumberField<LandingRules>>, const std::string&);
+template void check_fields(const AtmosphereSpec&, std::span<const NumberField<AtmosphereSpec>>, const std::string&);
+template void check_fields(const AccuracyOptions&, std::span<const NumberField<AccuracyOptions>>, const std::string&);
+template void check_fields(const AircraftDefinition&, std::span<const NumberField<AircraftDefinition>>,
+                           const std::string&);
+template void check_fields(const AlphaLimits&, std::span<const NumberField<AlphaLimits>>, const std::string&);
+template void check_fields(const CoefficientIncrement&, std::span<const NumberField<CoefficientIncrement>>,
+                           const std::string&);
+template void check_fields(const PropulsionData&, std::span<const NumberField<PropulsionData>>, const std::string&);
+
+}  // namespace milstol::input
