@@ -373,6 +373,46 @@ paths:
         '503':
           $ref: '#/components/responses/Overloaded'
 
+  /v1/schema/fields:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    get:
+      tags: [operations]
+      operationId: getFieldSchema
+      summary: The input fields, with their units, defaults and rules
+      description: |
+        Every number and choice a client sets in the conditions, the takeoff
+        and landing rules, the accuracy and the aircraft's scalars, from the
+        server's own field lists: its name, a label, its unit, the 1973
+        listing's name, whether it must be given, its default, and its rule in
+        the JSON Schema keywords this document uses for the same field
+        (`minimum`, `exclusiveMinimum`, `maximum`, `exclusiveMaximum`,
+        `multipleOf`, `enum`). The web page builds its form from it and checks
+        what is typed with the same rules; the contract test holds this
+        document's schemas against it.
+      responses:
+        '200':
+          description: The field lists.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control-No-Cache'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/FieldSchema'
+        '400':
+          $ref: '#/components/responses/BadHttpRequest'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
   /v1/aircraft:
     parameters:
       - $ref: '#/components/parameters/RequestId'
@@ -3675,6 +3715,47 @@ components:
                 type: urn:milstol:problem:overloaded
 
   schemas:
+    FieldSchema:
+      type: object
+      description: The server's field lists, one array per input object.
+      additionalProperties: false
+      required: [conditions, atmosphere, takeoff_rules, landing_rules, accuracy, aircraft, alpha_limits, coefficient_increment, propulsion]
+      properties:
+        conditions: {$ref: '#/components/schemas/FieldList'}
+        atmosphere: {$ref: '#/components/schemas/FieldList'}
+        takeoff_rules: {$ref: '#/components/schemas/FieldList'}
+        landing_rules: {$ref: '#/components/schemas/FieldList'}
+        accuracy: {$ref: '#/components/schemas/FieldList'}
+        aircraft: {$ref: '#/components/schemas/FieldList'}
+        alpha_limits: {$ref: '#/components/schemas/FieldList'}
+        coefficient_increment: {$ref: '#/components/schemas/FieldList'}
+        propulsion: {$ref: '#/components/schemas/FieldList'}
+    FieldList:
+      type: array
+      items:
+        $ref: '#/components/schemas/FieldDescriptor'
+    FieldDescriptor:
+      type: object
+      additionalProperties: false
+      required: [name, label, unit, listing, type, required]
+      properties:
+        name: {type: string, description: 'The field''s name on the wire.'}
+        label: {type: string, description: A short label for a form.}
+        unit: {type: string, description: 'Its unit (`lb`, `ft`, `kt`, `deg`, `s`, `deg/s`, `ft/s`, `g`, `ft2`, `°F`); empty for a ratio or a choice.'}
+        listing: {type: string, description: 'The 1973 listing''s name of the variable (`DFLP`, `VMCGK`); empty where it has none.'}
+        type: {type: string, enum: [number, string]}
+        required: {type: boolean, description: Whether it must be given (then it has no default).}
+        default: {type: [number, string], description: The value taken when it is absent.}
+        minimum: {type: number}
+        exclusiveMinimum: {type: number}
+        maximum: {type: number}
+        exclusiveMaximum: {type: number}
+        multipleOf: {type: number}
+        enum: {type: array, items: {type: string}}
+        only_with:
+          type: object
+          description: 'Taken only with this choice of another field of the object (`{"day": "temperature"}`).'
+          additionalProperties: {type: string}
     Problem:
       type: object
       description: An RFC 9457 problem.

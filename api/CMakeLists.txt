@@ -6,6 +6,7 @@ add_library(milstol_api
   src/analyses_wire.cpp
   src/chart_csv.cpp
   src/deck.cpp
+  src/field_schema.cpp
   src/hashing.cpp
   src/json_reader.cpp
   src/request_body.cpp

@@ -67,7 +67,7 @@ constexpr NumberField<LandingRules> landing_rules[] = {
 
 constexpr NumberField<AtmosphereSpec> atmosphere[] = {
     {"temperature_F", &AtmosphereSpec::temperature_F, "°F", "TEMF", from_to(-100, 160), P::required,
-     "Temperature"},
+     "Temperature", "day=temperature"},
 };
 
 constexpr Choice<DayType> days[] = {
@@ -77,7 +77,8 @@ constexpr Choice<DayType> days[] = {
 constexpr ChoiceField<AtmosphereSpec, DayType> day = {"day", &AtmosphereSpec::day, "IATM", days, "Atmosphere"};
 
 constexpr NumberField<AccuracyOptions> accuracy[] = {
-    {"tolerance", &AccuracyOptions::tolerance, "", "", from_to(1e-12, 1e-3), P::optional, "Tolerance"},
+    {"tolerance", &AccuracyOptions::tolerance, "", "", from_to(1e-12, 1e-3), P::optional, "Tolerance",
+     "mode=converged"},
 };
 constexpr Choice<Accuracy> accuracy_modes[] = {{Accuracy::faithful, "faithful"}, {Accuracy::converged, "converged"}};
 constexpr ChoiceField<AccuracyOptions, Accuracy> accuracy_mode = {"mode", &AccuracyOptions::mode, "", accuracy_modes,

@@ -5,6 +5,8 @@
 #include <algorithm>
 
 #include "chart_format.hpp"
+#include "milstol/api/field_schema.hpp"
+#include "milstol/api/text.hpp"
 
 namespace milstol::server {
 namespace {
@@ -24,6 +26,12 @@ Response metrics(RouteContext& x, const Call&) {
 
 Response asset(RouteContext& x, const Call& c) {
   return x.state.asset(c.request.path == "/" ? "/index.html" : c.request.path);
+}
+
+Response field_schema(RouteContext&, const Call&) {
+  Response r{200, "application/json", api::dump_text(api::field_schema()), {}};
+  r.headers.emplace_back("Cache-Control", "no-cache");
+  return r;
 }
 
 Response list_aircraft(RouteContext& x, const Call&) { return x.service.list_aircraft(); }
@@ -55,6 +63,7 @@ const std::vector<Route>& route_table() {
       {"GET", "/", BodyKind::none, asset},
       {"GET", "/openapi.yaml", BodyKind::none, asset},
       {"GET", "/{asset}", BodyKind::none, asset},
+      {"GET", "/v1/schema/fields", BodyKind::none, field_schema},
       {"GET", "/v1/aircraft", BodyKind::none, list_aircraft},
       {"POST", "/v1/aircraft", BodyKind::json, post_aircraft},
       {"GET", "/v1/aircraft/{id}", BodyKind::none, get_aircraft},

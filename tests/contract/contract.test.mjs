@@ -716,6 +716,65 @@ describe('errors', () => {
   });
 });
 
+// ------------------------------------------------------------------ field lists
+
+// A schema's properties and required list, through $ref and allOf.
+function schemaProperties(pointer) {
+  const { node } = deref({ $ref: pointer });
+  const properties = { ...(node.properties ?? {}) };
+  const required = new Set(node.required ?? []);
+  for (const part of node.allOf ?? []) {
+    const sub = part.$ref ? schemaProperties(part.$ref) : { properties: part.properties ?? {}, required: new Set(part.required ?? []) };
+    Object.assign(properties, sub.properties);
+    for (const r of sub.required) required.add(r);
+  }
+  for (const [k, v] of Object.entries(properties)) properties[k] = v.$ref ? deref(v).node : v;
+  return { properties, required };
+}
+
+// The server's field list for each object, and the schema that documents it.
+const fieldListSchemas = {
+  conditions: '#/components/schemas/Conditions',
+  atmosphere: '#/components/schemas/Atmosphere',
+  takeoff_rules: '#/components/schemas/TakeoffRules',
+  landing_rules: '#/components/schemas/LandingRules',
+  accuracy: '#/components/schemas/Accuracy',
+  aircraft: '#/components/schemas/AircraftDefinition',
+  alpha_limits: '#/components/schemas/AlphaLimits',
+  coefficient_increment: '#/components/schemas/CoefficientIncrement',
+  propulsion: '#/components/schemas/Propulsion',
+};
+const RULE_KEYWORDS = ['default', 'minimum', 'exclusiveMinimum', 'maximum', 'exclusiveMaximum', 'multipleOf'];
+const baseTypes = (t) => (Array.isArray(t) ? t : [t]).filter((x) => x !== 'null');
+
+describe('field lists', () => {
+  let served;
+  before(async () => {
+    served = (await main.request('GET', '/v1/schema/fields')).body;
+  });
+
+  for (const [list, pointer] of Object.entries(fieldListSchemas)) {
+    test(`${list}: every listed field is in ${pointer.split('/').pop()} with the same type, default, range and presence, and every number or choice there is listed`, () => {
+      const { properties, required } = schemaProperties(pointer);
+      const fields = served[list];
+      assert.ok(Array.isArray(fields) && fields.length > 0, list);
+      for (const f of fields) {
+        const p = properties[f.name];
+        assert.ok(p, `${list}.${f.name} is served but ${pointer} has no such property`);
+        assert.deepEqual(baseTypes(p.type), [f.type], `${list}.${f.name}: type`);
+        for (const k of RULE_KEYWORDS) assert.equal(p[k], f[k], `${list}.${f.name}: ${k}`);
+        if (f.enum) assert.deepEqual((p.enum ?? []).filter((x) => x !== null), f.enum, `${list}.${f.name}: enum`);
+        if (!f.only_with) assert.equal(required.has(f.name), f.required, `${list}.${f.name}: required`);
+      }
+      const listed = new Set(fields.map((f) => f.name));
+      for (const [name, p] of Object.entries(properties)) {
+        const scalar = baseTypes(p.type).some((t) => t === 'number' || t === 'integer') || (p.enum && baseTypes(p.type).includes('string'));
+        if (scalar) assert.ok(listed.has(name), `${pointer} has ${name}, which the server's ${list} list lacks`);
+      }
+    });
+  }
+});
+
 // ------------------------------------------------------------------ hardening
 
 // Sends raw bytes on a connection of its own and reads until the server

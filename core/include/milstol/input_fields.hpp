@@ -50,6 +50,7 @@ struct NumberField {
   Range range;
   Presence presence;
   const char* label;    // a short label for a form
+  const char* only_with = "";  // "day=temperature": taken only with that choice
 };
 
 template <class Enum>

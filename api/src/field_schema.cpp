@@ -1,0 +1,68 @@
+#include "milstol/api/field_schema.hpp"
+
+#include "milstol/input_fields.hpp"
+
+namespace milstol::api {
+namespace {
+
+using nlohmann::json;
+
+json described(const char* name, const char* label, const char* unit, const char* listing, bool required) {
+  return json{{"name", name}, {"label", label}, {"unit", unit}, {"listing", listing}, {"required", required}};
+}
+
+template <class Struct>
+void add_numbers(json& out, std::span<const input::NumberField<Struct>> fields) {
+  const Struct defaults{};
+  for (const input::NumberField<Struct>& f : fields) {
+    const bool required = f.presence == input::Presence::required;
+    json j = described(f.name, f.label, f.unit, f.listing, required);
+    j["type"] = "number";
+    if (!required) j["default"] = defaults.*f.member;
+    const input::Range& r = f.range;
+    if (r.lower == input::Bound::inclusive) j["minimum"] = r.min;
+    if (r.lower == input::Bound::exclusive) j["exclusiveMinimum"] = r.min;
+    if (r.upper == input::Bound::inclusive) j["maximum"] = r.max;
+    if (r.upper == input::Bound::exclusive) j["exclusiveMaximum"] = r.max;
+    if (r.whole) j["multipleOf"] = 1;
+    if (*f.only_with) {
+      const std::string when = f.only_with;
+      const auto eq = when.find('=');
+      j["only_with"] = {{when.substr(0, eq), when.substr(eq + 1)}};
+    }
+    out.push_back(std::move(j));
+  }
+}
+
+template <class Struct, class Enum>
+void add_choice(json& out, const input::ChoiceField<Struct, Enum>& f, bool required) {
+  json j = described(f.name, f.label, "", f.listing, required);
+  j["type"] = "string";
+  json names = json::array();
+  for (const input::Choice<Enum>& c : f.choices) names.push_back(c.name);
+  j["enum"] = std::move(names);
+  if (!required) j["default"] = input::choice_name(f.choices, Struct{}.*f.member);
+  out.push_back(std::move(j));
+}
+
+}  // namespace
+
+json field_schema() {
+  json s = json::object();
+  add_numbers(s["conditions"], input::condition_fields());
+  add_choice(s["atmosphere"], input::day_field(), false);
+  add_numbers(s["atmosphere"], input::atmosphere_fields());
+  add_numbers(s["takeoff_rules"], input::takeoff_rule_fields());
+  add_numbers(s["landing_rules"], input::landing_rule_fields());
+  add_choice(s["accuracy"], input::accuracy_mode_field(), false);
+  add_numbers(s["accuracy"], input::accuracy_fields());
+  add_choice(s["aircraft"], input::configuration_field(), true);
+  add_numbers(s["aircraft"], input::aircraft_fields());
+  add_numbers(s["alpha_limits"], input::alpha_limit_fields());
+  add_numbers(s["coefficient_increment"], input::increment_fields());
+  add_numbers(s["propulsion"], input::propulsion_fields());
+  add_choice(s["propulsion"], input::reverse_mode_field(), false);
+  return s;
+}
+
+}  // namespace milstol::api
