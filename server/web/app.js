@@ -2,7 +2,7 @@
 import { $, setText } from './dom.js';
 import { ApiProblem, api } from './http.js';
 import { fieldName, clearProblems, showProblem } from './problems.js';
-import { CONDITIONS, TAKEOFF, LANDING, ACCURACY, LIMITS, SWEEP, buildFields, syncVisibility } from './fields.js';
+import { CONDITIONS, TAKEOFF, LANDING, ACCURACY, LIMITS, SWEEP, buildFields, loadFieldSchema, syncVisibility } from './fields.js';
 import { PHASES, PHASE_LIST } from './phases.js';
 import { InputError, readObject, readConditions, readAccuracy, readLimits, readSweep } from './inputs.js';
 import { setStatus } from './results.js';
@@ -176,7 +176,8 @@ function fillSample() {
   syncVisibility();
 }
 
-function init() {
+async function init() {
+  await loadFieldSchema((path) => api('GET', path));
   buildFields('conditions-fields', 'c', CONDITIONS);
   buildFields('takeoff-fields', 't', TAKEOFF);
   buildFields('landing-fields', 'l', LANDING);
@@ -215,4 +216,4 @@ function reportBug(e) {
   showProblem('input', { title: 'The page failed', detail: String((e && e.stack) || e) });
 }
 
-init();
+init().catch(reportBug);

@@ -1,47 +1,67 @@
 // The form's fields: their definitions, building them and which of them show.
 import { $ } from './dom.js';
 
-// [key, label, listing name, unit, default (placeholder), prefilled value, hint]
-export const CONDITIONS = [
-  ['weight_lb', 'Gross weight', 'WT', 'lb', 'required', null],
-  ['runway_altitude_ft', 'Runway altitude', 'HF', 'ft', 0, null],
-  ['atmosphere', 'Atmosphere', 'IATM', '', null, 'standard'],
-  ['temperature_F', 'Temperature', 'TEMF', '°F', 'required', null],
-  ['headwind_kt', 'Headwind', 'VWK', 'kt', 0, null, 'equivalent airspeed; negative for a tailwind'],
-];
-export const TAKEOFF = [
-  ['vmcg_kt', 'VMCG, min. control ground', 'VMCGK', 'kt', 'required', 65],
-  ['vmca_kt', 'VMCA, min. control air', 'VMCAK', 'kt', 0, 85],
-  ['flap_deg', 'Flap deflection', 'DFLP', 'deg', 25, 25],
-  ['liftoff_speed_ratio', 'Liftoff speed / VMCA', 'VSC', '', 1.05, null],
-  ['liftoff_load_factor_increment', 'Liftoff load factor incr.', 'DGLO', 'g', 0.1, null],
-  ['rotation_rate_dps', 'Rotation rate', 'ROTATN', 'deg/s', 8, null],
-  ['rolling_friction', 'Rolling friction', 'RCOEF', '', 0.1, null],
-  ['braking_friction', 'Braking friction', 'BCOEF', '', 0.3, null],
-  ['reaction_time_s', 'Reaction time', 'TIMR', 's', 1, null],
-  ['braking_delay_s', 'Braking delay after reaction', 'TIMB', 's', 2, null],
-];
-export const LANDING = [
-  ['flap_deg', 'Flap deflection', 'DFLP', 'deg', 60, 50],
-  ['max_sink_rate_fps', 'Max. sink rate', 'RS', 'ft/s', 10, 12],
-  ['obstacle_height_ft', 'Obstacle height', 'HFOB', 'ft', 50, null],
-  ['glide_slope_deg', 'Glide slope', 'GAMMA', 'deg', -7.5, null],
-  ['approach_speed_ratio', 'Approach speed ratio', 'APR', '', 1.1, null],
-  ['obstacle_load_factor_increment', 'Obstacle load factor incr.', 'DGTH', 'g', 0.3, null],
-  ['touchdown_load_factor_increment', 'Touchdown load factor incr.', 'DGTD', 'g', 0.15, null],
-  ['rotation_rate_dps', 'Nosedown rate', 'ROTATN', 'deg/s', 8, null],
-  ['brake_delay_s', 'Brake delay', 'TBRK', 's', 2, null],
-  ['dumper_delay_s', 'Lift dumper delay', 'TSP', 's', 2, null],
-  ['reverse_delay_s', 'Reverse thrust delay', 'TREV', 's', 2, null],
-  ['rolling_friction', 'Rolling friction', 'RCOEF', '', 0.1, null],
-  ['braking_friction', 'Braking friction', 'BCOEF', '', 0.3, null],
-  ['vmcg_kt', 'VMCG', 'VMCGK', 'kt', 0, null],
-  ['vmca_kt', 'VMCA', 'VMCAK', 'kt', 0, null],
-];
-export const ACCURACY = [
-  ['mode', 'Integration', '', '', null, 'faithful'],
-  ['tolerance', 'Tolerance', '', '', 1e-8, null, 'relative local error per step, 1e-12 to 1e-3'],
-];
+// The form's fields: [key, label, listing name, unit, default (placeholder),
+// prefilled value, hint]. Labels, listing names, units and defaults come from
+// the server's field lists (GET /v1/schema/fields, the same lists that check
+// a request); what the page adds is the order it shows them in, the sample
+// case's values and a few hints.
+export const CONDITIONS = [];
+export const TAKEOFF = [];
+export const LANDING = [];
+export const ACCURACY = [];
+
+// [list, the schema's name, the form's key (when it differs), prefilled value, hint]
+const FORM = {
+  conditions: [
+    ['conditions', 'weight_lb'],
+    ['conditions', 'runway_altitude_ft'],
+    ['atmosphere', 'day', 'atmosphere', 'standard'],
+    ['atmosphere', 'temperature_F'],
+    ['conditions', 'headwind_kt', null, null, 'equivalent airspeed; negative for a tailwind'],
+  ],
+  takeoff: [
+    ['takeoff_rules', 'vmcg_kt', null, 65],
+    ['takeoff_rules', 'vmca_kt', null, 85],
+    ['takeoff_rules', 'flap_deg', null, 25],
+    ...['liftoff_speed_ratio', 'liftoff_load_factor_increment', 'rotation_rate_dps', 'rolling_friction',
+      'braking_friction', 'reaction_time_s', 'braking_delay_s'].map((n) => ['takeoff_rules', n]),
+  ],
+  landing: [
+    ['landing_rules', 'flap_deg', null, 50],
+    ['landing_rules', 'max_sink_rate_fps', null, 12],
+    ...['obstacle_height_ft', 'glide_slope_deg', 'approach_speed_ratio', 'obstacle_load_factor_increment',
+      'touchdown_load_factor_increment', 'rotation_rate_dps', 'brake_delay_s', 'dumper_delay_s', 'reverse_delay_s',
+      'rolling_friction', 'braking_friction', 'vmcg_kt', 'vmca_kt'].map((n) => ['landing_rules', n]),
+  ],
+  accuracy: [
+    ['accuracy', 'mode', null, 'faithful'],
+    ['accuracy', 'tolerance', null, null, 'relative local error per step, 1e-12 to 1e-3'],
+  ],
+};
+const LABELS = { landing_rules: { rotation_rate_dps: 'Nosedown rate' } };
+
+// The server's rule of each form field, by its input id ("t-flap_deg"), for
+// checking what is typed.
+export const RULES = {};
+
+// Fetches the field lists and fills the form's definitions from them.
+export async function loadFieldSchema(fetchJson) {
+  const schema = await fetchJson('/v1/schema/fields');
+  const fill = (target, prefix, rows) => {
+    for (const [list, name, key, value, hint] of rows) {
+      const f = schema[list].find((x) => x.name === name);
+      if (!f) throw new Error(`the server lists no ${list}.${name}`);
+      const label = LABELS[list]?.[name] ?? f.label;
+      target.push([key ?? name, label, f.listing, f.unit, f.required ? 'required' : f.default, value ?? null, hint]);
+      RULES[`${prefix}-${key ?? name}`] = f;
+    }
+  };
+  fill(CONDITIONS, 'c', FORM.conditions);
+  fill(TAKEOFF, 't', FORM.takeoff);
+  fill(LANDING, 'l', FORM.landing);
+  fill(ACCURACY, 'a', FORM.accuracy);
+}
 // The weight-limit search: the phase's distance available (empty: that phase is skipped) and the range searched.
 export const LIMITS = [
   ['runway_length_available_ft', 'Runway length available', '', 'ft', 'skip', 3200],
