@@ -24,6 +24,23 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+// Under AddressSanitizer the server's memory is ASan's (shadow memory, a
+// quarantine of freed blocks): the resident-memory figures only mean
+// something in a normal build.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool memory_figures_mean_something = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+constexpr bool memory_figures_mean_something = false;
+#else
+constexpr bool memory_figures_mean_something = true;
+#endif
+#elif defined(__SANITIZE_THREAD__)
+constexpr bool memory_figures_mean_something = false;
+#else
+constexpr bool memory_figures_mean_something = true;
+#endif
+
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // One request on a new connection; its status.
@@ -152,11 +169,13 @@ TEST(Attacks, SixtyFourMaximumSizeBodiesAtOnceStayWithinMemoryAndItComesBack) {
   EXPECT_EQ(refused + shed, 64) << "every request answered";
   EXPECT_GT(refused, 0);
   const long peak_kib = server.peak_resident_kib();
-  EXPECT_LT(peak_kib, 512 * 1024) << "peak resident " << peak_kib / 1024 << " MiB";
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // an idle moment trims the heap
   const long after_kib = server.resident_kib();
-  EXPECT_LT(after_kib, before_kib + 48 * 1024) << "before " << before_kib / 1024 << " MiB, after "
-                                                << after_kib / 1024 << " MiB, peak " << peak_kib / 1024 << " MiB";
+  if (memory_figures_mean_something) {
+    EXPECT_LT(peak_kib, 512 * 1024) << "peak resident " << peak_kib / 1024 << " MiB";
+    EXPECT_LT(after_kib, before_kib + 48 * 1024) << "before " << before_kib / 1024 << " MiB, after "
+                                                  << after_kib / 1024 << " MiB, peak " << peak_kib / 1024 << " MiB";
+  }
   RecordProperty("rss_before_kib", std::to_string(before_kib));
   RecordProperty("rss_peak_kib", std::to_string(peak_kib));
   RecordProperty("rss_after_kib", std::to_string(after_kib));
