@@ -56,15 +56,8 @@ fail() { echo "scaling: FAILED: $*" >&2; exit 1; }
 elapsed() { awk -v a="$started" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.1f", b - a }'; }
 over_time() { awk -v a="$started" -v b="$EPOCHREALTIME" -v l="$1" 'BEGIN { exit !(b - a > l) }'; }
 
-# A free loopback port: nothing answers on it.
-free_port() {
-  local p
-  for _ in $(seq 50); do
-    p=$((20000 + RANDOM % 40000))
-    if ! (exec 3<>"/dev/tcp/127.0.0.1/$p") 2>/dev/null; then echo "$p"; return 0; fi
-  done
-  return 1
-}
+# shellcheck source=tests/scaling/common.sh
+. "$root/tests/scaling/common.sh"
 
 # ---- two replicas ------------------------------------------------------------
 start_replica() {  # name -> sets ${name}_pid, ${name}_port

@@ -18,21 +18,14 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/milstol-slow.XXXXXX")
 pids=()
 cleanup() {
   local rc=$?
-  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
+  { for p in "${pids[@]}"; do kill -KILL "$p" || true; done; wait || true; } 2>/dev/null
   [ "$rc" -eq 0 ] && rm -rf "$tmp" || echo "slow clients: logs kept in $tmp"
 }
 trap cleanup EXIT
 say() { echo "slow clients: $*"; }
 fail() { echo "slow clients: FAILED: $*" >&2; exit 1; }
-free_port() {
-  local p
-  for _ in $(seq 50); do
-    p=$((20000 + RANDOM % 40000))
-    if ! (exec 3<>"/dev/tcp/127.0.0.1/$p") 2>/dev/null; then echo "$p"; return 0; fi
-  done
-  return 1
-}
+# shellcheck source=tests/scaling/common.sh
+. "$root/tests/scaling/common.sh"
 
 "$server" --host 127.0.0.1 --port 0 >"$tmp/server.log" 2>&1 &
 pids+=($!)
