@@ -16,7 +16,7 @@ RUN apt-get update \
  && apt-get install -y --no-install-recommends \
       build-essential cmake pkg-config \
       libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev \
-      nlohmann-json3-dev libcpp-httplib-dev libspdlog-dev libssl-dev \
+      nlohmann-json3-dev libcpp-httplib-dev libspdlog-dev libssl-dev zlib1g-dev libbrotli-dev \
  && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin
 WORKDIR /src
 COPY . .

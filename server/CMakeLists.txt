@@ -30,11 +30,15 @@ add_library(milstol_http STATIC
   src/metrics.cpp
   src/request_framing.cpp
   src/request_log.cpp
+  src/response_encoding.cpp
   src/route_table.cpp
   ${embedded_cpp}
 )
 target_include_directories(milstol_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(milstol_http PUBLIC milstol::api PkgConfig::HTTPLIB spdlog::spdlog Threads::Threads)
+find_package(ZLIB REQUIRED)
+pkg_check_modules(BROTLIENC REQUIRED IMPORTED_TARGET libbrotlienc)
+target_link_libraries(milstol_http PUBLIC milstol::api PkgConfig::HTTPLIB spdlog::spdlog Threads::Threads
+                                   PRIVATE ZLIB::ZLIB PkgConfig::BROTLIENC)
 
 add_executable(milstol-server src/main.cpp)
 target_link_libraries(milstol-server PRIVATE milstol_http)

@@ -67,6 +67,10 @@ const Setting settings[] = {
      [](ServerConfig& c, const std::string& n, const std::string& v) {
        c.min_body_bytes_per_s = static_cast<size_t>(parse_integer(n, v, 1, 1LL << 30));
      }},
+    {"--compression-cache-bytes", "MILSTOL_COMPRESSION_CACHE_BYTES", "compressed answers kept (33554432)",
+     [](ServerConfig& c, const std::string& n, const std::string& v) {
+       c.compression_cache_bytes = static_cast<size_t>(parse_integer(n, v, 0, 1LL << 40));
+     }},
     {"--aircraft-cache-bytes", "MILSTOL_AIRCRAFT_CACHE_BYTES", "aircraft store size (67108864)",
      [](ServerConfig& c, const std::string& n, const std::string& v) {
        c.service.aircraft_cache_bytes = static_cast<size_t>(parse_integer(n, v, 0, 1LL << 40));

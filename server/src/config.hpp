@@ -23,6 +23,7 @@ struct ServerConfig {
   std::chrono::milliseconds write_timeout{10000};   // plus the answer's size at min_body_bytes_per_s
   std::chrono::milliseconds keep_alive_timeout{5000};
   int keep_alive_max_requests = 10000;
+  size_t compression_cache_bytes = 32u << 20;  // answers kept compressed
   std::string log_level = "info";
   std::string static_dir;  // serve the web page from here instead of the embedded copy
   api::ServiceConfig service;

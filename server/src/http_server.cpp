@@ -43,6 +43,7 @@ struct RequestContext {
   bool counted = false;
   bool response_closes = false;
   PathMatch match;  // what the pre-routing hook found for the path
+  ContentCoding coding = ContentCoding::identity;  // what the client accepts
 };
 thread_local RequestContext current;
 
@@ -157,7 +158,11 @@ api::Problem no_route(const httplib::Request& req) {
 }  // namespace
 
 HttpServer::HttpServer(const ServerConfig& config, api::Service& service, std::shared_ptr<spdlog::logger> log)
-    : config_(config), service_(service), log_(std::move(log)), router_(std::make_unique<Router>()) {
+    : config_(config),
+      service_(service),
+      log_(std::move(log)),
+      router_(std::make_unique<Router>()),
+      compression_(config.compression_cache_bytes) {
   // cpp-httplib's default also sets SO_REUSEPORT, which lets a second server
   // bind the same port and silently take half its connections.
   router_->set_socket_options([](int sock) {
@@ -192,6 +197,7 @@ bool HttpServer::handle(const FramedRequest& request, std::string& out) {
   BufferedStream stream(request.text, out, request.remote_ip, request.remote_port);
   bool closed = false;
   current.response_closes = false;
+  current.coding = accepted_coding(request.head.accept_encoding);
   bool ok = false;
   try {
     ok = router_->process(stream, request.last, closed);
@@ -230,7 +236,8 @@ bool HttpServer::answer_inline(const RequestHead& head) const {
 
 std::string HttpServer::metrics_text() const {
   const FrontStats front = front_->stats();
-  return metrics_.render(service_.stats(), in_flight_.load(), front.connections, front.body_bytes_in_flight);
+  return metrics_.render(service_.stats(), compression_.stats(), in_flight_.load(), front.connections,
+                         front.body_bytes_in_flight);
 }
 
 api::Response HttpServer::asset(const std::string& path) const {
@@ -250,7 +257,11 @@ api::Response HttpServer::asset(const std::string& path) const {
 
 void HttpServer::install_hooks() {
   router_->set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    current = RequestContext{Clock::now(), "unmatched", true, false, {}};
+    current.start = Clock::now();
+    current.route = "unmatched";
+    current.counted = true;
+    current.response_closes = false;
+    current.match = {};
     ++in_flight_;
     try {
       const std::string given = req.get_header_value("X-Request-Id");
@@ -340,6 +351,26 @@ void HttpServer::install_hooks() {
 // One handler per method: the pre-routing hook has matched the path against
 // the route table and refused what it does not route, so the handler only
 // runs the route it found.
+// Text answers go compressed in the coding the client accepts, at the level
+// their size calls for (response_encoding.hpp), from the compression cache
+// when the same answer went before; each says it varies with Accept-Encoding.
+void HttpServer::set_body(httplib::Response& res, const api::Response& r) {
+  const std::string_view type(r.content_type);
+  const bool text = type.rfind("text/", 0) == 0 || type.rfind("application/json", 0) == 0 ||
+                    type.rfind("application/yaml", 0) == 0 || type.find("javascript") != std::string_view::npos ||
+                    type.find("+json") != std::string_view::npos || type.find("svg") != std::string_view::npos;
+  if (text) res.set_header("Vary", "Accept-Encoding");
+  if (text && current.coding != ContentCoding::identity && r.body.size() >= min_compressed_bytes) {
+    const auto compressed = compression_.compressed(r.body, current.coding);
+    if (!compressed->empty() && compressed->size() < r.body.size()) {
+      res.set_header("Content-Encoding", coding_name(current.coding));
+      res.set_content(*compressed, r.content_type.c_str());
+      return;
+    }
+  }
+  res.set_content(r.body, r.content_type.c_str());
+}
+
 void HttpServer::install_routes() {
   const auto answer = [this](const RouteEntry& entry, const httplib::Request& req, httplib::Response& res,
                              std::string_view content) {
@@ -348,7 +379,7 @@ void HttpServer::install_routes() {
       const api::Response r = entry.handler(context, Call{req, content, entry.by_id ? current.match.id : ""});
       res.status = r.status;
       for (const auto& [name, value] : r.headers) res.set_header(name, value);
-      if (!r.content_type.empty()) res.set_content(r.body, r.content_type.c_str());
+      if (!r.content_type.empty()) set_body(res, r);
     } catch (const api::Problem& p) {
       set_problem(res, p);
     }

@@ -12,8 +12,13 @@
 #include "config.hpp"
 #include "connection_front.hpp"
 #include "metrics.hpp"
+#include "response_encoding.hpp"
 #include "milstol/api/service.hpp"
 #include "route_table.hpp"
+
+namespace httplib {
+struct Response;
+}
 
 namespace spdlog {
 class logger;
@@ -53,6 +58,7 @@ class HttpServer final : private RequestHandler, private ServerState {
   api::Response asset(const std::string& path) const override;
 
   void install_routes();
+  void set_body(httplib::Response& res, const api::Response& r);
   void install_hooks();
 
   const ServerConfig& config_;
@@ -61,6 +67,7 @@ class HttpServer final : private RequestHandler, private ServerState {
   std::unique_ptr<Router> router_;
   std::unique_ptr<ConnectionFront> front_;
   Metrics metrics_;
+  CompressionCache compression_;
   std::atomic<size_t> in_flight_{0};
   std::atomic<bool> draining_{false};
   int listen_fd_ = -1;

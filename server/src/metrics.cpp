@@ -14,8 +14,8 @@ void Metrics::record(const std::string& route, const std::string& method, int st
   h.sum_s += seconds;
 }
 
-std::string Metrics::render(const api::ServiceStats& s, size_t in_flight, size_t connections,
-                            size_t body_bytes_in_flight) const {
+std::string Metrics::render(const api::ServiceStats& s, const api::LruCache<std::string>::Stats& compression,
+                            size_t in_flight, size_t connections, size_t body_bytes_in_flight) const {
   std::ostringstream out;
   out.precision(9);
   {
@@ -75,6 +75,7 @@ std::string Metrics::render(const api::ServiceStats& s, size_t in_flight, size_t
   };
   cache("aircraft", s.aircraft_cache);
   cache("result", s.result_cache);
+  cache("compression", compression);
   out << "# HELP milstol_solves_total Solver runs by phase (cache misses).\n"
          "# TYPE milstol_solves_total counter\n"
       << "milstol_solves_total{phase=\"takeoff\"} " << s.solves_takeoff << "\n"

@@ -14,8 +14,8 @@ class Metrics {
  public:
   void record(const std::string& route, const std::string& method, int status, double seconds);
   void record_shed() { std::lock_guard lock(mutex_); ++shed_; }
-  std::string render(const api::ServiceStats& service, size_t in_flight, size_t connections,
-                     size_t body_bytes_in_flight) const;
+  std::string render(const api::ServiceStats& service, const api::LruCache<std::string>::Stats& compression,
+                     size_t in_flight, size_t connections, size_t body_bytes_in_flight) const;
 
   static constexpr std::array<double, 14> bucket_bounds_s = {0.0005, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05,
                                                              0.1,    0.25,  0.5,    1.0,   2.5,   5.0,  10.0};

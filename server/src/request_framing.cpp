@@ -190,6 +190,8 @@ Progress read_headers(std::string_view input, size_t& at, const FramingLimits& l
     if (key == "content-length") p = read_content_length(value, head, limits, error);
     else if (key == "transfer-encoding") p = read_transfer_encoding(value, head, error);
     else if (key == "host") ++hosts;
+    else if (key == "accept-encoding")
+      head.accept_encoding += (head.accept_encoding.empty() ? "" : ", ") + std::string(value);
     else if (key == "expect") {
       if (lower(value) != "100-continue") {
         error = refuse(417, "http-417", "Expectation failed", "only Expect: 100-continue is understood");
@@ -226,7 +228,7 @@ std::string RequestHead::normalized(size_t body_bytes) const {
   std::string out = method + " " + target + " " + version + "\r\n";
   for (const auto& [name, value] : headers) {
     const std::string key = lower(name);
-    if (key == "content-length" || key == "transfer-encoding" || key == "expect") continue;
+    if (key == "content-length" || key == "transfer-encoding" || key == "expect" || key == "accept-encoding") continue;
     out += name + ": " + value + "\r\n";
   }
   if (body_bytes > 0 || content_length || chunked) out += "Content-Length: " + std::to_string(body_bytes) + "\r\n";

@@ -34,12 +34,14 @@ struct RequestHead {
   std::optional<size_t> content_length;
   bool chunked = false;
   bool expect_continue = false;
+  std::string accept_encoding;  // taken out of the head: the server compresses answers itself
   size_t head_bytes = 0;  // the head's length in the input, blank line included
 
   // The path of the target, without its query (undecoded).
   std::string_view path() const;
   // The head again with one Content-Length of `body_bytes` (when there is a
-  // body or one was declared), no Transfer-Encoding and no Expect.
+  // body or one was declared), no Transfer-Encoding, no Expect and no
+  // Accept-Encoding (cpp-httplib would compress at its own level).
   std::string normalized(size_t body_bytes) const;
 };
 

@@ -1,0 +1,104 @@
+#include "response_encoding.hpp"
+
+#include <brotli/encode.h>
+#include <zlib.h>
+
+#include <cstdlib>
+
+#include "milstol/api/hashing.hpp"
+
+namespace milstol::server {
+namespace {
+
+std::string lower_trimmed(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// The levels, by size (measured on this service's answers: docs/performance.md,
+// "Compression"): brotli's quality 1 and gzip's level 1 are the fast ends of
+// each; a small answer takes a higher level for little time.
+int brotli_quality(size_t bytes) { return bytes <= 64 * 1024 ? 4 : 1; }
+int gzip_level(size_t bytes) { return bytes <= 64 * 1024 ? 6 : 1; }
+
+std::string brotli(std::string_view in) {
+  size_t size = BrotliEncoderMaxCompressedSize(in.size());
+  std::string out(size, '\0');
+  if (!BrotliEncoderCompress(brotli_quality(in.size()), BROTLI_DEFAULT_WINDOW, BROTLI_MODE_TEXT, in.size(),
+                             reinterpret_cast<const uint8_t*>(in.data()), &size, reinterpret_cast<uint8_t*>(out.data())))
+    return {};
+  out.resize(size);
+  return out;
+}
+
+std::string gzip(std::string_view in) {
+  z_stream s{};
+  if (deflateInit2(&s, gzip_level(in.size()), Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK) return {};
+  std::string out(deflateBound(&s, static_cast<uLong>(in.size())), '\0');
+  s.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
+  s.avail_in = static_cast<uInt>(in.size());
+  s.next_out = reinterpret_cast<Bytef*>(out.data());
+  s.avail_out = static_cast<uInt>(out.size());
+  const int done = deflate(&s, Z_FINISH);
+  out.resize(s.total_out);
+  deflateEnd(&s);
+  return done == Z_STREAM_END ? out : std::string();
+}
+
+}  // namespace
+
+ContentCoding accepted_coding(std::string_view header) {
+  double brotli_q = 0, gzip_q = 0, any_q = 0;
+  bool brotli_named = false, gzip_named = false;
+  size_t start = 0;
+  while (start < header.size()) {
+    size_t end = header.find(',', start);
+    if (end == std::string_view::npos) end = header.size();
+    const std::string_view item = header.substr(start, end - start);
+    start = end + 1;
+    const size_t semicolon = item.find(';');
+    const std::string coding = lower_trimmed(item.substr(0, semicolon));
+    double q = 1.0;
+    if (semicolon != std::string_view::npos) {
+      const std::string params = lower_trimmed(item.substr(semicolon + 1));
+      if (params.rfind("q=", 0) == 0) q = std::strtod(params.c_str() + 2, nullptr);
+    }
+    if (coding == "br") brotli_q = q, brotli_named = true;
+    else if (coding == "gzip" || coding == "x-gzip") gzip_q = q, gzip_named = true;
+    else if (coding == "*") any_q = q;
+  }
+  // "*" stands for every coding not named.
+  if (!brotli_named) brotli_q = any_q;
+  if (!gzip_named) gzip_q = any_q;
+  if (brotli_q > 0 && brotli_q >= gzip_q) return ContentCoding::brotli;
+  if (gzip_q > 0) return ContentCoding::gzip;
+  return ContentCoding::identity;
+}
+
+const char* coding_name(ContentCoding c) {
+  switch (c) {
+    case ContentCoding::brotli: return "br";
+    case ContentCoding::gzip: return "gzip";
+    case ContentCoding::identity: return "";
+  }
+  return "";
+}
+
+std::string compress(std::string_view body, ContentCoding coding) {
+  if (coding == ContentCoding::brotli) return brotli(body);
+  if (coding == ContentCoding::gzip) return gzip(body);
+  return std::string(body);
+}
+
+std::shared_ptr<const std::string> CompressionCache::compressed(const std::string& body, ContentCoding coding) {
+  const std::string key = std::string(coding_name(coding)) + ":" + api::sha256_hex(body);
+  if (auto found = cache_.find(key)) return found;
+  auto out = std::make_shared<const std::string>(compress(body, coding));
+  if (!out->empty()) cache_.insert(key, out, out->capacity() + 2 * key.capacity() + 192);
+  return out;
+}
+
+}  // namespace milstol::server

@@ -1,0 +1,40 @@
+#pragma once
+// Compression of answers: the content coding a client accepts (RFC 9110
+// section 12.5.3, q-values honoured), a level chosen by the answer's size so
+// that compressing costs less than it saves, and a bounded cache of what was
+// compressed, so that an answer served again (a cached result) is compressed
+// once. docs/performance.md has the figures the levels come from.
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+
+#include "milstol/api/lru_cache.hpp"
+
+namespace milstol::server {
+
+enum class ContentCoding { identity, gzip, brotli };
+
+// The coding to answer with: brotli or gzip when accepted with q > 0 (brotli
+// first at equal q), else identity. An empty header accepts only identity.
+ContentCoding accepted_coding(std::string_view accept_encoding);
+const char* coding_name(ContentCoding coding);  // "br", "gzip", ""
+
+// Below this an answer goes as it is: the coding's header would eat the gain.
+inline constexpr size_t min_compressed_bytes = 1024;
+
+// `body` in `coding` at the level its size calls for.
+std::string compress(std::string_view body, ContentCoding coding);
+
+class CompressionCache {
+ public:
+  explicit CompressionCache(size_t capacity_bytes) : cache_(capacity_bytes) {}
+  // `body` compressed in `coding`, from the cache or compressed now and kept.
+  std::shared_ptr<const std::string> compressed(const std::string& body, ContentCoding coding);
+  api::LruCache<std::string>::Stats stats() const { return cache_.stats(); }
+
+ private:
+  api::LruCache<std::string> cache_;  // by coding and the SHA-256 of the answer
+};
+
+}  // namespace milstol::server

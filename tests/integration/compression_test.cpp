@@ -1,0 +1,104 @@
+// Compressed answers: each decodes to the very bytes of the plain answer,
+// in gzip and in brotli, with Vary: Accept-Encoding, and a small answer is
+// sent as it is.
+#include <brotli/decode.h>
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <fstream>
+#include <iterator>
+
+#include "raw_connection.hpp"
+#include "shared_server.hpp"
+
+using milstol::testing_support::RawConnection;
+using milstol::testing_support::ServerProcess;
+
+namespace {
+
+std::string gunzip(const std::string& in) {
+  z_stream s{};
+  inflateInit2(&s, 15 + 16);
+  std::string out;
+  char buffer[65536];
+  s.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
+  s.avail_in = static_cast<uInt>(in.size());
+  int rc = Z_OK;
+  while (rc == Z_OK) {
+    s.next_out = reinterpret_cast<Bytef*>(buffer);
+    s.avail_out = sizeof buffer;
+    rc = inflate(&s, Z_NO_FLUSH);
+    out.append(buffer, sizeof buffer - s.avail_out);
+  }
+  inflateEnd(&s);
+  return rc == Z_STREAM_END ? out : "<not gzip>";
+}
+
+std::string unbrotli(const std::string& in) {
+  BrotliDecoderState* s = BrotliDecoderCreateInstance(nullptr, nullptr, nullptr);
+  std::string out;
+  size_t available_in = in.size();
+  const uint8_t* next_in = reinterpret_cast<const uint8_t*>(in.data());
+  BrotliDecoderResult rc = BROTLI_DECODER_RESULT_NEEDS_MORE_OUTPUT;
+  while (rc == BROTLI_DECODER_RESULT_NEEDS_MORE_OUTPUT) {
+    uint8_t buffer[65536];
+    size_t available_out = sizeof buffer;
+    uint8_t* next_out = buffer;
+    rc = BrotliDecoderDecompressStream(s, &available_in, &next_in, &available_out, &next_out, nullptr);
+    out.append(reinterpret_cast<char*>(buffer), sizeof buffer - available_out);
+  }
+  BrotliDecoderDestroyInstance(s);
+  return rc == BROTLI_DECODER_RESULT_SUCCESS ? out : "<not brotli>";
+}
+
+class Compression : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { server_ = new ServerProcess(); }
+  static void TearDownTestSuite() { milstol::testing_support::stop_shared_server(server_); }
+  // One POST with the given Accept-Encoding (none when empty); head and body as sent.
+  static std::pair<std::string, std::string> post(const std::string& body, const std::string& accept) {
+    RawConnection c(server_->port());
+    std::string request = "POST /v1/takeoff HTTP/1.1\r\nHost: t\r\nContent-Type: application/json\r\nContent-Length: " +
+                          std::to_string(body.size()) + "\r\n";
+    if (!accept.empty()) request += "Accept-Encoding: " + accept + "\r\n";
+    c.send(request + "\r\n" + body);
+    EXPECT_EQ(c.read_response(), 200);
+    return {c.head(), c.body()};
+  }
+  static inline ServerProcess* server_ = nullptr;
+};
+
+const std::string history_takeoff =
+    R"({"aircraft_id":"milstol-1973-sample","conditions":{"weight_lb":135000,"runway_altitude_ft":2500,)"
+    R"("atmosphere":{"day":"hot"}},"rules":{"vmcg_kt":65,"vmca_kt":85},"options":{"history":"all"}})";
+
+TEST_F(Compression, GzipAndBrotliDecodeToThePlainAnswerAndVaryIsSet) {
+  const auto [plain_head, plain] = post(history_takeoff, "");
+  ASSERT_GT(plain.size(), 100000u);
+  EXPECT_NE(plain_head.find("Vary: Accept-Encoding"), std::string::npos);
+  EXPECT_EQ(plain_head.find("Content-Encoding"), std::string::npos);
+  for (int round = 0; round < 2; ++round) {  // compressed now, then from the compression cache
+    const auto [gzip_head, gzipped] = post(history_takeoff, "gzip");
+    EXPECT_NE(gzip_head.find("Content-Encoding: gzip"), std::string::npos) << gzip_head;
+    EXPECT_NE(gzip_head.find("Vary: Accept-Encoding"), std::string::npos);
+    EXPECT_LT(gzipped.size(), plain.size() / 3);
+    EXPECT_EQ(gunzip(gzipped), plain);
+    const auto [br_head, brotlied] = post(history_takeoff, "gzip, deflate, br");
+    EXPECT_NE(br_head.find("Content-Encoding: br"), std::string::npos) << br_head;
+    EXPECT_EQ(unbrotli(brotlied), plain);
+  }
+  // q=0 refuses a coding.
+  const auto [refused_head, refused] = post(history_takeoff, "br;q=0, gzip;q=0");
+  EXPECT_EQ(refused_head.find("Content-Encoding"), std::string::npos);
+  EXPECT_EQ(refused, plain);
+}
+
+TEST_F(Compression, ASmallAnswerIsSentAsItIs) {
+  RawConnection c(server_->port());
+  c.send("GET /healthz HTTP/1.1\r\nHost: t\r\nAccept-Encoding: br\r\n\r\n");
+  ASSERT_EQ(c.read_response(), 200);
+  EXPECT_EQ(c.head().find("Content-Encoding"), std::string::npos);
+  EXPECT_EQ(c.body(), R"({"status":"ok"})");
+}
+
+}  // namespace
