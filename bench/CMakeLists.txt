@@ -10,3 +10,7 @@ target_link_libraries(milstol_bench PRIVATE milstol::api benchmark::benchmark_ma
 # The discretization error table of docs/method.md ("Converged accuracy").
 add_executable(milstol_accuracy_report accuracy_report.cpp)
 target_link_libraries(milstol_accuracy_report PRIVATE milstol::core)
+
+# An open-loop load generator (constant arrival rate, latency from the due
+# time): bench/compare.sh and docs/performance.md.
+add_executable(milstol-open-loop open_loop.cpp)
