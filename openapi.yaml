@@ -4287,128 +4287,6 @@ components:
           maximum: 100
           default: 0
 
-    TakeoffRequest:
-      type: object
-      additionalProperties: false
-      required: [conditions, rules]
-      properties:
-        aircraft:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftDefinition'
-            - type: 'null'
-          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: The id of a stored or built-in aircraft.
-        conditions:
-          $ref: '#/components/schemas/Conditions'
-        rules:
-          $ref: '#/components/schemas/TakeoffRules'
-        options:
-          oneOf:
-            - $ref: '#/components/schemas/HistoryOptions'
-            - type: 'null'
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-      oneOf:
-        - required: [aircraft]
-          properties:
-            aircraft:
-              not: {type: 'null'}
-        - required: [aircraft_id]
-          properties:
-            aircraft_id:
-              not: {type: 'null'}
-    TakeoffByIdRequest:
-      type: object
-      additionalProperties: false
-      required: [conditions, rules]
-      properties:
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: Optional; must equal the id in the path.
-        conditions:
-          $ref: '#/components/schemas/Conditions'
-        rules:
-          $ref: '#/components/schemas/TakeoffRules'
-        options:
-          oneOf:
-            - $ref: '#/components/schemas/HistoryOptions'
-            - type: 'null'
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-    LandingRequest:
-      type: object
-      additionalProperties: false
-      required: [conditions]
-      properties:
-        aircraft:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftDefinition'
-            - type: 'null'
-          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: The id of a stored or built-in aircraft.
-        conditions:
-          $ref: '#/components/schemas/Conditions'
-        rules:
-          oneOf:
-            - $ref: '#/components/schemas/LandingRules'
-            - type: 'null'
-          description: 'Default: every landing rule at its default.'
-        options:
-          oneOf:
-            - $ref: '#/components/schemas/HistoryOptions'
-            - type: 'null'
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-      oneOf:
-        - required: [aircraft]
-          properties:
-            aircraft:
-              not: {type: 'null'}
-        - required: [aircraft_id]
-          properties:
-            aircraft_id:
-              not: {type: 'null'}
-    LandingByIdRequest:
-      type: object
-      additionalProperties: false
-      required: [conditions]
-      properties:
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: Optional; must equal the id in the path.
-        conditions:
-          $ref: '#/components/schemas/Conditions'
-        rules:
-          oneOf:
-            - $ref: '#/components/schemas/LandingRules'
-            - type: 'null'
-          description: 'Default: every landing rule at its default.'
-        options:
-          oneOf:
-            - $ref: '#/components/schemas/HistoryOptions'
-            - type: 'null'
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
     WeightsAxis:
       type: array
       description: WTL, gross weights (lb), each > 0 and at most 5,000,000.
@@ -4445,117 +4323,6 @@ components:
         $ref: '#/components/schemas/Atmosphere'
       minItems: 1
       maxItems: 20
-    MatrixRequest:
-      type: object
-      description: The axes (`weights_lb` required) and at least one of `takeoff_rules`, `landing_rules`; the aircraft inline or by id, exactly one of the two.
-      additionalProperties: false
-      required: [weights_lb]
-      properties:
-        aircraft:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftDefinition'
-            - type: 'null'
-          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: The id of a stored or built-in aircraft.
-        weights_lb:
-          $ref: '#/components/schemas/WeightsAxis'
-        runway_altitudes_ft:
-          oneOf:
-            - $ref: '#/components/schemas/AltitudesAxis'
-            - type: 'null'
-        headwinds_kt:
-          oneOf:
-            - $ref: '#/components/schemas/HeadwindsAxis'
-            - type: 'null'
-        atmospheres:
-          oneOf:
-            - $ref: '#/components/schemas/AtmospheresAxis'
-            - type: 'null'
-        takeoff_rules:
-          oneOf:
-            - $ref: '#/components/schemas/TakeoffRules'
-            - type: 'null'
-          description: Solve a takeoff for every case with these rules.
-        landing_rules:
-          oneOf:
-            - $ref: '#/components/schemas/LandingRules'
-            - type: 'null'
-          description: Solve a landing for every case with these rules.
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-      allOf:
-        - oneOf:
-            - required: [aircraft]
-              properties:
-                aircraft:
-                  not: {type: 'null'}
-            - required: [aircraft_id]
-              properties:
-                aircraft_id:
-                  not: {type: 'null'}
-        - anyOf:
-            - required: [takeoff_rules]
-              properties:
-                takeoff_rules:
-                  not: {type: 'null'}
-            - required: [landing_rules]
-              properties:
-                landing_rules:
-                  not: {type: 'null'}
-    MatrixByIdRequest:
-      type: object
-      description: As MatrixRequest, with the aircraft named by the path.
-      additionalProperties: false
-      required: [weights_lb]
-      properties:
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: Optional; must equal the id in the path.
-        weights_lb:
-          $ref: '#/components/schemas/WeightsAxis'
-        runway_altitudes_ft:
-          oneOf:
-            - $ref: '#/components/schemas/AltitudesAxis'
-            - type: 'null'
-        headwinds_kt:
-          oneOf:
-            - $ref: '#/components/schemas/HeadwindsAxis'
-            - type: 'null'
-        atmospheres:
-          oneOf:
-            - $ref: '#/components/schemas/AtmospheresAxis'
-            - type: 'null'
-        takeoff_rules:
-          oneOf:
-            - $ref: '#/components/schemas/TakeoffRules'
-            - type: 'null'
-          description: Solve a takeoff for every case with these rules.
-        landing_rules:
-          oneOf:
-            - $ref: '#/components/schemas/LandingRules'
-            - type: 'null'
-          description: Solve a landing for every case with these rules.
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-      anyOf:
-        - required: [takeoff_rules]
-          properties:
-            takeoff_rules:
-              not: {type: 'null'}
-        - required: [landing_rules]
-          properties:
-            landing_rules:
-              not: {type: 'null'}
 
     Accuracy:
       type: object
@@ -4636,184 +4403,6 @@ components:
     MinClimbRate:
       type: number
       description: The least one-engine-out climb rate at liftoff (ft/min) a takeoff weight must give, when given; `liftoff.climb_rate_available_fpm` of the result. No minimum when omitted.
-    TakeoffWeightLimitRequest:
-      type: object
-      description: The aircraft (inline or by id, exactly one), the conditions without the weight, the takeoff rules, the runway and the weight range.
-      additionalProperties: false
-      required: [conditions, rules, runway_length_available_ft, min_weight_lb, max_weight_lb]
-      properties:
-        aircraft:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftDefinition'
-            - type: 'null'
-          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: The id of a stored or built-in aircraft.
-        conditions:
-          $ref: '#/components/schemas/SiteConditions'
-        rules:
-          $ref: '#/components/schemas/TakeoffRules'
-        runway_length_available_ft:
-          $ref: '#/components/schemas/RunwayLengthAvailable'
-        min_weight_lb:
-          $ref: '#/components/schemas/MinWeight'
-        max_weight_lb:
-          $ref: '#/components/schemas/MaxWeight'
-        weight_tolerance_lb:
-          oneOf:
-            - $ref: '#/components/schemas/WeightTolerance'
-            - type: 'null'
-        min_climb_rate_fpm:
-          oneOf:
-            - $ref: '#/components/schemas/MinClimbRate'
-            - type: 'null'
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-        options:
-          oneOf:
-            - $ref: '#/components/schemas/HistoryOptions'
-            - type: 'null'
-          description: The history of the takeoff at the weight found.
-      oneOf:
-        - required: [aircraft]
-          properties:
-            aircraft:
-              not: {type: 'null'}
-        - required: [aircraft_id]
-          properties:
-            aircraft_id:
-              not: {type: 'null'}
-    TakeoffWeightLimitByIdRequest:
-      type: object
-      description: As TakeoffWeightLimitRequest, with the aircraft named by the path.
-      additionalProperties: false
-      required: [conditions, rules, runway_length_available_ft, min_weight_lb, max_weight_lb]
-      properties:
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: Optional; must equal the id in the path.
-        conditions:
-          $ref: '#/components/schemas/SiteConditions'
-        rules:
-          $ref: '#/components/schemas/TakeoffRules'
-        runway_length_available_ft:
-          $ref: '#/components/schemas/RunwayLengthAvailable'
-        min_weight_lb:
-          $ref: '#/components/schemas/MinWeight'
-        max_weight_lb:
-          $ref: '#/components/schemas/MaxWeight'
-        weight_tolerance_lb:
-          oneOf:
-            - $ref: '#/components/schemas/WeightTolerance'
-            - type: 'null'
-        min_climb_rate_fpm:
-          oneOf:
-            - $ref: '#/components/schemas/MinClimbRate'
-            - type: 'null'
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-        options:
-          oneOf:
-            - $ref: '#/components/schemas/HistoryOptions'
-            - type: 'null'
-          description: The history of the takeoff at the weight found.
-    LandingWeightLimitRequest:
-      type: object
-      description: The aircraft (inline or by id, exactly one), the conditions without the weight, the landing rules (optional), the landing distance available and the weight range.
-      additionalProperties: false
-      required: [conditions, landing_distance_available_ft, min_weight_lb, max_weight_lb]
-      properties:
-        aircraft:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftDefinition'
-            - type: 'null'
-          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: The id of a stored or built-in aircraft.
-        conditions:
-          $ref: '#/components/schemas/SiteConditions'
-        rules:
-          oneOf:
-            - $ref: '#/components/schemas/LandingRules'
-            - type: 'null'
-          description: 'Default: every landing rule at its default.'
-        landing_distance_available_ft:
-          $ref: '#/components/schemas/LandingDistanceAvailable'
-        min_weight_lb:
-          $ref: '#/components/schemas/MinWeight'
-        max_weight_lb:
-          $ref: '#/components/schemas/MaxWeight'
-        weight_tolerance_lb:
-          oneOf:
-            - $ref: '#/components/schemas/WeightTolerance'
-            - type: 'null'
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-        options:
-          oneOf:
-            - $ref: '#/components/schemas/HistoryOptions'
-            - type: 'null'
-          description: The history of the landing at the weight found.
-      oneOf:
-        - required: [aircraft]
-          properties:
-            aircraft:
-              not: {type: 'null'}
-        - required: [aircraft_id]
-          properties:
-            aircraft_id:
-              not: {type: 'null'}
-    LandingWeightLimitByIdRequest:
-      type: object
-      description: As LandingWeightLimitRequest, with the aircraft named by the path.
-      additionalProperties: false
-      required: [conditions, landing_distance_available_ft, min_weight_lb, max_weight_lb]
-      properties:
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: Optional; must equal the id in the path.
-        conditions:
-          $ref: '#/components/schemas/SiteConditions'
-        rules:
-          oneOf:
-            - $ref: '#/components/schemas/LandingRules'
-            - type: 'null'
-          description: 'Default: every landing rule at its default.'
-        landing_distance_available_ft:
-          $ref: '#/components/schemas/LandingDistanceAvailable'
-        min_weight_lb:
-          $ref: '#/components/schemas/MinWeight'
-        max_weight_lb:
-          $ref: '#/components/schemas/MaxWeight'
-        weight_tolerance_lb:
-          oneOf:
-            - $ref: '#/components/schemas/WeightTolerance'
-            - type: 'null'
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-        options:
-          oneOf:
-            - $ref: '#/components/schemas/HistoryOptions'
-            - type: 'null'
-          description: The history of the landing at the weight found.
     SensitivitySteps:
       type: object
       description: The steps of the differences, each > 0 (docs/method.md justifies the defaults; large against the solver's own noise, small against the curvature). A step that would take a run out of the valid range makes the difference one-sided, or its figure not valid.
@@ -4839,11 +4428,18 @@ components:
           description: The headwind step (kt). Default 2.
           exclusiveMinimum: 0
           default: 2
-    TakeoffSensitivitiesRequest:
-      type: object
-      description: As TakeoffRequest (without `options`), with `steps` and `accuracy`.
-      additionalProperties: false
-      required: [conditions, rules]
+
+    # ------------------------------------------------------------- requests
+    # A request body is composed (allOf) of where its aircraft comes from,
+    # AircraftChoice on the /v1/... routes and AircraftInPath on the
+    # /v1/aircraft/{id}/... routes, and the fields of its run; each is closed
+    # with unevaluatedProperties, which sees the properties of every allOf
+    # branch (additionalProperties would see only its own schema's). "Exactly
+    # one" and "at least one" are written with `not` rather than as oneOf or
+    # anyOf branches with `properties`: Redocly's example check loses the
+    # other branches' properties when a branch has such subschemas.
+    AircraftChoice:
+      description: The aircraft inline or by id, exactly one of the two (a null is absent).
       properties:
         aircraft:
           oneOf:
@@ -4855,66 +4451,46 @@ components:
             - $ref: '#/components/schemas/AircraftIdString'
             - type: 'null'
           description: The id of a stored or built-in aircraft.
-        conditions:
-          $ref: '#/components/schemas/Conditions'
-        rules:
-          $ref: '#/components/schemas/TakeoffRules'
-        steps:
+      not:
+        description: Neither, or both.
+        anyOf:
+          - properties:
+              aircraft:
+                type: 'null'
+              aircraft_id:
+                type: 'null'
+          - required: [aircraft, aircraft_id]
+            properties:
+              aircraft:
+                not: {type: 'null'}
+              aircraft_id:
+                not: {type: 'null'}
+    AircraftInPath:
+      description: The aircraft named by the path; the body must not carry `aircraft`.
+      properties:
+        aircraft_id:
           oneOf:
-            - $ref: '#/components/schemas/SensitivitySteps'
+            - $ref: '#/components/schemas/AircraftIdString'
             - type: 'null'
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-      oneOf:
-        - required: [aircraft]
-          properties:
-            aircraft:
-              not: {type: 'null'}
-        - required: [aircraft_id]
-          properties:
-            aircraft_id:
-              not: {type: 'null'}
-    TakeoffSensitivitiesByIdRequest:
+          description: Optional; must equal the id in the path.
+    TakeoffFields:
       type: object
-      description: As TakeoffSensitivitiesRequest, with the aircraft named by the path.
-      additionalProperties: false
+      description: The conditions and the takeoff rules of one takeoff.
       required: [conditions, rules]
       properties:
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: Optional; must equal the id in the path.
         conditions:
           $ref: '#/components/schemas/Conditions'
         rules:
           $ref: '#/components/schemas/TakeoffRules'
-        steps:
-          oneOf:
-            - $ref: '#/components/schemas/SensitivitySteps'
-            - type: 'null'
         accuracy:
           oneOf:
             - $ref: '#/components/schemas/Accuracy'
             - type: 'null'
-    LandingSensitivitiesRequest:
+    LandingFields:
       type: object
-      description: As LandingRequest (without `options`), with `steps` and `accuracy`.
-      additionalProperties: false
+      description: The conditions and the landing rules of one landing.
       required: [conditions]
       properties:
-        aircraft:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftDefinition'
-            - type: 'null'
-          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: The id of a stored or built-in aircraft.
         conditions:
           $ref: '#/components/schemas/Conditions'
         rules:
@@ -4922,69 +4498,122 @@ components:
             - $ref: '#/components/schemas/LandingRules'
             - type: 'null'
           description: 'Default: every landing rule at its default.'
+        accuracy:
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
+    HistoryOption:
+      properties:
+        options:
+          oneOf:
+            - $ref: '#/components/schemas/HistoryOptions'
+            - type: 'null'
+    StepsOption:
+      properties:
         steps:
           oneOf:
             - $ref: '#/components/schemas/SensitivitySteps'
+            - type: 'null'
+    PhaseRules:
+      description: At least one of `takeoff_rules` and `landing_rules`, each selecting its phase.
+      properties:
+        takeoff_rules:
+          oneOf:
+            - $ref: '#/components/schemas/TakeoffRules'
+            - type: 'null'
+          description: Solve a takeoff for every case (chart point) with these rules.
+        landing_rules:
+          oneOf:
+            - $ref: '#/components/schemas/LandingRules'
+            - type: 'null'
+          description: Solve a landing for every case (chart point) with these rules.
+      not:
+        description: Both absent or null.
+        properties:
+          takeoff_rules:
+            type: 'null'
+          landing_rules:
+            type: 'null'
+    MatrixFields:
+      type: object
+      description: The axes of the grid (`weights_lb` required).
+      required: [weights_lb]
+      properties:
+        weights_lb:
+          $ref: '#/components/schemas/WeightsAxis'
+        runway_altitudes_ft:
+          oneOf:
+            - $ref: '#/components/schemas/AltitudesAxis'
+            - type: 'null'
+        headwinds_kt:
+          oneOf:
+            - $ref: '#/components/schemas/HeadwindsAxis'
+            - type: 'null'
+        atmospheres:
+          oneOf:
+            - $ref: '#/components/schemas/AtmospheresAxis'
             - type: 'null'
         accuracy:
           oneOf:
             - $ref: '#/components/schemas/Accuracy'
             - type: 'null'
-      oneOf:
-        - required: [aircraft]
-          properties:
-            aircraft:
-              not: {type: 'null'}
-        - required: [aircraft_id]
-          properties:
-            aircraft_id:
-              not: {type: 'null'}
-    LandingSensitivitiesByIdRequest:
-      type: object
-      description: As LandingSensitivitiesRequest, with the aircraft named by the path.
-      additionalProperties: false
-      required: [conditions]
+    WeightRange:
+      description: The weight range a weight limit is searched in.
+      required: [min_weight_lb, max_weight_lb]
       properties:
-        aircraft_id:
+        min_weight_lb:
+          $ref: '#/components/schemas/MinWeight'
+        max_weight_lb:
+          $ref: '#/components/schemas/MaxWeight'
+        weight_tolerance_lb:
           oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
+            - $ref: '#/components/schemas/WeightTolerance'
             - type: 'null'
-          description: Optional; must equal the id in the path.
+    TakeoffWeightLimitFields:
+      type: object
+      description: The conditions without the weight, the takeoff rules and the runway; `options` asks for the history of the takeoff at the weight found.
+      required: [conditions, rules, runway_length_available_ft]
+      properties:
         conditions:
-          $ref: '#/components/schemas/Conditions'
+          $ref: '#/components/schemas/SiteConditions'
+        rules:
+          $ref: '#/components/schemas/TakeoffRules'
+        runway_length_available_ft:
+          $ref: '#/components/schemas/RunwayLengthAvailable'
+        min_climb_rate_fpm:
+          oneOf:
+            - $ref: '#/components/schemas/MinClimbRate'
+            - type: 'null'
+        accuracy:
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
+    LandingWeightLimitFields:
+      type: object
+      description: The conditions without the weight, the landing rules (optional) and the landing distance available; `options` asks for the history of the landing at the weight found.
+      required: [conditions, landing_distance_available_ft]
+      properties:
+        conditions:
+          $ref: '#/components/schemas/SiteConditions'
         rules:
           oneOf:
             - $ref: '#/components/schemas/LandingRules'
             - type: 'null'
           description: 'Default: every landing rule at its default.'
-        steps:
-          oneOf:
-            - $ref: '#/components/schemas/SensitivitySteps'
-            - type: 'null'
+        landing_distance_available_ft:
+          $ref: '#/components/schemas/LandingDistanceAvailable'
         accuracy:
           oneOf:
             - $ref: '#/components/schemas/Accuracy'
             - type: 'null'
-    ChartsRequest:
+    ChartsFields:
       type: object
       description: |
-        The axes (`weights_lb` required), one headwind, at least one of
-        `takeoff_rules` and `landing_rules` (each selects its phase), and
-        optionally a distance available per phase, which needs that phase's rules
-        and the weight range; the aircraft inline or by id, exactly one of the two.
-      additionalProperties: false
+        The axes (`weights_lb` required), one headwind, and optionally a
+        distance available per phase, which needs that phase's rules and the
+        weight range (the weight range only with a distance available).
       required: [weights_lb]
       properties:
-        aircraft:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftDefinition'
-            - type: 'null'
-          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: The id of a stored or built-in aircraft.
         weights_lb:
           $ref: '#/components/schemas/WeightsAxis'
           description: The weights of every curve's points (lb), in this order.
@@ -5001,16 +4630,6 @@ components:
           oneOf:
             - $ref: '#/components/schemas/Conditions/properties/headwind_kt'
             - type: 'null'
-        takeoff_rules:
-          oneOf:
-            - $ref: '#/components/schemas/TakeoffRules'
-            - type: 'null'
-          description: Chart the takeoff with these rules.
-        landing_rules:
-          oneOf:
-            - $ref: '#/components/schemas/LandingRules'
-            - type: 'null'
-          description: Chart the landing with these rules.
         runway_length_available_ft:
           oneOf:
             - $ref: '#/components/schemas/RunwayLengthAvailable'
@@ -5038,113 +4657,134 @@ components:
       dependentRequired:
         runway_length_available_ft: [takeoff_rules, min_weight_lb, max_weight_lb]
         landing_distance_available_ft: [landing_rules, min_weight_lb, max_weight_lb]
+      not:
+        description: A weight range without a distance available.
+        properties:
+          runway_length_available_ft: false
+          landing_distance_available_ft: false
+        not:
+          description: No weight range.
+          properties:
+            min_weight_lb: false
+            max_weight_lb: false
+    TakeoffRequest:
+      type: object
       allOf:
-        - oneOf:
-            - required: [aircraft]
-              properties:
-                aircraft:
-                  not: {type: 'null'}
-            - required: [aircraft_id]
-              properties:
-                aircraft_id:
-                  not: {type: 'null'}
-        - anyOf:
-            - required: [takeoff_rules]
-              properties:
-                takeoff_rules:
-                  not: {type: 'null'}
-            - required: [landing_rules]
-              properties:
-                landing_rules:
-                  not: {type: 'null'}
-        - description: The weight range only with a distance available.
-          anyOf:
-            - required: [runway_length_available_ft]
-            - required: [landing_distance_available_ft]
-            - properties:
-                min_weight_lb: false
-                max_weight_lb: false
+        - $ref: '#/components/schemas/AircraftChoice'
+        - $ref: '#/components/schemas/TakeoffFields'
+        - $ref: '#/components/schemas/HistoryOption'
+      unevaluatedProperties: false
+    TakeoffByIdRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftInPath'
+        - $ref: '#/components/schemas/TakeoffFields'
+        - $ref: '#/components/schemas/HistoryOption'
+      unevaluatedProperties: false
+    LandingRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftChoice'
+        - $ref: '#/components/schemas/LandingFields'
+        - $ref: '#/components/schemas/HistoryOption'
+      unevaluatedProperties: false
+    LandingByIdRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftInPath'
+        - $ref: '#/components/schemas/LandingFields'
+        - $ref: '#/components/schemas/HistoryOption'
+      unevaluatedProperties: false
+    MatrixRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftChoice'
+        - $ref: '#/components/schemas/MatrixFields'
+        - $ref: '#/components/schemas/PhaseRules'
+      unevaluatedProperties: false
+    MatrixByIdRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftInPath'
+        - $ref: '#/components/schemas/MatrixFields'
+        - $ref: '#/components/schemas/PhaseRules'
+      unevaluatedProperties: false
+    TakeoffWeightLimitRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftChoice'
+        - $ref: '#/components/schemas/TakeoffWeightLimitFields'
+        - $ref: '#/components/schemas/WeightRange'
+        - $ref: '#/components/schemas/HistoryOption'
+      unevaluatedProperties: false
+    TakeoffWeightLimitByIdRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftInPath'
+        - $ref: '#/components/schemas/TakeoffWeightLimitFields'
+        - $ref: '#/components/schemas/WeightRange'
+        - $ref: '#/components/schemas/HistoryOption'
+      unevaluatedProperties: false
+    LandingWeightLimitRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftChoice'
+        - $ref: '#/components/schemas/LandingWeightLimitFields'
+        - $ref: '#/components/schemas/WeightRange'
+        - $ref: '#/components/schemas/HistoryOption'
+      unevaluatedProperties: false
+    LandingWeightLimitByIdRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftInPath'
+        - $ref: '#/components/schemas/LandingWeightLimitFields'
+        - $ref: '#/components/schemas/WeightRange'
+        - $ref: '#/components/schemas/HistoryOption'
+      unevaluatedProperties: false
+    TakeoffSensitivitiesRequest:
+      type: object
+      description: As TakeoffRequest without `options`, with `steps`.
+      allOf:
+        - $ref: '#/components/schemas/AircraftChoice'
+        - $ref: '#/components/schemas/TakeoffFields'
+        - $ref: '#/components/schemas/StepsOption'
+      unevaluatedProperties: false
+    TakeoffSensitivitiesByIdRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftInPath'
+        - $ref: '#/components/schemas/TakeoffFields'
+        - $ref: '#/components/schemas/StepsOption'
+      unevaluatedProperties: false
+    LandingSensitivitiesRequest:
+      type: object
+      description: As LandingRequest without `options`, with `steps`.
+      allOf:
+        - $ref: '#/components/schemas/AircraftChoice'
+        - $ref: '#/components/schemas/LandingFields'
+        - $ref: '#/components/schemas/StepsOption'
+      unevaluatedProperties: false
+    LandingSensitivitiesByIdRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftInPath'
+        - $ref: '#/components/schemas/LandingFields'
+        - $ref: '#/components/schemas/StepsOption'
+      unevaluatedProperties: false
+    ChartsRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftChoice'
+        - $ref: '#/components/schemas/ChartsFields'
+        - $ref: '#/components/schemas/PhaseRules'
+      unevaluatedProperties: false
     ChartsByIdRequest:
       type: object
-      description: As ChartsRequest, with the aircraft named by the path.
-      additionalProperties: false
-      required: [weights_lb]
-      properties:
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: Optional; must equal the id in the path.
-        weights_lb:
-          $ref: '#/components/schemas/WeightsAxis'
-          description: The weights of every curve's points (lb), in this order.
-        runway_altitudes_ft:
-          oneOf:
-            - $ref: '#/components/schemas/AltitudesAxis'
-            - type: 'null'
-        atmospheres:
-          oneOf:
-            - $ref: '#/components/schemas/AtmospheresAxis'
-            - type: 'null'
-          description: 'The temperatures of the chart: a curve per runway altitude x atmosphere. Default `[{"day":"standard"}]`.'
-        headwind_kt:
-          oneOf:
-            - $ref: '#/components/schemas/Conditions/properties/headwind_kt'
-            - type: 'null'
-        takeoff_rules:
-          oneOf:
-            - $ref: '#/components/schemas/TakeoffRules'
-            - type: 'null'
-          description: Chart the takeoff with these rules.
-        landing_rules:
-          oneOf:
-            - $ref: '#/components/schemas/LandingRules'
-            - type: 'null'
-          description: Chart the landing with these rules.
-        runway_length_available_ft:
-          oneOf:
-            - $ref: '#/components/schemas/RunwayLengthAvailable'
-            - type: 'null'
-          description: The runway available (ft), > 0; gives every curve its takeoff weight limit. Needs `takeoff_rules`, `min_weight_lb` and `max_weight_lb`.
-        landing_distance_available_ft:
-          oneOf:
-            - $ref: '#/components/schemas/LandingDistanceAvailable'
-            - type: 'null'
-          description: The landing distance available (ft), > 0; gives every curve its landing weight limit. Needs `landing_rules`, `min_weight_lb` and `max_weight_lb`.
-        min_weight_lb:
-          oneOf:
-            - $ref: '#/components/schemas/MinWeight'
-            - type: 'null'
-          description: The lightest weight the weight limits search (lb); only with a distance available.
-        max_weight_lb:
-          oneOf:
-            - $ref: '#/components/schemas/MaxWeight'
-            - type: 'null'
-          description: The heaviest weight the weight limits search (lb), > `min_weight_lb`; only with a distance available.
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-      dependentRequired:
-        runway_length_available_ft: [takeoff_rules, min_weight_lb, max_weight_lb]
-        landing_distance_available_ft: [landing_rules, min_weight_lb, max_weight_lb]
       allOf:
-        - anyOf:
-            - required: [takeoff_rules]
-              properties:
-                takeoff_rules:
-                  not: {type: 'null'}
-            - required: [landing_rules]
-              properties:
-                landing_rules:
-                  not: {type: 'null'}
-        - description: The weight range only with a distance available.
-          anyOf:
-            - required: [runway_length_available_ft]
-            - required: [landing_distance_available_ft]
-            - properties:
-                min_weight_lb: false
-                max_weight_lb: false
+        - $ref: '#/components/schemas/AircraftInPath'
+        - $ref: '#/components/schemas/ChartsFields'
+        - $ref: '#/components/schemas/PhaseRules'
+      unevaluatedProperties: false
 
     # ------------------------------------------------------------- outputs
     ConditionsEcho:

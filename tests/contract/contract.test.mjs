@@ -158,25 +158,44 @@ describe('openapi.yaml', () => {
     assert.equal(deck.value, examples.deck);
   });
 
-  test('request objects are closed (additionalProperties: false)', () => {
+  test('request objects are closed (additionalProperties or unevaluatedProperties: false)', () => {
+    // An object is closed when a schema that applies at its place says so: its
+    // own additionalProperties or unevaluatedProperties, or those of a schema
+    // that composes it (allOf, anyOf, oneOf) at the same place. A property's
+    // or an item's value is a place of its own.
     const open = [];
-    const visit = (schema, pointer, depth = 0) => {
+    const visit = (schema, pointer, closedHere, depth = 0) => {
       if (!schema || typeof schema !== 'object' || depth > 30) return;
-      if (schema.$ref) return visit(resolvePointer(schema.$ref), schema.$ref, depth + 1);
-      if (schema.type === 'object' && schema.additionalProperties !== false) open.push(pointer);
-      for (const [k, v] of Object.entries(schema.properties ?? {})) visit(v, `${pointer}/properties/${k}`, depth + 1);
-      for (const key of ['allOf', 'anyOf', 'oneOf']) (schema[key] ?? []).forEach((s, i) => visit(s, `${pointer}/${key}/${i}`, depth + 1));
-      if (schema.items) visit(schema.items, `${pointer}/items`, depth + 1);
+      if (schema.$ref) return visit(resolvePointer(schema.$ref), schema.$ref, closedHere, depth + 1);
+      const closed = closedHere || schema.additionalProperties === false || schema.unevaluatedProperties === false;
+      if ((schema.type === 'object' || schema.properties) && !closed) open.push(pointer);
+      for (const [k, v] of Object.entries(schema.properties ?? {})) visit(v, `${pointer}/properties/${k}`, false, depth + 1);
+      for (const key of ['allOf', 'anyOf', 'oneOf']) (schema[key] ?? []).forEach((s, i) => visit(s, `${pointer}/${key}/${i}`, closed, depth + 1));
+      if (schema.items) visit(schema.items, `${pointer}/items`, false, depth + 1);
     };
     let bodies = 0;
     for (const { template, method } of operations) {
       const p = requestSchemaPointer(template, method);
       if (!p) continue;
       bodies += 1;
-      visit(resolvePointer(p), p);
+      visit(resolvePointer(p), p, false);
     }
     assert.ok(bodies >= 7, `${bodies} JSON request bodies`);
     assert.deepEqual([...new Set(open)], []);
+  });
+
+  test('every request schema refuses its examples with an unknown field added', () => {
+    const taken = [];
+    for (const { template, method, op } of operations) {
+      const p = requestSchemaPointer(template, method);
+      if (!p) continue;
+      for (const [name, raw] of Object.entries(deref(op.requestBody).node.content['application/json'].examples ?? {})) {
+        const value = deref(raw).node.value;
+        assert.ok(validateAt(p, value).ok, `${method} ${template} example ${name}`);
+        if (validateAt(p, { ...value, unknown_field: 1 }).ok) taken.push(`${method} ${template} example ${name}`);
+      }
+    }
+    assert.deepEqual(taken, []);
   });
 
   test('every operation declares its error responses with the Problem schema', () => {
