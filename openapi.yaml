@@ -143,20 +143,8 @@ paths:
         '400':
           $ref: '#/components/responses/BadHttpRequest'
         '404':
+          $ref: '#/components/responses/NoSuchRoute'
           description: The binary was built without a web page.
-          headers:
-            X-Request-Id:
-              $ref: '#/components/headers/X-Request-Id'
-          content:
-            application/problem+json:
-              schema:
-                allOf:
-                  - $ref: '#/components/schemas/Problem'
-                  - properties:
-                      type:
-                        const: urn:milstol:problem:not-found
-                      status:
-                        const: 404
         '414':
           $ref: '#/components/responses/UriTooLong'
         '500':
@@ -532,7 +520,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -666,7 +654,7 @@ paths:
       tags: [performance]
       operationId: takeoffById
       summary: Balanced-field takeoff of a stored aircraft
-      description: As `POST /v1/takeoff`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      description: As `POST /v1/takeoff`, with the aircraft named by the path.
       requestBody:
         required: true
         content:
@@ -697,7 +685,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -715,7 +703,7 @@ paths:
       tags: [performance]
       operationId: landingById
       summary: No-flare landing of a stored aircraft
-      description: As `POST /v1/landing`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      description: As `POST /v1/landing`, with the aircraft named by the path.
       requestBody:
         required: true
         content:
@@ -745,7 +733,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -763,7 +751,7 @@ paths:
       tags: [performance]
       operationId: matrixById
       summary: A grid of takeoffs and landings of a stored aircraft
-      description: As `POST /v1/performance/matrix`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      description: As `POST /v1/performance/matrix`, with the aircraft named by the path.
       requestBody:
         required: true
         content:
@@ -792,9 +780,9 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
-          $ref: '#/components/responses/UnprocessableMatrix'
+          $ref: '#/components/responses/UnprocessableGrid'
         '500':
           $ref: '#/components/responses/InternalError'
         default:
@@ -810,7 +798,7 @@ paths:
       tags: [analyses]
       operationId: takeoffWeightLimitById
       summary: The heaviest takeoff weight a runway takes, for a stored aircraft
-      description: As `POST /v1/takeoff/weight-limit`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      description: As `POST /v1/takeoff/weight-limit`, with the aircraft named by the path.
       requestBody:
         required: true
         content:
@@ -843,7 +831,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -861,7 +849,7 @@ paths:
       tags: [analyses]
       operationId: landingWeightLimitById
       summary: The heaviest landing weight a landing distance takes, for a stored aircraft
-      description: As `POST /v1/landing/weight-limit`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      description: As `POST /v1/landing/weight-limit`, with the aircraft named by the path.
       requestBody:
         required: true
         content:
@@ -894,7 +882,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -912,7 +900,7 @@ paths:
       tags: [analyses]
       operationId: takeoffSensitivitiesById
       summary: How the balanced field length moves with weight, altitude, temperature and wind, for a stored aircraft
-      description: As `POST /v1/takeoff/sensitivities`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      description: As `POST /v1/takeoff/sensitivities`, with the aircraft named by the path.
       requestBody:
         required: true
         content:
@@ -943,7 +931,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -961,7 +949,7 @@ paths:
       tags: [analyses]
       operationId: landingSensitivitiesById
       summary: How the landing distance moves with weight, altitude, temperature and wind, for a stored aircraft
-      description: As `POST /v1/landing/sensitivities`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      description: As `POST /v1/landing/sensitivities`, with the aircraft named by the path.
       requestBody:
         required: true
         content:
@@ -992,7 +980,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -1013,7 +1001,7 @@ paths:
       tags: [analyses]
       operationId: chartsById
       summary: Chart curves, as JSON or CSV, for a stored aircraft
-      description: As `POST /v1/charts`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      description: As `POST /v1/charts`, with the aircraft named by the path.
       requestBody:
         required: true
         content:
@@ -1054,9 +1042,9 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
-          $ref: '#/components/responses/UnprocessableCharts'
+          $ref: '#/components/responses/UnprocessableGrid'
         '500':
           $ref: '#/components/responses/InternalError'
         default:
@@ -1122,7 +1110,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -1176,7 +1164,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -1233,9 +1221,9 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
-          $ref: '#/components/responses/UnprocessableMatrix'
+          $ref: '#/components/responses/UnprocessableGrid'
         '500':
           $ref: '#/components/responses/InternalError'
         default:
@@ -1296,7 +1284,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -1350,7 +1338,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -1412,7 +1400,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -1461,7 +1449,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -1542,9 +1530,9 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
-          $ref: '#/components/responses/UnprocessableCharts'
+          $ref: '#/components/responses/UnprocessableGrid'
         '500':
           $ref: '#/components/responses/InternalError'
         default:
@@ -1807,7 +1795,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedDeck'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableDeck'
         '500':
@@ -1887,8 +1875,7 @@ components:
       description: The request's id as for every response; absent when the HTTP layer refused the request before any route ran (`http-400`).
       required: false
       schema:
-        type: string
-        pattern: '^[A-Za-z0-9._-]{1,128}$'
+        $ref: '#/components/headers/X-Request-Id/schema'
     ETag:
       description: '`"<id>"`: the aircraft id in quotes. A definition never changes under its id.'
       required: true
@@ -3137,19 +3124,14 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:malformed-json
-                      - urn:milstol:problem:too-deep
-                      - urn:milstol:problem:incomplete-body
-                      - urn:milstol:problem:invalid-utf8
-                      - urn:milstol:problem:http-400
-                      - urn:milstol:problem:invalid-query
-                  status:
-                    const: 400
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                anyOf:
+                  - $ref: '#/components/schemas/BodyProblemType'
+                  - const: urn:milstol:problem:invalid-query
+              status:
+                const: 400
           examples:
             invalid-query:
               value:
@@ -3157,55 +3139,20 @@ components:
                 status: 400
                 title: A query parameter has a value this route does not take
                 type: urn:milstol:problem:invalid-query
-    UnprocessableCharts:
-      description: As for a single run (`wrong-type`, `invalid-field`, `unknown-field`, with the `pointer`), or more cases than `--max-grid-cases`, each weight limit counting as 30 (`grid-too-large`, pointer `/weights_lb`).
-      headers:
-        X-Request-Id:
-          $ref: '#/components/headers/X-Request-Id'
-      content:
-        application/problem+json:
-          schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:wrong-type
-                      - urn:milstol:problem:invalid-field
-                      - urn:milstol:problem:unknown-field
-                      - urn:milstol:problem:grid-too-large
-                  status:
-                    const: 422
-          examples:
-            grid-too-large:
-              value:
-                detail: '/weights_lb: the grid has 3660 cases (each weight limit counts as 30); at most 2000 (split it into several requests)'
-                pointer: /weights_lb
-                status: 422
-                title: The grid has more cases than this service solves in one request
-                type: urn:milstol:problem:grid-too-large
-            needs-rules:
-              value:
-                detail: '/landing_distance_available_ft: needs "landing_rules"'
-                pointer: /landing_distance_available_ft
-                status: 422
-                title: A field breaks a rule
-                type: urn:milstol:problem:invalid-field
 
     BadHttpRequest:
       description: The HTTP layer could not read the request (framing RFC 9112 does not allow, or a header over 8 KiB), or the path, the query or a header is not UTF-8 once decoded (`invalid-utf8`).
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:http-400
-                      - urn:milstol:problem:invalid-utf8
-                  status:
-                    const: 400
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                enum:
+                  - urn:milstol:problem:http-400
+                  - urn:milstol:problem:invalid-utf8
+              status:
+                const: 400
     BadRequestJson:
       description: |
         The body is not JSON (`malformed-json`, also for an empty body), nests
@@ -3218,18 +3165,12 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:malformed-json
-                      - urn:milstol:problem:too-deep
-                      - urn:milstol:problem:incomplete-body
-                      - urn:milstol:problem:invalid-utf8
-                      - urn:milstol:problem:http-400
-                  status:
-                    const: 400
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                $ref: '#/components/schemas/BodyProblemType'
+              status:
+                const: 400
           examples:
             malformed-json:
               value:
@@ -3251,16 +3192,15 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:incomplete-body
-                      - urn:milstol:problem:invalid-utf8
-                      - urn:milstol:problem:http-400
-                  status:
-                    const: 400
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                enum:
+                  - urn:milstol:problem:incomplete-body
+                  - urn:milstol:problem:invalid-utf8
+                  - urn:milstol:problem:http-400
+              status:
+                const: 400
     UnknownAircraft:
       description: |
         The aircraft id is not held by this replica: never sent to it, evicted from
@@ -3272,13 +3212,12 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:unknown-aircraft
-                  status:
-                    const: 404
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                const: urn:milstol:problem:unknown-aircraft
+              status:
+                const: 404
           examples:
             unknown-aircraft:
               value:
@@ -3297,13 +3236,12 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:not-found
-                  status:
-                    const: 404
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                const: urn:milstol:problem:not-found
+              status:
+                const: 404
           examples:
             not-found:
               value:
@@ -3321,13 +3259,12 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:method-not-allowed
-                  status:
-                    const: 405
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                const: urn:milstol:problem:method-not-allowed
+              status:
+                const: 405
           examples:
             method-not-allowed:
               value:
@@ -3349,16 +3286,15 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:body-too-large
-                      - urn:milstol:problem:too-large
-                      - urn:milstol:problem:too-many-values
-                  status:
-                    const: 413
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                enum:
+                  - urn:milstol:problem:body-too-large
+                  - urn:milstol:problem:too-large
+                  - urn:milstol:problem:too-many-values
+              status:
+                const: 413
           examples:
             body-too-large:
               summary: A 200 kB body to a server started with --max-body-bytes 100000
@@ -3382,40 +3318,37 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:body-too-large
-                  status:
-                    const: 413
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                const: urn:milstol:problem:body-too-large
+              status:
+                const: 413
     UriTooLong:
       description: The request line is longer than 8 KiB. Sent by the HTTP layer before any route runs.
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:http-414
-                  status:
-                    const: 414
-    UnsupportedJson:
-      description: The Content-Type is not JSON (`application/json`, `*/*+json`, `application/x-www-form-urlencoded` or none).
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                const: urn:milstol:problem:http-414
+              status:
+                const: 414
+    UnsupportedMediaType:
+      description: The Content-Type is not one the route takes. The JSON routes take `application/json`, `*/*+json`, `application/x-www-form-urlencoded` or none; `/v1/decks` takes `text/plain`, `application/octet-stream`, `application/x-www-form-urlencoded` or none.
       headers:
         X-Request-Id:
           $ref: '#/components/headers/X-Request-Id'
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:unsupported-media-type
-                  status:
-                    const: 415
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                const: urn:milstol:problem:unsupported-media-type
+              status:
+                const: 415
           examples:
             unsupported-media-type:
               value:
@@ -3423,21 +3356,6 @@ components:
                 status: 415
                 title: This route takes JSON
                 type: urn:milstol:problem:unsupported-media-type
-    UnsupportedDeck:
-      description: The Content-Type is not text (`text/plain`, `application/octet-stream`, `application/x-www-form-urlencoded` or none).
-      headers:
-        X-Request-Id:
-          $ref: '#/components/headers/X-Request-Id'
-      content:
-        application/problem+json:
-          schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:unsupported-media-type
-                  status:
-                    const: 415
     UnprocessableJson:
       description: |
         The JSON is well formed but not what the route takes: a field of the wrong
@@ -3451,16 +3369,12 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:wrong-type
-                      - urn:milstol:problem:invalid-field
-                      - urn:milstol:problem:unknown-field
-                  status:
-                    const: 422
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                $ref: '#/components/schemas/FieldProblemType'
+              status:
+                const: 422
           examples:
             wrong-type:
               value:
@@ -3519,25 +3433,22 @@ components:
                 status: 422
                 title: A field this service does not know
                 type: urn:milstol:problem:unknown-field
-    UnprocessableMatrix:
-      description: As for a single run (`wrong-type`, `invalid-field`, `unknown-field`), or the grid has more cases than `--max-grid-cases` (`grid-too-large`, pointer `/weights_lb`).
+    UnprocessableGrid:
+      description: As for a single run (`wrong-type`, `invalid-field`, `unknown-field`, with the `pointer`), or more cases than `--max-grid-cases` (`grid-too-large`, pointer `/weights_lb`; a chart's weight limit counts as 30 cases).
       headers:
         X-Request-Id:
           $ref: '#/components/headers/X-Request-Id'
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:wrong-type
-                      - urn:milstol:problem:invalid-field
-                      - urn:milstol:problem:unknown-field
-                      - urn:milstol:problem:grid-too-large
-                  status:
-                    const: 422
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                anyOf:
+                  - $ref: '#/components/schemas/FieldProblemType'
+                  - const: urn:milstol:problem:grid-too-large
+              status:
+                const: 422
           examples:
             grid-too-large:
               value:
@@ -3546,6 +3457,20 @@ components:
                 status: 422
                 title: The grid has more cases than this service solves in one request
                 type: urn:milstol:problem:grid-too-large
+            chart-too-large:
+              value:
+                detail: '/weights_lb: the grid has 3660 cases (each weight limit counts as 30); at most 2000 (split it into several requests)'
+                pointer: /weights_lb
+                status: 422
+                title: The grid has more cases than this service solves in one request
+                type: urn:milstol:problem:grid-too-large
+            needs-rules:
+              value:
+                detail: '/landing_distance_available_ft: needs "landing_rules"'
+                pointer: /landing_distance_available_ft
+                status: 422
+                title: A field breaks a rule
+                type: urn:milstol:problem:invalid-field
     UnprocessableDeck:
       description: |
         The deck cannot be read (`deck-syntax`, with its `line`), a run breaks a
@@ -3558,16 +3483,15 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:deck-syntax
-                      - urn:milstol:problem:invalid-field
-                      - urn:milstol:problem:grid-too-large
-                  status:
-                    const: 422
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                enum:
+                  - urn:milstol:problem:deck-syntax
+                  - urn:milstol:problem:invalid-field
+                  - urn:milstol:problem:grid-too-large
+              status:
+                const: 422
           examples:
             deck-syntax:
               value:
@@ -3584,13 +3508,12 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:store-too-small
-                  status:
-                    const: 507
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                const: urn:milstol:problem:store-too-small
+              status:
+                const: 507
     InternalError:
       description: The server failed on this request (a bug); it has been logged with the request id.
       headers:
@@ -3599,13 +3522,12 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:internal
-                  status:
-                    const: 500
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                const: urn:milstol:problem:internal
+              status:
+                const: 500
     Refused:
       description: |
         What the HTTP layer refuses before any route runs, and closes the
@@ -3623,24 +3545,22 @@ components:
           description: Seconds to wait before retrying; with `overloaded` only.
           required: false
           schema:
-            type: string
-            pattern: '^[0-9]+$'
+            $ref: '#/components/headers/Retry-After/schema'
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:request-timeout
-                      - urn:milstol:problem:http-417
-                      - urn:milstol:problem:http-431
-                      - urn:milstol:problem:http-501
-                      - urn:milstol:problem:http-505
-                      - urn:milstol:problem:overloaded
-                  status:
-                    enum: [408, 417, 431, 501, 503, 505]
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                enum:
+                  - urn:milstol:problem:request-timeout
+                  - urn:milstol:problem:http-417
+                  - urn:milstol:problem:http-431
+                  - urn:milstol:problem:http-501
+                  - urn:milstol:problem:http-505
+                  - urn:milstol:problem:overloaded
+              status:
+                enum: [408, 417, 431, 501, 503, 505]
           examples:
             request-timeout:
               value:
@@ -3658,13 +3578,12 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:overloaded
-                  status:
-                    const: 503
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                const: urn:milstol:problem:overloaded
+              status:
+                const: 503
           examples:
             overloaded:
               summary: A server started with --max-in-flight 1, while a matrix was running
@@ -3705,6 +3624,24 @@ components:
           description: The input deck's line (1-based), for deck errors.
           minimum: 1
 
+    BodyProblemType:
+      description: Why a JSON body could not be read.
+      enum:
+        - urn:milstol:problem:malformed-json
+        - urn:milstol:problem:too-deep
+        - urn:milstol:problem:incomplete-body
+        - urn:milstol:problem:invalid-utf8
+        - urn:milstol:problem:http-400
+    FieldProblemType:
+      description: Why a JSON body's fields were refused.
+      enum:
+        - urn:milstol:problem:wrong-type
+        - urn:milstol:problem:invalid-field
+        - urn:milstol:problem:unknown-field
+
+    AircraftIdEcho:
+      type: string
+      description: The aircraft solved (the content hash of an inline one).
     AircraftIdString:
       type: string
       description: An aircraft id (see the introduction).
@@ -5239,8 +5176,7 @@ components:
       required: [aircraft_id, accuracy, conditions, rules, result]
       properties:
         aircraft_id:
-          type: string
-          description: The aircraft solved (the content hash of an inline one).
+          $ref: '#/components/schemas/AircraftIdEcho'
         accuracy:
           $ref: '#/components/schemas/AccuracyEcho'
         conditions:
@@ -5255,8 +5191,7 @@ components:
       required: [aircraft_id, accuracy, conditions, rules, result]
       properties:
         aircraft_id:
-          type: string
-          description: The aircraft solved (the content hash of an inline one).
+          $ref: '#/components/schemas/AircraftIdEcho'
         accuracy:
           $ref: '#/components/schemas/AccuracyEcho'
         conditions:
@@ -5467,8 +5402,7 @@ components:
         - weight_limit
       properties:
         aircraft_id:
-          type: string
-          description: The aircraft solved (the content hash of an inline one).
+          $ref: '#/components/schemas/AircraftIdEcho'
         accuracy:
           $ref: '#/components/schemas/AccuracyEcho'
         conditions:
@@ -5506,8 +5440,7 @@ components:
         - weight_limit
       properties:
         aircraft_id:
-          type: string
-          description: The aircraft solved (the content hash of an inline one).
+          $ref: '#/components/schemas/AircraftIdEcho'
         accuracy:
           $ref: '#/components/schemas/AccuracyEcho'
         conditions:
@@ -5657,8 +5590,7 @@ components:
       required: [aircraft_id, accuracy, conditions, rules, steps, base, sensitivities, solver_runs]
       properties:
         aircraft_id:
-          type: string
-          description: The aircraft solved (the content hash of an inline one).
+          $ref: '#/components/schemas/AircraftIdEcho'
         accuracy:
           $ref: '#/components/schemas/AccuracyEcho'
         conditions:
@@ -5693,8 +5625,7 @@ components:
       required: [aircraft_id, accuracy, conditions, rules, steps, base, sensitivities, solver_runs]
       properties:
         aircraft_id:
-          type: string
-          description: The aircraft solved (the content hash of an inline one).
+          $ref: '#/components/schemas/AircraftIdEcho'
         accuracy:
           $ref: '#/components/schemas/AccuracyEcho'
         conditions:
@@ -5803,8 +5734,7 @@ components:
       required: [aircraft_id, accuracy, headwind_kt, curves]
       properties:
         aircraft_id:
-          type: string
-          description: The aircraft solved (the content hash of an inline one).
+          $ref: '#/components/schemas/AircraftIdEcho'
         accuracy:
           $ref: '#/components/schemas/AccuracyEcho'
         headwind_kt:
