@@ -120,6 +120,9 @@ tags:
     description: Health, readiness, metrics, this document and the web page.
 
 paths:
+  # A /v1/... route and its /v1/aircraft/{id}/... twin answer alike: the twin's
+  # responses map carries a YAML anchor (&name) and the route refers to it
+  # (*name).
   /:
     parameters:
       - $ref: '#/components/parameters/RequestId'
@@ -673,7 +676,7 @@ paths:
                   rules:
                     vmcg_kt: 65
                     vmca_kt: 85
-      responses:
+      responses: &takeoff-responses
         '200':
           $ref: '#/components/responses/TakeoffOk'
         '400':
@@ -721,7 +724,7 @@ paths:
                   rules:
                     flap_deg: 50
                     max_sink_rate_fps: 12
-      responses:
+      responses: &landing-responses
         '200':
           $ref: '#/components/responses/LandingOk'
         '400':
@@ -768,7 +771,7 @@ paths:
                   takeoff_rules:
                     vmcg_kt: 65
                     vmca_kt: 85
-      responses:
+      responses: &matrix-responses
         '200':
           $ref: '#/components/responses/MatrixOk'
         '400':
@@ -819,7 +822,7 @@ paths:
                     vmca_kt: 85
                     vmcg_kt: 65
                   runway_length_available_ft: 2500
-      responses:
+      responses: &takeoff-weight-limit-responses
         '200':
           $ref: '#/components/responses/TakeoffWeightLimitOk'
         '400':
@@ -870,7 +873,7 @@ paths:
                   rules:
                     flap_deg: 50
                     max_sink_rate_fps: 12
-      responses:
+      responses: &landing-weight-limit-responses
         '200':
           $ref: '#/components/responses/LandingWeightLimitOk'
         '400':
@@ -919,7 +922,7 @@ paths:
                   rules:
                     vmca_kt: 85
                     vmcg_kt: 65
-      responses:
+      responses: &takeoff-sensitivities-responses
         '200':
           $ref: '#/components/responses/TakeoffSensitivitiesOk'
         '400':
@@ -968,7 +971,7 @@ paths:
                   rules:
                     flap_deg: 50
                     max_sink_rate_fps: 12
-      responses:
+      responses: &landing-sensitivities-responses
         '200':
           $ref: '#/components/responses/LandingSensitivitiesOk'
         '400':
@@ -1030,7 +1033,7 @@ paths:
                   weights_lb:
                   - 125000
                   - 135000
-      responses:
+      responses: &charts-responses
         '200':
           $ref: '#/components/responses/ChartsOk'
         '400':
@@ -1098,27 +1101,7 @@ paths:
                     vmca_kt: 85
                   options:
                     history: conditions
-      responses:
-        '200':
-          $ref: '#/components/responses/TakeoffOk'
-        '400':
-          $ref: '#/components/responses/BadRequestJson'
-        '404':
-          $ref: '#/components/responses/UnknownAircraft'
-        '413':
-          $ref: '#/components/responses/PayloadTooLarge'
-        '414':
-          $ref: '#/components/responses/UriTooLong'
-        '415':
-          $ref: '#/components/responses/UnsupportedMediaType'
-        '422':
-          $ref: '#/components/responses/UnprocessableJson'
-        '500':
-          $ref: '#/components/responses/InternalError'
-        default:
-          $ref: '#/components/responses/Refused'
-        '503':
-          $ref: '#/components/responses/Overloaded'
+      responses: *takeoff-responses
 
   /v1/landing:
     parameters:
@@ -1152,27 +1135,7 @@ paths:
                   rules:
                     flap_deg: 50
                     max_sink_rate_fps: 12
-      responses:
-        '200':
-          $ref: '#/components/responses/LandingOk'
-        '400':
-          $ref: '#/components/responses/BadRequestJson'
-        '404':
-          $ref: '#/components/responses/UnknownAircraft'
-        '413':
-          $ref: '#/components/responses/PayloadTooLarge'
-        '414':
-          $ref: '#/components/responses/UriTooLong'
-        '415':
-          $ref: '#/components/responses/UnsupportedMediaType'
-        '422':
-          $ref: '#/components/responses/UnprocessableJson'
-        '500':
-          $ref: '#/components/responses/InternalError'
-        default:
-          $ref: '#/components/responses/Refused'
-        '503':
-          $ref: '#/components/responses/Overloaded'
+      responses: *landing-responses
 
   /v1/performance/matrix:
     parameters:
@@ -1209,27 +1172,7 @@ paths:
                   landing_rules:
                     flap_deg: 50
                     max_sink_rate_fps: 12
-      responses:
-        '200':
-          $ref: '#/components/responses/MatrixOk'
-        '400':
-          $ref: '#/components/responses/BadRequestJson'
-        '404':
-          $ref: '#/components/responses/UnknownAircraft'
-        '413':
-          $ref: '#/components/responses/PayloadTooLarge'
-        '414':
-          $ref: '#/components/responses/UriTooLong'
-        '415':
-          $ref: '#/components/responses/UnsupportedMediaType'
-        '422':
-          $ref: '#/components/responses/UnprocessableGrid'
-        '500':
-          $ref: '#/components/responses/InternalError'
-        default:
-          $ref: '#/components/responses/Refused'
-        '503':
-          $ref: '#/components/responses/Overloaded'
+      responses: *matrix-responses
 
   /v1/takeoff/weight-limit:
     parameters:
@@ -1272,27 +1215,7 @@ paths:
                     vmca_kt: 85
                     vmcg_kt: 65
                   runway_length_available_ft: 2500
-      responses:
-        '200':
-          $ref: '#/components/responses/TakeoffWeightLimitOk'
-        '400':
-          $ref: '#/components/responses/BadRequestJson'
-        '404':
-          $ref: '#/components/responses/UnknownAircraft'
-        '413':
-          $ref: '#/components/responses/PayloadTooLarge'
-        '414':
-          $ref: '#/components/responses/UriTooLong'
-        '415':
-          $ref: '#/components/responses/UnsupportedMediaType'
-        '422':
-          $ref: '#/components/responses/UnprocessableJson'
-        '500':
-          $ref: '#/components/responses/InternalError'
-        default:
-          $ref: '#/components/responses/Refused'
-        '503':
-          $ref: '#/components/responses/Overloaded'
+      responses: *takeoff-weight-limit-responses
 
   /v1/landing/weight-limit:
     parameters:
@@ -1326,27 +1249,7 @@ paths:
                   rules:
                     flap_deg: 50
                     max_sink_rate_fps: 12
-      responses:
-        '200':
-          $ref: '#/components/responses/LandingWeightLimitOk'
-        '400':
-          $ref: '#/components/responses/BadRequestJson'
-        '404':
-          $ref: '#/components/responses/UnknownAircraft'
-        '413':
-          $ref: '#/components/responses/PayloadTooLarge'
-        '414':
-          $ref: '#/components/responses/UriTooLong'
-        '415':
-          $ref: '#/components/responses/UnsupportedMediaType'
-        '422':
-          $ref: '#/components/responses/UnprocessableJson'
-        '500':
-          $ref: '#/components/responses/InternalError'
-        default:
-          $ref: '#/components/responses/Refused'
-        '503':
-          $ref: '#/components/responses/Overloaded'
+      responses: *landing-weight-limit-responses
 
   /v1/takeoff/sensitivities:
     parameters:
@@ -1388,27 +1291,7 @@ paths:
                   rules:
                     vmca_kt: 85
                     vmcg_kt: 65
-      responses:
-        '200':
-          $ref: '#/components/responses/TakeoffSensitivitiesOk'
-        '400':
-          $ref: '#/components/responses/BadRequestJson'
-        '404':
-          $ref: '#/components/responses/UnknownAircraft'
-        '413':
-          $ref: '#/components/responses/PayloadTooLarge'
-        '414':
-          $ref: '#/components/responses/UriTooLong'
-        '415':
-          $ref: '#/components/responses/UnsupportedMediaType'
-        '422':
-          $ref: '#/components/responses/UnprocessableJson'
-        '500':
-          $ref: '#/components/responses/InternalError'
-        default:
-          $ref: '#/components/responses/Refused'
-        '503':
-          $ref: '#/components/responses/Overloaded'
+      responses: *takeoff-sensitivities-responses
 
   /v1/landing/sensitivities:
     parameters:
@@ -1437,27 +1320,7 @@ paths:
                   rules:
                     flap_deg: 50
                     max_sink_rate_fps: 12
-      responses:
-        '200':
-          $ref: '#/components/responses/LandingSensitivitiesOk'
-        '400':
-          $ref: '#/components/responses/BadRequestJson'
-        '404':
-          $ref: '#/components/responses/UnknownAircraft'
-        '413':
-          $ref: '#/components/responses/PayloadTooLarge'
-        '414':
-          $ref: '#/components/responses/UriTooLong'
-        '415':
-          $ref: '#/components/responses/UnsupportedMediaType'
-        '422':
-          $ref: '#/components/responses/UnprocessableJson'
-        '500':
-          $ref: '#/components/responses/InternalError'
-        default:
-          $ref: '#/components/responses/Refused'
-        '503':
-          $ref: '#/components/responses/Overloaded'
+      responses: *landing-sensitivities-responses
 
   /v1/charts:
     parameters:
@@ -1518,27 +1381,7 @@ paths:
                   weights_lb:
                   - 125000
                   - 135000
-      responses:
-        '200':
-          $ref: '#/components/responses/ChartsOk'
-        '400':
-          $ref: '#/components/responses/BadRequestCharts'
-        '404':
-          $ref: '#/components/responses/UnknownAircraft'
-        '413':
-          $ref: '#/components/responses/PayloadTooLarge'
-        '414':
-          $ref: '#/components/responses/UriTooLong'
-        '415':
-          $ref: '#/components/responses/UnsupportedMediaType'
-        '422':
-          $ref: '#/components/responses/UnprocessableGrid'
-        '500':
-          $ref: '#/components/responses/InternalError'
-        default:
-          $ref: '#/components/responses/Refused'
-        '503':
-          $ref: '#/components/responses/Overloaded'
+      responses: *charts-responses
 
   /v1/decks:
     parameters:
