@@ -418,7 +418,8 @@ paths:
               $ref: '#/components/schemas/AircraftDefinition'
             examples:
               sample:
-                summary: The report's sample aircraft (docs/examples/sample-aircraft.json)
+                summary: The report's sample aircraft
+                x-source: docs/examples/sample-aircraft.json
                 value:
                   name: GE 13-F28 engine sample case, externally blown flap
                   configuration: externally_blown_flap
@@ -666,16 +667,7 @@ paths:
               $ref: '#/components/schemas/TakeoffByIdRequest'
             examples:
               sample:
-                summary: POST /v1/aircraft/82ebbfddf460dba646da9aeb0743de5f/takeoff (docs/examples/sample-conditions.json)
-                value:
-                  conditions:
-                    weight_lb: 135000
-                    runway_altitude_ft: 2500
-                    atmosphere:
-                      day: hot
-                  rules:
-                    vmcg_kt: 65
-                    vmca_kt: 85
+                $ref: '#/components/examples/TakeoffById'
       responses: &takeoff-responses
         '200':
           $ref: '#/components/responses/TakeoffOk'
@@ -715,15 +707,7 @@ paths:
               $ref: '#/components/schemas/LandingByIdRequest'
             examples:
               sample:
-                value:
-                  conditions:
-                    weight_lb: 135000
-                    runway_altitude_ft: 2500
-                    atmosphere:
-                      day: hot
-                  rules:
-                    flap_deg: 50
-                    max_sink_rate_fps: 12
+                $ref: '#/components/examples/LandingById'
       responses: &landing-responses
         '200':
           $ref: '#/components/responses/LandingOk'
@@ -763,6 +747,8 @@ paths:
               $ref: '#/components/schemas/MatrixByIdRequest'
             examples:
               sample:
+                summary: POST /v1/aircraft/milstol-1973-sample/matrix
+                x-source: docs/examples/sample-matrix.json
                 value:
                   weights_lb: [125000, 135000]
                   runway_altitudes_ft: [2500]
@@ -771,6 +757,9 @@ paths:
                   takeoff_rules:
                     vmcg_kt: 65
                     vmca_kt: 85
+                  landing_rules:
+                    flap_deg: 50
+                    max_sink_rate_fps: 12
       responses: &matrix-responses
         '200':
           $ref: '#/components/responses/MatrixOk'
@@ -811,17 +800,18 @@ paths:
             examples:
               sample:
                 summary: POST /v1/aircraft/milstol-1973-sample/takeoff/weight-limit
+                x-source: docs/examples/sample-takeoff-weight-limit.json
                 value:
                   conditions:
+                    runway_altitude_ft: 2500
                     atmosphere:
                       day: hot
-                    runway_altitude_ft: 2500
-                  max_weight_lb: 200000
-                  min_weight_lb: 100000
                   rules:
-                    vmca_kt: 85
                     vmcg_kt: 65
+                    vmca_kt: 85
                   runway_length_available_ft: 2500
+                  min_weight_lb: 100000
+                  max_weight_lb: 200000
       responses: &takeoff-weight-limit-responses
         '200':
           $ref: '#/components/responses/TakeoffWeightLimitOk'
@@ -862,17 +852,18 @@ paths:
             examples:
               sample:
                 summary: POST /v1/aircraft/milstol-1973-sample/landing/weight-limit
+                x-source: docs/examples/sample-landing-weight-limit.json
                 value:
                   conditions:
+                    runway_altitude_ft: 2500
                     atmosphere:
                       day: hot
-                    runway_altitude_ft: 2500
-                  landing_distance_available_ft: 1400
-                  max_weight_lb: 200000
-                  min_weight_lb: 100000
                   rules:
                     flap_deg: 50
                     max_sink_rate_fps: 12
+                  landing_distance_available_ft: 1400
+                  min_weight_lb: 100000
+                  max_weight_lb: 200000
       responses: &landing-weight-limit-responses
         '200':
           $ref: '#/components/responses/LandingWeightLimitOk'
@@ -912,16 +903,7 @@ paths:
               $ref: '#/components/schemas/TakeoffSensitivitiesByIdRequest'
             examples:
               sample:
-                summary: POST /v1/aircraft/milstol-1973-sample/takeoff/sensitivities
-                value:
-                  conditions:
-                    atmosphere:
-                      day: hot
-                    runway_altitude_ft: 2500
-                    weight_lb: 135000
-                  rules:
-                    vmca_kt: 85
-                    vmcg_kt: 65
+                $ref: '#/components/examples/TakeoffById'
       responses: &takeoff-sensitivities-responses
         '200':
           $ref: '#/components/responses/TakeoffSensitivitiesOk'
@@ -961,16 +943,7 @@ paths:
               $ref: '#/components/schemas/LandingSensitivitiesByIdRequest'
             examples:
               sample:
-                summary: POST /v1/aircraft/milstol-1973-sample/landing/sensitivities
-                value:
-                  conditions:
-                    atmosphere:
-                      day: hot
-                    runway_altitude_ft: 2500
-                    weight_lb: 135000
-                  rules:
-                    flap_deg: 50
-                    max_sink_rate_fps: 12
+                $ref: '#/components/examples/LandingById'
       responses: &landing-sensitivities-responses
         '200':
           $ref: '#/components/responses/LandingSensitivitiesOk'
@@ -1014,25 +987,22 @@ paths:
             examples:
               sample:
                 summary: POST /v1/aircraft/milstol-1973-sample/charts
+                x-source: docs/examples/sample-charts.json
                 value:
+                  weights_lb: [125000, 135000]
+                  runway_altitudes_ft: [0, 2500]
                   atmospheres:
-                  - day: hot
-                  landing_distance_available_ft: 1400
+                    - day: hot
+                  takeoff_rules:
+                    vmcg_kt: 65
+                    vmca_kt: 85
                   landing_rules:
                     flap_deg: 50
                     max_sink_rate_fps: 12
-                  max_weight_lb: 200000
-                  min_weight_lb: 100000
-                  runway_altitudes_ft:
-                  - 0
-                  - 2500
                   runway_length_available_ft: 2500
-                  takeoff_rules:
-                    vmca_kt: 85
-                    vmcg_kt: 65
-                  weights_lb:
-                  - 125000
-                  - 135000
+                  landing_distance_available_ft: 1400
+                  min_weight_lb: 100000
+                  max_weight_lb: 200000
       responses: &charts-responses
         '200':
           $ref: '#/components/responses/ChartsOk'
@@ -1076,19 +1046,10 @@ paths:
               $ref: '#/components/schemas/TakeoffRequest'
             examples:
               sample:
-                summary: The report's sample case (docs/examples/sample-takeoff.json)
-                value:
-                  aircraft_id: milstol-1973-sample
-                  conditions:
-                    weight_lb: 135000
-                    runway_altitude_ft: 2500
-                    atmosphere:
-                      day: hot
-                  rules:
-                    vmcg_kt: 65
-                    vmca_kt: 85
+                $ref: '#/components/examples/Takeoff'
               sample-with-history:
-                summary: The same, with every printed condition (docs/examples/sample-takeoff-history.json)
+                summary: The same, with every printed condition
+                x-source: docs/examples/sample-takeoff-history.json
                 value:
                   aircraft_id: milstol-1973-sample
                   conditions:
@@ -1124,17 +1085,7 @@ paths:
               $ref: '#/components/schemas/LandingRequest'
             examples:
               sample:
-                summary: The report's sample case (docs/examples/sample-landing.json)
-                value:
-                  aircraft_id: milstol-1973-sample
-                  conditions:
-                    weight_lb: 135000
-                    runway_altitude_ft: 2500
-                    atmosphere:
-                      day: hot
-                  rules:
-                    flap_deg: 50
-                    max_sink_rate_fps: 12
+                $ref: '#/components/examples/Landing'
       responses: *landing-responses
 
   /v1/performance/matrix:
@@ -1159,13 +1110,14 @@ paths:
               $ref: '#/components/schemas/MatrixRequest'
             examples:
               sample:
-                summary: Two weights of the sample case, takeoff and landing (docs/examples/sample-matrix.json)
+                summary: Two weights of the sample case, takeoff and landing
+                x-source: docs/examples/sample-matrix.json
                 value:
                   aircraft_id: milstol-1973-sample
                   weights_lb: [125000, 135000]
                   runway_altitudes_ft: [2500]
                   atmospheres:
-                  - day: hot
+                    - day: hot
                   takeoff_rules:
                     vmcg_kt: 65
                     vmca_kt: 85
@@ -1202,19 +1154,20 @@ paths:
               $ref: '#/components/schemas/TakeoffWeightLimitRequest'
             examples:
               sample:
-                summary: The sample aircraft on a 2500 ft runway (docs/examples/sample-takeoff-weight-limit.json)
+                summary: The sample aircraft on a 2500 ft runway
+                x-source: docs/examples/sample-takeoff-weight-limit.json
                 value:
                   aircraft_id: milstol-1973-sample
                   conditions:
+                    runway_altitude_ft: 2500
                     atmosphere:
                       day: hot
-                    runway_altitude_ft: 2500
-                  max_weight_lb: 200000
-                  min_weight_lb: 100000
                   rules:
-                    vmca_kt: 85
                     vmcg_kt: 65
+                    vmca_kt: 85
                   runway_length_available_ft: 2500
+                  min_weight_lb: 100000
+                  max_weight_lb: 200000
       responses: *takeoff-weight-limit-responses
 
   /v1/landing/weight-limit:
@@ -1236,19 +1189,20 @@ paths:
               $ref: '#/components/schemas/LandingWeightLimitRequest'
             examples:
               sample:
-                summary: The sample aircraft with 1400 ft to land in (docs/examples/sample-landing-weight-limit.json)
+                summary: The sample aircraft with 1400 ft to land in
+                x-source: docs/examples/sample-landing-weight-limit.json
                 value:
                   aircraft_id: milstol-1973-sample
                   conditions:
+                    runway_altitude_ft: 2500
                     atmosphere:
                       day: hot
-                    runway_altitude_ft: 2500
-                  landing_distance_available_ft: 1400
-                  max_weight_lb: 200000
-                  min_weight_lb: 100000
                   rules:
                     flap_deg: 50
                     max_sink_rate_fps: 12
+                  landing_distance_available_ft: 1400
+                  min_weight_lb: 100000
+                  max_weight_lb: 200000
       responses: *landing-weight-limit-responses
 
   /v1/takeoff/sensitivities:
@@ -1280,17 +1234,7 @@ paths:
               $ref: '#/components/schemas/TakeoffSensitivitiesRequest'
             examples:
               sample:
-                summary: The report's sample case (docs/examples/sample-takeoff.json, as for /v1/takeoff)
-                value:
-                  aircraft_id: milstol-1973-sample
-                  conditions:
-                    atmosphere:
-                      day: hot
-                    runway_altitude_ft: 2500
-                    weight_lb: 135000
-                  rules:
-                    vmca_kt: 85
-                    vmcg_kt: 65
+                $ref: '#/components/examples/Takeoff'
       responses: *takeoff-sensitivities-responses
 
   /v1/landing/sensitivities:
@@ -1309,17 +1253,7 @@ paths:
               $ref: '#/components/schemas/LandingSensitivitiesRequest'
             examples:
               sample:
-                summary: The report's sample case (docs/examples/sample-landing.json, as for /v1/landing)
-                value:
-                  aircraft_id: milstol-1973-sample
-                  conditions:
-                    atmosphere:
-                      day: hot
-                    runway_altitude_ft: 2500
-                    weight_lb: 135000
-                  rules:
-                    flap_deg: 50
-                    max_sink_rate_fps: 12
+                $ref: '#/components/examples/Landing'
       responses: *landing-sensitivities-responses
 
   /v1/charts:
@@ -1360,27 +1294,24 @@ paths:
               $ref: '#/components/schemas/ChartsRequest'
             examples:
               sample:
-                summary: Two weights at two altitudes on a hot day, with both weight limits (docs/examples/sample-charts.json)
+                summary: Two weights at two altitudes on a hot day, with both weight limits
+                x-source: docs/examples/sample-charts.json
                 value:
                   aircraft_id: milstol-1973-sample
+                  weights_lb: [125000, 135000]
+                  runway_altitudes_ft: [0, 2500]
                   atmospheres:
-                  - day: hot
-                  landing_distance_available_ft: 1400
+                    - day: hot
+                  takeoff_rules:
+                    vmcg_kt: 65
+                    vmca_kt: 85
                   landing_rules:
                     flap_deg: 50
                     max_sink_rate_fps: 12
-                  max_weight_lb: 200000
-                  min_weight_lb: 100000
-                  runway_altitudes_ft:
-                  - 0
-                  - 2500
                   runway_length_available_ft: 2500
-                  takeoff_rules:
-                    vmca_kt: 85
-                    vmcg_kt: 65
-                  weights_lb:
-                  - 125000
-                  - 135000
+                  landing_distance_available_ft: 1400
+                  min_weight_lb: 100000
+                  max_weight_lb: 200000
       responses: *charts-responses
 
   /v1/decks:
@@ -1410,7 +1341,8 @@ paths:
               maxLength: 1000000
             examples:
               sample:
-                summary: The report's sample deck (tests/data/sample-deck.txt)
+                summary: The report's sample deck
+                x-source: tests/data/sample-deck.txt
                 value: |
                     $MAIN NWT=1, WTL=135000., NHF=1, HFL=2500., IATM=3, VWK=0.,
                      INSEQ=2,5,3,4,7, EXSEQ=5,7 $
@@ -1707,6 +1639,60 @@ components:
       schema:
         type: string
       example: text/csv
+  examples:
+    # Request examples that more than one operation shows. Every request
+    # example names the file it is (x-source; on a /v1/aircraft/{id}/... route
+    # the file without its aircraft_id), and the contract test holds it to it.
+    Takeoff:
+      summary: The report's sample case
+      x-source: docs/examples/sample-takeoff.json
+      value:
+        aircraft_id: milstol-1973-sample
+        conditions:
+          weight_lb: 135000
+          runway_altitude_ft: 2500
+          atmosphere:
+            day: hot
+        rules:
+          vmcg_kt: 65
+          vmca_kt: 85
+    TakeoffById:
+      summary: The report's sample case, POST /v1/aircraft/milstol-1973-sample/...
+      x-source: docs/examples/sample-conditions.json
+      value:
+        conditions:
+          weight_lb: 135000
+          runway_altitude_ft: 2500
+          atmosphere:
+            day: hot
+        rules:
+          vmcg_kt: 65
+          vmca_kt: 85
+    Landing:
+      summary: The report's sample case
+      x-source: docs/examples/sample-landing.json
+      value:
+        aircraft_id: milstol-1973-sample
+        conditions:
+          weight_lb: 135000
+          runway_altitude_ft: 2500
+          atmosphere:
+            day: hot
+        rules:
+          flap_deg: 50
+          max_sink_rate_fps: 12
+    LandingById:
+      summary: The report's sample case, POST /v1/aircraft/milstol-1973-sample/...
+      x-source: docs/examples/sample-landing.json
+      value:
+        conditions:
+          weight_lb: 135000
+          runway_altitude_ft: 2500
+          atmosphere:
+            day: hot
+        rules:
+          flap_deg: 50
+          max_sink_rate_fps: 12
   headers:
     X-Request-Id:
       description: The request's id, the caller's when valid, else 16 hex digits made by the server. The same id is in the server's log line for the request.

@@ -10,7 +10,7 @@
 import assert from 'node:assert/strict';
 import { createHash } from 'node:crypto';
 import net from 'node:net';
-import { readFileSync } from 'node:fs';
+import { readdirSync, readFileSync } from 'node:fs';
 import path from 'node:path';
 import { after, before, describe, test } from 'node:test';
 
@@ -136,26 +136,38 @@ describe('openapi.yaml', () => {
     assert.deepEqual(bad, []);
   });
 
-  test('the request examples are the files under docs/examples', () => {
-    const req = (p, m, name) =>
-      deref(resolvePointer(pointerOf('paths', p, m, 'requestBody'))).node.content['application/json'].examples[name].value;
-    assert.deepEqual(req('/v1/aircraft', 'post', 'sample'), examples.aircraft);
-    assert.deepEqual(req('/v1/takeoff', 'post', 'sample'), examples.takeoff);
-    assert.deepEqual(req('/v1/takeoff', 'post', 'sample-with-history'), examples.takeoffHistory);
-    assert.deepEqual(req('/v1/landing', 'post', 'sample'), examples.landing);
-    assert.deepEqual(req('/v1/performance/matrix', 'post', 'sample'), examples.matrix);
-    assert.deepEqual(req('/v1/aircraft/{id}/takeoff', 'post', 'sample'), examples.conditions);
-    assert.deepEqual(req('/v1/takeoff/weight-limit', 'post', 'sample'), examples.takeoffWeightLimit);
-    assert.deepEqual(req('/v1/landing/weight-limit', 'post', 'sample'), examples.landingWeightLimit);
-    assert.deepEqual(req('/v1/takeoff/sensitivities', 'post', 'sample'), examples.takeoff);
-    assert.deepEqual(req('/v1/landing/sensitivities', 'post', 'sample'), examples.landing);
-    assert.deepEqual(req('/v1/charts', 'post', 'sample'), examples.charts);
-    for (const [route, body] of analysisRoutes) {
-      const { aircraft_id, ...byId } = body;
-      assert.deepEqual(req(`/v1/aircraft/{id}${route.slice(3)}`, 'post', 'sample'), byId, route);
+  test('every request example is the file its x-source names', () => {
+    // On a /v1/aircraft/{id}/... route the body names no aircraft: the example
+    // is the file without its aircraft_id. Every file under docs/examples is
+    // some operation's example.
+    const sources = new Set();
+    const without = [];
+    for (const { template, method, op } of operations) {
+      if (!op.requestBody) continue;
+      let count = 0;
+      for (const [type, media] of Object.entries(deref(op.requestBody).node.content)) {
+        for (const [name, raw] of Object.entries(media.examples ?? {})) {
+          const example = deref(raw).node;
+          const where = `${method} ${template} ${type} example ${name}`;
+          const source = example['x-source'];
+          assert.ok(source, `${where} names no x-source`);
+          sources.add(source);
+          count += 1;
+          if (type !== 'application/json') {
+            assert.equal(example.value, readRepo(source), where);
+            continue;
+          }
+          const file = readJson(source);
+          if (template.startsWith('/v1/aircraft/{id}/')) delete file.aircraft_id;
+          assert.deepEqual(example.value, file, where);
+        }
+      }
+      if (!count) without.push(`${method} ${template}`);
     }
-    const deck = resolvePointer(pointerOf('paths', '/v1/decks', 'post', 'requestBody', 'content', 'text/plain', 'examples', 'sample'));
-    assert.equal(deck.value, examples.deck);
+    assert.deepEqual(without, [], 'operations whose request body has no example');
+    const files = readdirSync(path.join(repositoryRoot, 'docs/examples')).filter((f) => f.endsWith('.json'));
+    assert.deepEqual(files.map((f) => `docs/examples/${f}`).filter((f) => !sources.has(f)), []);
+    assert.ok(sources.has('tests/data/sample-deck.txt'));
   });
 
   test('request objects are closed (additionalProperties or unevaluatedProperties: false)', () => {
