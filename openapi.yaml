@@ -122,7 +122,8 @@ tags:
 paths:
   # A /v1/... route and its /v1/aircraft/{id}/... twin answer alike: the twin's
   # responses map carries a YAML anchor (&name) and the route refers to it
-  # (*name).
+  # (*name). Response examples share the parts that are the same output (the
+  # sample takeoff and landing, the rules echoed) the same way.
   /:
     parameters:
       - $ref: '#/components/parameters/RequestId'
@@ -317,7 +318,7 @@ paths:
                 type: string
               examples:
                 excerpt:
-                  summary: The first lines
+                  summary: The first lines, from a server that has answered one GET /healthz
                   value: |
                     # HELP milstol_http_requests_total HTTP requests by route, method and status.
                     # TYPE milstol_http_requests_total counter
@@ -443,10 +444,10 @@ paths:
                     max_alpha_deg: 18.0
                     ground_contact_alpha_deg: 20.0
                   aero_tables:
-                    alpha_deg: [-4.0, 0.0, 4.0, 8.0, 12.0, 16.0, 20.0, 24.0, 28.0, 32.0]
-                    thrust_coefficient: [0.0, 1.0, 3.0, 5.0]
-                    flap_deg: [0.0, 30.0, 60.0, 80.0]
-                    lift_coefficient: [-0.25, 0.03, 0.35, 0.67, 0.99, 1.3, 1.62, 1.94, 2.25, 2.5, -0.35, 0.01, 0.34, 0.74,
+                    alpha_deg: &sample-alpha-deg [-4.0, 0.0, 4.0, 8.0, 12.0, 16.0, 20.0, 24.0, 28.0, 32.0]
+                    thrust_coefficient: &sample-thrust-coefficient [0.0, 1.0, 3.0, 5.0]
+                    flap_deg: &sample-flap-deg [0.0, 30.0, 60.0, 80.0]
+                    lift_coefficient: &sample-lift-coefficient [-0.25, 0.03, 0.35, 0.67, 0.99, 1.3, 1.62, 1.94, 2.25, 2.5, -0.35, 0.01, 0.34, 0.74,
                       1.14, 1.51, 1.91, 2.3, 2.7, 3.1, -0.75, -0.25, 0.33, 0.84, 1.39, 1.93, 2.47, 2.99, 3.52, 4.0, -1.0,
                       -0.35, 0.31, 0.96, 1.63, 2.31, 2.98, 3.64, 4.31, 4.9, 0.65, 1.19, 1.51, 1.83, 2.19, 2.52, 2.82, 3.09,
                       3.18, 3.0, 0.95, 1.44, 1.96, 2.49, 3.01, 3.53, 4.05, 4.48, 4.65, 4.5, 1.3, 1.98, 2.66, 3.38, 4.02,
@@ -456,7 +457,7 @@ paths:
                       9.11, 9.42, 9.5, 1.35, 1.65, 1.96, 2.28, 2.59, 2.9, 3.21, 3.5, 3.33, 3.0, 2.5, 2.91, 3.37, 3.81, 4.29,
                       4.76, 5.18, 5.45, 5.26, 5.0, 3.8, 4.43, 5.03, 5.66, 6.28, 6.83, 7.3, 7.65, 7.9, 8.0, 4.8, 5.45, 6.12,
                       6.8, 7.48, 8.13, 8.87, 9.11, 9.42, 9.5]
-                    drag_coefficient: [0.15, 0.15, 0.15, 0.16, 0.19, 0.2, 0.22, 0.26, 0.33, 0.45, -0.9, -0.9, -0.88, -0.85,
+                    drag_coefficient: &sample-drag-coefficient [0.15, 0.15, 0.15, 0.16, 0.19, 0.2, 0.22, 0.26, 0.33, 0.45, -0.9, -0.9, -0.88, -0.85,
                       -0.82, -0.78, -0.73, -0.67, -0.58, -0.4, -2.9, -2.9, -2.85, -2.83, -2.79, -2.73, -2.66, -2.55, -2.41,
                       -2.1, -4.9, -4.9, -4.85, -4.83, -4.77, -4.68, -4.56, -4.43, -4.23, -3.9, 0.21, 0.21, 0.24, 0.3, 0.38,
                       0.47, 0.58, 0.71, 0.91, 0.65, -0.42, -0.42, -0.36, -0.26, -0.12, 0.08, 0.32, 0.54, 0.83, 0.55, -2.02,
@@ -471,12 +472,12 @@ paths:
                     scale: 1.0
                     thrust_incidence_deg: 0.0
                     reverse_mode: all_engines
-                    airspeed_kt: [0.0, 20.0, 40.0, 60.0, 80.0, 100.0, 120.0, 140.0, 160.0, 180.0, 200.0]
-                    max_gross_thrust_lb: [16480.0, 16600.0, 16735.0, 16893.0, 17098.0, 17400.0, 17707.0, 18029.0, 18378.0,
+                    airspeed_kt: &sample-airspeed-kt [0.0, 20.0, 40.0, 60.0, 80.0, 100.0, 120.0, 140.0, 160.0, 180.0, 200.0]
+                    max_gross_thrust_lb: &sample-max-gross-thrust-lb [16480.0, 16600.0, 16735.0, 16893.0, 17098.0, 17400.0, 17707.0, 18029.0, 18378.0,
                       18773.0, 19269.0]
-                    ram_drag_lb: [0.0, 693.0, 1386.0, 2080.0, 2773.0, 3466.0, 4160.0, 4901.0, 5649.0, 6412.0, 7210.0]
-                    idle_gross_thrust_lb: [490.0, 370.0, 260.0, 155.0, 65.0, -30.0, -125.0, -210.0, -295.0, -370.0, -450.0]
-                    reverse_thrust_lb: [0.0, -3000.0, -6000.0, -7410.0, -7190.0, -6970.0, -6780.0, -6580.0, -6400.0, -6210.0,
+                    ram_drag_lb: &sample-ram-drag-lb [0.0, 693.0, 1386.0, 2080.0, 2773.0, 3466.0, 4160.0, 4901.0, 5649.0, 6412.0, 7210.0]
+                    idle_gross_thrust_lb: &sample-idle-gross-thrust-lb [490.0, 370.0, 260.0, 155.0, 65.0, -30.0, -125.0, -210.0, -295.0, -370.0, -450.0]
+                    reverse_thrust_lb: &sample-reverse-thrust-lb [0.0, -3000.0, -6000.0, -7410.0, -7190.0, -6970.0, -6780.0, -6580.0, -6400.0, -6210.0,
                       -6050.0]
       responses:
         '200':
@@ -513,10 +514,11 @@ paths:
                 $ref: '#/components/schemas/AircraftCreated'
               examples:
                 created:
+                  summary: A copy of the sample definition named "a client copy of the sample"
                   value:
                     created: true
-                    href: /v1/aircraft/82ebbfddf460dba646da9aeb0743de5f
-                    id: 82ebbfddf460dba646da9aeb0743de5f
+                    href: /v1/aircraft/1844e25379082f26e9fc96de4968c1f2
+                    id: 1844e25379082f26e9fc96de4968c1f2
         '400':
           $ref: '#/components/responses/BadRequestJson'
         '413':
@@ -570,29 +572,11 @@ paths:
                   summary: GET /v1/aircraft/milstol-1973-sample
                   value:
                     aero_tables:
-                      alpha_deg: [-4.0, 0.0, 4.0, 8.0, 12.0, 16.0, 20.0, 24.0, 28.0, 32.0]
-                      drag_coefficient: [0.15, 0.15, 0.15, 0.16, 0.19, 0.2, 0.22, 0.26, 0.33, 0.45, -0.9, -0.9, -0.88, -0.85,
-                        -0.82, -0.78, -0.73, -0.67, -0.58, -0.4, -2.9, -2.9, -2.85, -2.83, -2.79, -2.73, -2.66, -2.55, -2.41,
-                        -2.1, -4.9, -4.9, -4.85, -4.83, -4.77, -4.68, -4.56, -4.43, -4.23, -3.9, 0.21, 0.21, 0.24, 0.3, 0.38,
-                        0.47, 0.58, 0.71, 0.91, 0.65, -0.42, -0.42, -0.36, -0.26, -0.12, 0.08, 0.32, 0.54, 0.83, 0.55, -2.02,
-                        -2.02, -1.95, -1.8, -1.57, -1.28, -0.93, -0.51, 0.01, 0.4, -3.02, -3.02, -2.96, -2.81, -2.57, -2.22,
-                        -1.89, -1.24, -0.56, 0.1, 0.35, 0.35, 0.39, 0.45, 0.53, 0.63, 0.76, 0.94, 1.15, 0.65, 0.34, 0.34,
-                        0.46, 0.62, 0.83, 1.08, 1.37, 1.66, 1.85, 1.25, -0.4, -0.3, -0.05, 0.26, 0.63, 1.04, 1.47, 1.8, 2.13,
-                        2.25, -0.8, -0.7, -0.38, 0.02, 0.49, 1.01, 1.48, 1.88, 2.2, 2.3, 0.35, 0.35, 0.39, 0.45, 0.53, 0.63,
-                        0.76, 0.94, 1.15, 0.65, 0.34, 0.34, 0.46, 0.62, 0.83, 1.08, 1.37, 1.66, 1.85, 1.25, -0.4, -0.3, -0.05,
-                        0.26, 0.63, 1.04, 1.47, 1.8, 2.13, 2.25, -0.8, -0.7, -0.38, 0.02, 0.49, 1.01, 1.48, 1.88, 2.2, 2.3]
-                      flap_deg: [0.0, 30.0, 60.0, 80.0]
-                      lift_coefficient: [-0.25, 0.03, 0.35, 0.67, 0.99, 1.3, 1.62, 1.94, 2.25, 2.5, -0.35, 0.01, 0.34, 0.74,
-                        1.14, 1.51, 1.91, 2.3, 2.7, 3.1, -0.75, -0.25, 0.33, 0.84, 1.39, 1.93, 2.47, 2.99, 3.52, 4.0, -1.0,
-                        -0.35, 0.31, 0.96, 1.63, 2.31, 2.98, 3.64, 4.31, 4.9, 0.65, 1.19, 1.51, 1.83, 2.19, 2.52, 2.82, 3.09,
-                        3.18, 3.0, 0.95, 1.44, 1.96, 2.49, 3.01, 3.53, 4.05, 4.48, 4.65, 4.5, 1.3, 1.98, 2.66, 3.38, 4.02,
-                        4.72, 5.39, 6.07, 6.71, 7.1, 1.5, 2.33, 3.14, 3.93, 4.73, 5.53, 6.28, 7.11, 7.87, 8.5, 1.35, 1.65,
-                        1.96, 2.28, 2.59, 2.9, 3.21, 3.5, 3.33, 3.0, 2.5, 2.91, 3.37, 3.81, 4.29, 4.76, 5.18, 5.45, 5.26,
-                        5.0, 3.8, 4.43, 5.03, 5.647, 6.28, 6.83, 7.3, 7.65, 7.9, 8.0, 4.8, 5.45, 6.12, 6.8, 7.48, 8.13, 8.87,
-                        9.11, 9.42, 9.5, 1.35, 1.65, 1.96, 2.28, 2.59, 2.9, 3.21, 3.5, 3.33, 3.0, 2.5, 2.91, 3.37, 3.81, 4.29,
-                        4.76, 5.18, 5.45, 5.26, 5.0, 3.8, 4.43, 5.03, 5.66, 6.28, 6.83, 7.3, 7.65, 7.9, 8.0, 4.8, 5.45, 6.12,
-                        6.8, 7.48, 8.13, 8.87, 9.11, 9.42, 9.5]
-                      thrust_coefficient: [0.0, 1.0, 3.0, 5.0]
+                      alpha_deg: *sample-alpha-deg
+                      drag_coefficient: *sample-drag-coefficient
+                      flap_deg: *sample-flap-deg
+                      lift_coefficient: *sample-lift-coefficient
+                      thrust_coefficient: *sample-thrust-coefficient
                     configuration: externally_blown_flap
                     engine_out_controls:
                       delta_cd: 0.06
@@ -607,15 +591,13 @@ paths:
                       delta_cl: -2.0
                     name: GE 13-F28 engine sample case, externally blown flap
                     propulsion:
-                      airspeed_kt: [0.0, 20.0, 40.0, 60.0, 80.0, 100.0, 120.0, 140.0, 160.0, 180.0, 200.0]
+                      airspeed_kt: *sample-airspeed-kt
                       engine_count: 4.0
-                      idle_gross_thrust_lb: [490.0, 370.0, 260.0, 155.0, 65.0, -30.0, -125.0, -210.0, -295.0, -370.0, -450.0]
-                      max_gross_thrust_lb: [16480.0, 16600.0, 16735.0, 16893.0, 17098.0, 17400.0, 17707.0, 18029.0, 18378.0,
-                        18773.0, 19269.0]
-                      ram_drag_lb: [0.0, 693.0, 1386.0, 2080.0, 2773.0, 3466.0, 4160.0, 4901.0, 5649.0, 6412.0, 7210.0]
+                      idle_gross_thrust_lb: *sample-idle-gross-thrust-lb
+                      max_gross_thrust_lb: *sample-max-gross-thrust-lb
+                      ram_drag_lb: *sample-ram-drag-lb
                       reverse_mode: all_engines
-                      reverse_thrust_lb: [0.0, -3000.0, -6000.0, -7410.0, -7190.0, -6970.0, -6780.0, -6580.0, -6400.0, -6210.0,
-                        -6050.0]
+                      reverse_thrust_lb: *sample-reverse-thrust-lb
                       scale: 1.0
                       slot_thrust_lb: []
                       thrust_incidence_deg: 0.0
@@ -1406,163 +1388,7 @@ paths:
                     $AERT1 ALPMX=18., GALMX=20., ACLMD=24. $
       responses:
         '200':
-          description: Every run of the deck, in deck order.
-          headers:
-            X-Request-Id:
-              $ref: '#/components/headers/X-Request-Id'
-          content:
-            application/json:
-              schema:
-                $ref: '#/components/schemas/DeckResponse'
-              examples:
-                sample:
-                  value:
-                    engine_id: GE 13-F28 ENGINE
-                    runs:
-                    - aircraft_id: 220d603c76ae41ba4577d0bd208d9b2d
-                      cases:
-                      - atmosphere:
-                          day: hot
-                        headwind_kt: 0.0
-                        runway_altitude_ft: 2500.0
-                        takeoff:
-                          aborted_distance_ft: 2405.3691511150882
-                          aborted_time_s: 34.26565417608607
-                          balance_iterations: 4
-                          balanced: true
-                          balanced_field_length_ft: 2405.411716563509
-                          continued_distance_ft: 2405.411716563509
-                          continued_time_s: 28.21822757947501
-                          liftoff:
-                            alpha_deg: 19.75814418303905
-                            cd: 1.2057085616743315
-                            cl: 3.10163013396189
-                            climb_rate_available_fpm: -439.84633927369043
-                            speed_factor: 1.08
-                            speed_reference: vmca
-                          segments:
-                            ground_run_to_v1_ft: 1431.2955376721643
-                            ground_run_to_v1_s: 21.667797072636333
-                            rotation_ft: 380.39210894468056
-                            rotation_s: 2.469768022879882
-                            stop_from_v1_ft: 974.0736134429238
-                            stop_from_v1_s: 12.597857103449742
-                            v1_to_vr_ft: 593.7240699466639
-                            v1_to_vr_s: 4.080662483958794
-                          stall_iterations: 3
-                          status: balanced
-                          v1_kt: 82.49332030621737
-                          vlof_kt: 91.80000000000001
-                          vmca_kt: 85.0
-                          vmcg_kt: 65.0
-                          vr_kt: 89.6621996033228
-                          vstall_kt: 79.03852111696854
-                          warnings:
-                          - code: VLO_INCREASED
-                            message: AIRPLANE LIFTS OFF AT ALPHA = 20.830 DEG  VLO INCREASED TO 1.060 TIMES VMCAIR
-                            severity: info
-                          - code: VLO_INCREASED
-                            message: AIRPLANE LIFTS OFF AT ALPHA = 20.462 DEG  VLO INCREASED TO 1.070 TIMES VMCAIR
-                            severity: info
-                          - code: VLO_INCREASED
-                            message: AIRPLANE LIFTS OFF AT ALPHA = 20.106 DEG  VLO INCREASED TO 1.080 TIMES VMCAIR
-                            severity: info
-                          - code: FIELD_NOT_BALANCED
-                            message: FIELD NOT BALANCED     NEW V1 SPEED = 79.55 KTS
-                            severity: info
-                          - code: FIELD_NOT_BALANCED
-                            message: FIELD NOT BALANCED     NEW V1 SPEED = 83.25 KTS
-                            severity: info
-                          - code: FIELD_NOT_BALANCED
-                            message: FIELD NOT BALANCED     NEW V1 SPEED = 82.45 KTS
-                            severity: info
-                          - code: FIELD_NOT_BALANCED
-                            message: FIELD NOT BALANCED     NEW V1 SPEED = 82.49 KTS
-                            severity: info
-                          - code: FIELD_BALANCED
-                            message: FIELD BALANCED IN 4 ITERATIONS
-                            severity: info
-                        weight_lb: 135000.0
-                      kind: takeoff
-                      line: 1
-                      takeoff_rules:
-                        braking_delay_s: 2.0
-                        braking_friction: 0.3
-                        flap_deg: 25.0
-                        liftoff_load_factor_increment: 0.1
-                        liftoff_speed_ratio: 1.05
-                        reaction_time_s: 1.0
-                        rolling_friction: 0.1
-                        rotation_rate_dps: 8.0
-                        vmca_kt: 85.0
-                        vmcg_kt: 65.0
-                    - aircraft_id: 743f557852f7d0b91183f2163a125d58
-                      cases:
-                      - atmosphere:
-                          day: hot
-                        headwind_kt: 0.0
-                        landing:
-                          air_distance_ft: 546.6477330452831
-                          air_time_s: 4.166666666666667
-                          approach_speed_factor: 1.140175425099138
-                          approach_speed_kt: 78.04686751771374
-                          glide_slope_deg: -5.226107410072868
-                          ground_distance_ft: 746.9708775534718
-                          ground_time_s: 11.071013207747773
-                          obstacle:
-                            alpha_deg: 9.60308632494194
-                            climb_rate_available_fpm: -1563.918137932239
-                          segments:
-                            braking_distance_ft: 676.1938228097647
-                            braking_time_s: 10.526856345594743
-                            nosedown_distance_ft: 70.77705474370715
-                            nosedown_speed_kt: 76.08565876123315
-                            nosedown_time_s: 0.5441568621530305
-                          stall_iterations: 4
-                          stall_speed_kt: 68.45163103820413
-                          status: ok
-                          total_distance_ft: 1293.618610598755
-                          total_time_s: 15.23767987441444
-                          touchdown:
-                            alpha_deg: 9.57940008596209
-                            climb_rate_available_fpm: -1562.3964717866647
-                            sink_rate_fpm: -720.0
-                            theta_deg: 4.3532926758892225
-                            throttle: 0.9336924197436063
-                          warnings:
-                          - code: GAMMA_RESET
-                            message: MAXIMUM RATE-OF-SINK EXCEEDED. GAMMA RESET TO -5.226 DEG
-                            severity: info
-                          - code: LIFT_DUMPERS_DEPLOYED
-                            message: LIFT DUMPERS DEPLOYED
-                            severity: info
-                          - code: BRAKES_ON
-                            message: BRAKES ON
-                            severity: info
-                          - code: REVERSE_THRUST_ON
-                            message: REVERSE THRUST ON
-                            severity: info
-                        runway_altitude_ft: 2500.0
-                        weight_lb: 135000.0
-                      kind: landing
-                      landing_rules:
-                        approach_speed_ratio: 1.1
-                        brake_delay_s: 2.0
-                        braking_friction: 0.3
-                        dumper_delay_s: 2.0
-                        flap_deg: 50.0
-                        glide_slope_deg: -7.5
-                        max_sink_rate_fps: 12.0
-                        obstacle_height_ft: 50.0
-                        obstacle_load_factor_increment: 0.3
-                        reverse_delay_s: 2.0
-                        rolling_friction: 0.1
-                        rotation_rate_dps: 8.0
-                        touchdown_load_factor_increment: 0.15
-                        vmca_kt: 0.0
-                        vmcg_kt: 0.0
-                      line: 56
-                    titles: [SAMPLE CASE, FOR AN EXTERNALLY BLOWN FLAP CONFIGURATION]
+          $ref: '#/components/responses/DeckOk'
         '400':
           $ref: '#/components/responses/BadRequestDeck'
         '413':
@@ -1790,13 +1616,13 @@ components:
                 accuracy:
                   mode: faithful
                 aircraft_id: milstol-1973-sample
-                conditions:
+                conditions: &sample-conditions-echo
                   atmosphere:
                     day: hot
                   headwind_kt: 0.0
                   runway_altitude_ft: 2500.0
                   weight_lb: 135000.0
-                rules:
+                rules: &takeoff-rules-echo
                   braking_delay_s: 2.0
                   braking_friction: 0.3
                   flap_deg: 25.0
@@ -1807,7 +1633,7 @@ components:
                   rotation_rate_dps: 8.0
                   vmca_kt: 85.0
                   vmcg_kt: 65.0
-                result:
+                result: &sample-takeoff-result
                   aborted_distance_ft: 2405.3691511150882
                   aborted_time_s: 34.26565417608607
                   balance_iterations: 4
@@ -1815,14 +1641,14 @@ components:
                   balanced_field_length_ft: 2405.411716563509
                   continued_distance_ft: 2405.411716563509
                   continued_time_s: 28.21822757947501
-                  liftoff:
+                  liftoff: &sample-liftoff
                     alpha_deg: 19.75814418303905
                     cd: 1.2057085616743315
                     cl: 3.10163013396189
                     climb_rate_available_fpm: -439.84633927369043
                     speed_factor: 1.08
                     speed_reference: vmca
-                  segments:
+                  segments: &sample-takeoff-segments
                     ground_run_to_v1_ft: 1431.2955376721643
                     ground_run_to_v1_s: 21.667797072636333
                     rotation_ft: 380.39210894468056
@@ -1839,7 +1665,7 @@ components:
                   vmcg_kt: 65.0
                   vr_kt: 89.6621996033228
                   vstall_kt: 79.03852111696854
-                  warnings:
+                  warnings: &sample-takeoff-warnings
                   - code: VLO_INCREASED
                     message: AIRPLANE LIFTS OFF AT ALPHA = 20.830 DEG  VLO INCREASED TO 1.060 TIMES VMCAIR
                     severity: info
@@ -1870,23 +1696,8 @@ components:
                 accuracy:
                   mode: faithful
                 aircraft_id: milstol-1973-sample
-                conditions:
-                  atmosphere:
-                    day: hot
-                  headwind_kt: 0.0
-                  runway_altitude_ft: 2500.0
-                  weight_lb: 135000.0
-                rules:
-                  braking_delay_s: 2.0
-                  braking_friction: 0.3
-                  flap_deg: 25.0
-                  liftoff_load_factor_increment: 0.1
-                  liftoff_speed_ratio: 1.05
-                  reaction_time_s: 1.0
-                  rolling_friction: 0.1
-                  rotation_rate_dps: 8.0
-                  vmca_kt: 85.0
-                  vmcg_kt: 65.0
+                conditions: *sample-conditions-echo
+                rules: *takeoff-rules-echo
                 result:
                   aborted_distance_ft: 2405.3691511150882
                   aborted_time_s: 34.26565417608607
@@ -1999,22 +1810,8 @@ components:
                       '7': conditions after VR to V1
                       '8': V1 to stop integration step
                       '9': conditions after V1 to stop
-                  liftoff:
-                    alpha_deg: 19.75814418303905
-                    cd: 1.2057085616743315
-                    cl: 3.10163013396189
-                    climb_rate_available_fpm: -439.84633927369043
-                    speed_factor: 1.08
-                    speed_reference: vmca
-                  segments:
-                    ground_run_to_v1_ft: 1431.2955376721643
-                    ground_run_to_v1_s: 21.667797072636333
-                    rotation_ft: 380.39210894468056
-                    rotation_s: 2.469768022879882
-                    stop_from_v1_ft: 974.0736134429238
-                    stop_from_v1_s: 12.597857103449742
-                    v1_to_vr_ft: 593.7240699466639
-                    v1_to_vr_s: 4.080662483958794
+                  liftoff: *sample-liftoff
+                  segments: *sample-takeoff-segments
                   stall_iterations: 3
                   status: balanced
                   v1_kt: 82.49332030621737
@@ -2023,31 +1820,7 @@ components:
                   vmcg_kt: 65.0
                   vr_kt: 89.6621996033228
                   vstall_kt: 79.03852111696854
-                  warnings:
-                  - code: VLO_INCREASED
-                    message: AIRPLANE LIFTS OFF AT ALPHA = 20.830 DEG  VLO INCREASED TO 1.060 TIMES VMCAIR
-                    severity: info
-                  - code: VLO_INCREASED
-                    message: AIRPLANE LIFTS OFF AT ALPHA = 20.462 DEG  VLO INCREASED TO 1.070 TIMES VMCAIR
-                    severity: info
-                  - code: VLO_INCREASED
-                    message: AIRPLANE LIFTS OFF AT ALPHA = 20.106 DEG  VLO INCREASED TO 1.080 TIMES VMCAIR
-                    severity: info
-                  - code: FIELD_NOT_BALANCED
-                    message: FIELD NOT BALANCED     NEW V1 SPEED = 79.55 KTS
-                    severity: info
-                  - code: FIELD_NOT_BALANCED
-                    message: FIELD NOT BALANCED     NEW V1 SPEED = 83.25 KTS
-                    severity: info
-                  - code: FIELD_NOT_BALANCED
-                    message: FIELD NOT BALANCED     NEW V1 SPEED = 82.45 KTS
-                    severity: info
-                  - code: FIELD_NOT_BALANCED
-                    message: FIELD NOT BALANCED     NEW V1 SPEED = 82.49 KTS
-                    severity: info
-                  - code: FIELD_BALANCED
-                    message: FIELD BALANCED IN 4 ITERATIONS
-                    severity: info
+                  warnings: *sample-takeoff-warnings
     LandingOk:
       description: The landing, with the inputs echoed (defaults filled in). A run that could not be completed is still a 200; its `result.status` and `result.warnings` say why.
       headers:
@@ -2066,13 +1839,8 @@ components:
                 accuracy:
                   mode: faithful
                 aircraft_id: milstol-1973-sample
-                conditions:
-                  atmosphere:
-                    day: hot
-                  headwind_kt: 0.0
-                  runway_altitude_ft: 2500.0
-                  weight_lb: 135000.0
-                rules:
+                conditions: *sample-conditions-echo
+                rules: &landing-rules-echo
                   approach_speed_ratio: 1.1
                   brake_delay_s: 2.0
                   braking_friction: 0.3
@@ -2088,7 +1856,7 @@ components:
                   touchdown_load_factor_increment: 0.15
                   vmca_kt: 0.0
                   vmcg_kt: 0.0
-                result:
+                result: &sample-landing-result
                   air_distance_ft: 546.6477330452831
                   air_time_s: 4.166666666666667
                   approach_speed_factor: 1.140175425099138
@@ -2148,33 +1916,8 @@ components:
                   mode: faithful
                 aircraft_id: milstol-1973-sample
                 count: 2
-                landing_rules:
-                  approach_speed_ratio: 1.1
-                  brake_delay_s: 2.0
-                  braking_friction: 0.3
-                  dumper_delay_s: 2.0
-                  flap_deg: 50.0
-                  glide_slope_deg: -7.5
-                  max_sink_rate_fps: 12.0
-                  obstacle_height_ft: 50.0
-                  obstacle_load_factor_increment: 0.3
-                  reverse_delay_s: 2.0
-                  rolling_friction: 0.1
-                  rotation_rate_dps: 8.0
-                  touchdown_load_factor_increment: 0.15
-                  vmca_kt: 0.0
-                  vmcg_kt: 0.0
-                takeoff_rules:
-                  braking_delay_s: 2.0
-                  braking_friction: 0.3
-                  flap_deg: 25.0
-                  liftoff_load_factor_increment: 0.1
-                  liftoff_speed_ratio: 1.05
-                  reaction_time_s: 1.0
-                  rolling_friction: 0.1
-                  rotation_rate_dps: 8.0
-                  vmca_kt: 85.0
-                  vmcg_kt: 65.0
+                landing_rules: *landing-rules-echo
+                takeoff_rules: *takeoff-rules-echo
                 cases:
                 - atmosphere:
                     day: hot
@@ -2272,104 +2015,8 @@ components:
                   headwind_kt: 0.0
                   runway_altitude_ft: 2500.0
                   weight_lb: 135000.0
-                  takeoff:
-                    aborted_distance_ft: 2405.3691511150882
-                    aborted_time_s: 34.26565417608607
-                    balance_iterations: 4
-                    balanced: true
-                    balanced_field_length_ft: 2405.411716563509
-                    continued_distance_ft: 2405.411716563509
-                    continued_time_s: 28.21822757947501
-                    liftoff:
-                      alpha_deg: 19.75814418303905
-                      cd: 1.2057085616743315
-                      cl: 3.10163013396189
-                      climb_rate_available_fpm: -439.84633927369043
-                      speed_factor: 1.08
-                      speed_reference: vmca
-                    segments:
-                      ground_run_to_v1_ft: 1431.2955376721643
-                      ground_run_to_v1_s: 21.667797072636333
-                      rotation_ft: 380.39210894468056
-                      rotation_s: 2.469768022879882
-                      stop_from_v1_ft: 974.0736134429238
-                      stop_from_v1_s: 12.597857103449742
-                      v1_to_vr_ft: 593.7240699466639
-                      v1_to_vr_s: 4.080662483958794
-                    stall_iterations: 3
-                    status: balanced
-                    v1_kt: 82.49332030621737
-                    vlof_kt: 91.80000000000001
-                    vmca_kt: 85.0
-                    vmcg_kt: 65.0
-                    vr_kt: 89.6621996033228
-                    vstall_kt: 79.03852111696854
-                    warnings:
-                    - code: VLO_INCREASED
-                      message: AIRPLANE LIFTS OFF AT ALPHA = 20.830 DEG  VLO INCREASED TO 1.060 TIMES VMCAIR
-                      severity: info
-                    - code: VLO_INCREASED
-                      message: AIRPLANE LIFTS OFF AT ALPHA = 20.462 DEG  VLO INCREASED TO 1.070 TIMES VMCAIR
-                      severity: info
-                    - code: VLO_INCREASED
-                      message: AIRPLANE LIFTS OFF AT ALPHA = 20.106 DEG  VLO INCREASED TO 1.080 TIMES VMCAIR
-                      severity: info
-                    - code: FIELD_NOT_BALANCED
-                      message: FIELD NOT BALANCED     NEW V1 SPEED = 79.55 KTS
-                      severity: info
-                    - code: FIELD_NOT_BALANCED
-                      message: FIELD NOT BALANCED     NEW V1 SPEED = 83.25 KTS
-                      severity: info
-                    - code: FIELD_NOT_BALANCED
-                      message: FIELD NOT BALANCED     NEW V1 SPEED = 82.45 KTS
-                      severity: info
-                    - code: FIELD_NOT_BALANCED
-                      message: FIELD NOT BALANCED     NEW V1 SPEED = 82.49 KTS
-                      severity: info
-                    - code: FIELD_BALANCED
-                      message: FIELD BALANCED IN 4 ITERATIONS
-                      severity: info
-                  landing:
-                    air_distance_ft: 546.6477330452831
-                    air_time_s: 4.166666666666667
-                    approach_speed_factor: 1.140175425099138
-                    approach_speed_kt: 78.04686751771374
-                    glide_slope_deg: -5.226107410072868
-                    ground_distance_ft: 746.9708775534718
-                    ground_time_s: 11.071013207747773
-                    obstacle:
-                      alpha_deg: 9.60308632494194
-                      climb_rate_available_fpm: -1563.918137932239
-                    segments:
-                      braking_distance_ft: 676.1938228097647
-                      braking_time_s: 10.526856345594743
-                      nosedown_distance_ft: 70.77705474370715
-                      nosedown_speed_kt: 76.08565876123315
-                      nosedown_time_s: 0.5441568621530305
-                    stall_iterations: 4
-                    stall_speed_kt: 68.45163103820413
-                    status: ok
-                    total_distance_ft: 1293.618610598755
-                    total_time_s: 15.23767987441444
-                    touchdown:
-                      alpha_deg: 9.57940008596209
-                      climb_rate_available_fpm: -1562.3964717866647
-                      sink_rate_fpm: -720.0
-                      theta_deg: 4.3532926758892225
-                      throttle: 0.9336924197436063
-                    warnings:
-                    - code: GAMMA_RESET
-                      message: MAXIMUM RATE-OF-SINK EXCEEDED. GAMMA RESET TO -5.226 DEG
-                      severity: info
-                    - code: LIFT_DUMPERS_DEPLOYED
-                      message: LIFT DUMPERS DEPLOYED
-                      severity: info
-                    - code: BRAKES_ON
-                      message: BRAKES ON
-                      severity: info
-                    - code: REVERSE_THRUST_ON
-                      message: REVERSE THRUST ON
-                      severity: info
+                  takeoff: *sample-takeoff-result
+                  landing: *sample-landing-result
 
     TakeoffWeightLimitOk:
       description: The field-limited takeoff weight, with the inputs echoed (defaults filled in) and the takeoff at the weight found. A search that ends without a weight (`none_fits`, or the deadline before any weight fitted) is still a 200, without `result`.
@@ -2389,7 +2036,7 @@ components:
                 accuracy:
                   mode: faithful
                 aircraft_id: milstol-1973-sample
-                conditions:
+                conditions: &sample-site-echo
                   atmosphere:
                     day: hot
                   headwind_kt: 0.0
@@ -2456,19 +2103,9 @@ components:
                   - code: FIELD_BALANCED
                     message: FIELD BALANCED IN 4 ITERATIONS
                     severity: info
-                rules:
-                  braking_delay_s: 2.0
-                  braking_friction: 0.3
-                  flap_deg: 25.0
-                  liftoff_load_factor_increment: 0.1
-                  liftoff_speed_ratio: 1.05
-                  reaction_time_s: 1.0
-                  rolling_friction: 0.1
-                  rotation_rate_dps: 8.0
-                  vmca_kt: 85.0
-                  vmcg_kt: 65.0
+                rules: *takeoff-rules-echo
                 runway_length_available_ft: 2500.0
-                weight_limit:
+                weight_limit: &takeoff-weight-limit
                   balanced_field_length_ft: 2499.99973404027
                   binding_constraint: field_length
                   distance_jumps: false
@@ -2498,11 +2135,7 @@ components:
                 accuracy:
                   mode: faithful
                 aircraft_id: milstol-1973-sample
-                conditions:
-                  atmosphere:
-                    day: hot
-                  headwind_kt: 0.0
-                  runway_altitude_ft: 2500.0
+                conditions: *sample-site-echo
                 landing_distance_available_ft: 1400.0
                 max_weight_lb: 200000.0
                 min_weight_lb: 100000.0
@@ -2556,23 +2189,8 @@ components:
                   - code: REVERSE_THRUST_ON
                     message: REVERSE THRUST ON
                     severity: info
-                rules:
-                  approach_speed_ratio: 1.1
-                  brake_delay_s: 2.0
-                  braking_friction: 0.3
-                  dumper_delay_s: 2.0
-                  flap_deg: 50.0
-                  glide_slope_deg: -7.5
-                  max_sink_rate_fps: 12.0
-                  obstacle_height_ft: 50.0
-                  obstacle_load_factor_increment: 0.3
-                  reverse_delay_s: 2.0
-                  rolling_friction: 0.1
-                  rotation_rate_dps: 8.0
-                  touchdown_load_factor_increment: 0.15
-                  vmca_kt: 0.0
-                  vmcg_kt: 0.0
-                weight_limit:
+                rules: *landing-rules-echo
+                weight_limit: &landing-weight-limit
                   binding_constraint: field_length
                   distance_jumps: false
                   landing_distance_available_ft: 1400.0
@@ -2606,23 +2224,8 @@ components:
                   balanced_field_length_ft: 2405.411716563509
                   status: balanced
                   valid: true
-                conditions:
-                  atmosphere:
-                    day: hot
-                  headwind_kt: 0.0
-                  runway_altitude_ft: 2500.0
-                  weight_lb: 135000.0
-                rules:
-                  braking_delay_s: 2.0
-                  braking_friction: 0.3
-                  flap_deg: 25.0
-                  liftoff_load_factor_increment: 0.1
-                  liftoff_speed_ratio: 1.05
-                  reaction_time_s: 1.0
-                  rolling_friction: 0.1
-                  rotation_rate_dps: 8.0
-                  vmca_kt: 85.0
-                  vmcg_kt: 65.0
+                conditions: *sample-conditions-echo
+                rules: *takeoff-rules-echo
                 sensitivities:
                   headwind:
                     ft_per_kt: -56.58358505722299
@@ -2684,28 +2287,8 @@ components:
                   status: ok
                   total_distance_ft: 1293.618610598755
                   valid: true
-                conditions:
-                  atmosphere:
-                    day: hot
-                  headwind_kt: 0.0
-                  runway_altitude_ft: 2500.0
-                  weight_lb: 135000.0
-                rules:
-                  approach_speed_ratio: 1.1
-                  brake_delay_s: 2.0
-                  braking_friction: 0.3
-                  dumper_delay_s: 2.0
-                  flap_deg: 50.0
-                  glide_slope_deg: -7.5
-                  max_sink_rate_fps: 12.0
-                  obstacle_height_ft: 50.0
-                  obstacle_load_factor_increment: 0.3
-                  reverse_delay_s: 2.0
-                  rolling_friction: 0.1
-                  rotation_rate_dps: 8.0
-                  touchdown_load_factor_increment: 0.15
-                  vmca_kt: 0.0
-                  vmcg_kt: 0.0
+                conditions: *sample-conditions-echo
+                rules: *landing-rules-echo
                 sensitivities:
                   headwind:
                     ft_per_kt: -20.179348673389086
@@ -2824,17 +2407,7 @@ components:
                     weight_lb: 139970.00647260994
                 - atmosphere:
                     day: hot
-                  landing_weight_limit:
-                    binding_constraint: field_length
-                    distance_jumps: false
-                    landing_distance_available_ft: 1400.0
-                    margin_ft: 0.07112803264408285
-                    next_total_distance_ft: 1683.6468200688923
-                    next_weight_lb: 173179.36800404915
-                    solver_runs: 7
-                    status: found
-                    total_distance_ft: 1399.928871967356
-                    weight_lb: 146737.6209536789
+                  landing_weight_limit: *landing-weight-limit
                   points:
                   - landing:
                       air_distance_ft: 516.6977276547653
@@ -2867,49 +2440,14 @@ components:
                       vr_kt: 89.6621996033228
                     weight_lb: 135000.0
                   runway_altitude_ft: 2500.0
-                  takeoff_weight_limit:
-                    balanced_field_length_ft: 2499.99973404027
-                    binding_constraint: field_length
-                    distance_jumps: false
-                    margin_ft: 0.00026595972985887784
-                    next_balanced_field_length_ft: 2500.737507963835
-                    next_weight_lb: 136661.80044929252
-                    runway_length_available_ft: 2500.0
-                    solver_runs: 13
-                    status: found
-                    weight_lb: 136635.95475782844
+                  takeoff_weight_limit: *takeoff-weight-limit
                 headwind_kt: 0.0
                 landing_distance_available_ft: 1400.0
-                landing_rules:
-                  approach_speed_ratio: 1.1
-                  brake_delay_s: 2.0
-                  braking_friction: 0.3
-                  dumper_delay_s: 2.0
-                  flap_deg: 50.0
-                  glide_slope_deg: -7.5
-                  max_sink_rate_fps: 12.0
-                  obstacle_height_ft: 50.0
-                  obstacle_load_factor_increment: 0.3
-                  reverse_delay_s: 2.0
-                  rolling_friction: 0.1
-                  rotation_rate_dps: 8.0
-                  touchdown_load_factor_increment: 0.15
-                  vmca_kt: 0.0
-                  vmcg_kt: 0.0
+                landing_rules: *landing-rules-echo
                 max_weight_lb: 200000.0
                 min_weight_lb: 100000.0
                 runway_length_available_ft: 2500.0
-                takeoff_rules:
-                  braking_delay_s: 2.0
-                  braking_friction: 0.3
-                  flap_deg: 25.0
-                  liftoff_load_factor_increment: 0.1
-                  liftoff_speed_ratio: 1.05
-                  reaction_time_s: 1.0
-                  rolling_friction: 0.1
-                  rotation_rate_dps: 8.0
-                  vmca_kt: 85.0
-                  vmcg_kt: 65.0
+                takeoff_rules: *takeoff-rules-echo
         text/csv:
           schema:
             type: string
@@ -2945,6 +2483,43 @@ components:
                 runway_altitude_ft,day,temperature_F,takeoff_limit_status,takeoff_weight_lb,takeoff_binding_constraint,landing_limit_status,landing_weight_lb,landing_binding_constraint
                 0.0,hot,,found,139970.00647260994,field_length,found,154610.76924181182,field_length
                 2500.0,hot,,found,136635.95475782844,field_length,found,146737.6209536789,field_length
+    DeckOk:
+      description: Every run of the deck, in deck order.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/DeckResponse'
+          examples:
+            sample:
+              value:
+                engine_id: GE 13-F28 ENGINE
+                runs:
+                - aircraft_id: 220d603c76ae41ba4577d0bd208d9b2d
+                  cases:
+                  - atmosphere:
+                      day: hot
+                    headwind_kt: 0.0
+                    runway_altitude_ft: 2500.0
+                    takeoff: *sample-takeoff-result
+                    weight_lb: 135000.0
+                  kind: takeoff
+                  line: 1
+                  takeoff_rules: *takeoff-rules-echo
+                - aircraft_id: 743f557852f7d0b91183f2163a125d58
+                  cases:
+                  - atmosphere:
+                      day: hot
+                    headwind_kt: 0.0
+                    landing: *sample-landing-result
+                    runway_altitude_ft: 2500.0
+                    weight_lb: 135000.0
+                  kind: landing
+                  landing_rules: *landing-rules-echo
+                  line: 56
+                titles: [SAMPLE CASE, FOR AN EXTERNALLY BLOWN FLAP CONFIGURATION]
     BadRequestCharts:
       description: As for the other JSON routes (`malformed-json`, `too-deep`, `incomplete-body`, `http-400`), or a query parameter with a value the route does not take (`invalid-query`, `?format` other than `json`/`csv`, `?table` other than `points`/`weight-limits`, or `?table=weight-limits` without CSV).
       headers:
@@ -3288,7 +2863,7 @@ components:
                 type: urn:milstol:problem:grid-too-large
             chart-too-large:
               value:
-                detail: '/weights_lb: the grid has 3660 cases (each weight limit counts as 30); at most 2000 (split it into several requests)'
+                detail: '/weights_lb: the grid has 2480 cases (each weight limit counts as 30); at most 2000 (split it into several requests)'
                 pointer: /weights_lb
                 status: 422
                 title: The grid has more cases than this service solves in one request

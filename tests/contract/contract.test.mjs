@@ -49,7 +49,21 @@ const examples = {
 const clone = (x) => structuredClone(x);
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 const sha256 = (text) => createHash('sha256').update(text).digest('hex');
-const exampleValue = (pointer) => deref(resolvePointer(pointer)).node.value;
+
+// A response example that is real output. The test that takes it compares it
+// with a live answer; the coverage test then checks that every response
+// example of the document was taken (or is one of notLive).
+const liveExamples = new Set();
+function liveExample(responsePointer, name, type) {
+  const { node, pointer } = deref(resolvePointer(responsePointer), responsePointer);
+  type ??= Object.keys(node.content).find((t) => node.content[t].examples?.[name]);
+  const at = `${pointer}/content/${type.replace(/\//g, '~1')}/examples/${name}`;
+  liveExamples.add(at);
+  return deref(resolvePointer(at)).node.value;
+}
+const opExample = (template, method, status, name, type) =>
+  liveExample(pointerOf('paths', template, method, 'responses', String(status)), name, type);
+const componentExample = (response, name) => liveExample(`#/components/responses/${response}`, name);
 
 // Numbers equal to 1e-9 relative; everything else exactly.
 function assertClose(actual, expected, where = '') {
@@ -97,10 +111,6 @@ const analysisRoutes = [
   ['/v1/landing/sensitivities', examples.landing],
   ['/v1/charts', examples.charts],
 ];
-const responseExample = (route) => {
-  const { node } = deref(resolvePointer(pointerOf('paths', route, 'post', 'responses', '200')));
-  return deref(node.content['application/json'].examples.sample).node.value;
-};
 
 let main; // default options
 let smallBody; // --max-body-bytes 100000
@@ -232,7 +242,7 @@ describe('operations', () => {
   test('GET /healthz', async () => {
     const r = await main.request('GET', '/healthz');
     assert.equal(r.status, 200);
-    assert.deepEqual(r.body, { status: 'ok' });
+    assert.deepEqual(r.body, opExample('/healthz', 'get', 200, 'ok'));
   });
 
   test('X-Request-Id is echoed when valid, made when not, and logged', async () => {
@@ -256,7 +266,7 @@ describe('operations', () => {
   test('GET /readyz', async () => {
     const r = await main.request('GET', '/readyz');
     assert.equal(r.status, 200);
-    assert.deepEqual(r.body, { status: 'ready' });
+    assert.deepEqual(r.body, opExample('/readyz', 'get', 200, 'ready'));
   });
 
   test('GET /metrics is Prometheus text', async () => {
@@ -294,6 +304,21 @@ describe('operations', () => {
     }
     const missing = await main.request('GET', '/no-such-file.js');
     assertProblem(missing, 404, 'not-found');
+  });
+
+  test('a new server: /metrics, POST /v1/aircraft (200, 201) and GET /v1/aircraft as the examples say', async () => {
+    const fresh = await startServer(binary);
+    servers.push(fresh);
+    await fresh.request('GET', '/healthz');
+    const metrics = await fresh.request('GET', '/metrics');
+    assert.ok(metrics.text.startsWith(opExample('/metrics', 'get', 200, 'excerpt', 'text/plain')), metrics.text.slice(0, 400));
+    const known = await fresh.request('POST', '/v1/aircraft', { json: examples.aircraft });
+    assert.deepEqual(known.body, opExample('/v1/aircraft', 'post', 200, 'known'));
+    const copy = { ...examples.aircraft, name: 'a client copy of the sample' };
+    const created = await fresh.request('POST', '/v1/aircraft', { json: copy });
+    assert.deepEqual(created.body, opExample('/v1/aircraft', 'post', 201, 'created'));
+    const list = await fresh.request('GET', '/v1/aircraft');
+    assert.deepEqual(list.body, opExample('/v1/aircraft', 'get', 200, 'after-one-post'));
   });
 
   test('POST /v1/aircraft: 201 new, 200 known; the id is the hash of the canonical JSON', async () => {
@@ -345,7 +370,7 @@ describe('operations', () => {
     assert.equal(r.status, 200);
     assert.equal(r.headers.get('etag'), `"${SAMPLE}"`);
     assert.equal(r.headers.get('cache-control'), 'public, max-age=31536000, immutable');
-    assertClose(r.body, exampleValue(pointerOf('paths', '/v1/aircraft/{id}', 'get', 'responses', '200', 'content', 'application/json', 'examples', 'sample')), 'example');
+    assertClose(r.body, opExample('/v1/aircraft/{id}', 'get', 200, 'sample'), 'example');
     for (const tag of [`"${SAMPLE}"`, SAMPLE, '*']) {
       const nm = await main.request('GET', `/v1/aircraft/${SAMPLE}`, { headers: { 'If-None-Match': tag } });
       assert.equal(nm.status, 304, `If-None-Match: ${tag}`);
@@ -362,7 +387,7 @@ describe('operations', () => {
     assert.equal(first.headers.get('x-cache'), 'miss');
     assert.equal(first.body.result.status, 'balanced');
     assert.equal(first.body.result.history, undefined);
-    assertClose(first.body, exampleValue('#/components/responses/TakeoffOk/content/application~1json/examples/sample'), 'example');
+    assertClose(first.body, componentExample('TakeoffOk', 'sample'), 'example');
     const second = await main.request('POST', '/v1/takeoff', { json: examples.takeoff });
     assert.equal(second.headers.get('x-cache'), 'hit');
     assert.equal(second.text, first.text);
@@ -372,7 +397,7 @@ describe('operations', () => {
     assertRequestSchema('/v1/takeoff', 'post', examples.takeoffHistory, true);
     const r = await main.request('POST', '/v1/takeoff', { json: examples.takeoffHistory });
     assert.equal(r.status, 200);
-    assertClose(r.body, exampleValue('#/components/responses/TakeoffOk/content/application~1json/examples/sample-with-history'), 'example');
+    assertClose(r.body, componentExample('TakeoffOk', 'sample-with-history'), 'example');
     const h = r.body.result.history;
     assert.ok(h.rows.length > 0 && h.rows.every((row) => row[2] === false), 'conditions only');
     const all = { ...examples.takeoffHistory, options: { history: 'all', history_interval_s: 0.5 } };
@@ -399,7 +424,7 @@ describe('operations', () => {
     assert.equal(r.status, 200, r.text);
     assert.equal(r.headers.get('x-cache'), 'miss');
     assert.equal(r.body.result.status, 'ok');
-    assertClose(r.body, exampleValue('#/components/responses/LandingOk/content/application~1json/examples/sample'), 'example');
+    assertClose(r.body, componentExample('LandingOk', 'sample'), 'example');
     const defaults = { aircraft_id: SAMPLE, conditions: { weight_lb: 120000 } };
     assertRequestSchema('/v1/landing', 'post', defaults, true);
     const d = await main.request('POST', '/v1/landing', { json: defaults });
@@ -427,7 +452,7 @@ describe('operations', () => {
     assert.equal(r.status, 200, r.text);
     assert.equal(r.body.count, 2);
     assert.match(r.headers.get('x-cache-hits'), /^[0-9]+$/);
-    assertClose(r.body, exampleValue('#/components/responses/MatrixOk/content/application~1json/examples/sample'), 'example');
+    assertClose(r.body, componentExample('MatrixOk', 'sample'), 'example');
     const grid = {
       aircraft_id: SAMPLE,
       weights_lb: [120000, 130000],
@@ -457,7 +482,7 @@ describe('operations', () => {
     const t = await main.request('POST', `/v1/aircraft/${id}/takeoff`, { json: examples.conditions });
     assert.equal(t.status, 200, t.text);
     assert.equal(t.body.aircraft_id, id);
-    assertClose(t.body.result, exampleValue('#/components/responses/TakeoffOk/content/application~1json/examples/sample').result, 'same aircraft, same result');
+    assertClose(t.body.result, componentExample('TakeoffOk', 'sample').result, 'same aircraft, same result');
     const landing = { aircraft_id: id, conditions: examples.landing.conditions, rules: examples.landing.rules };
     assertRequestSchema('/v1/aircraft/{id}/landing', 'post', landing, true);
     const l = await main.request('POST', `/v1/aircraft/${id}/landing`, { json: landing });
@@ -474,7 +499,7 @@ describe('operations', () => {
     const r = await main.request('POST', '/v1/decks', { body: examples.deck, headers: { 'Content-Type': 'text/plain' } });
     assert.equal(r.status, 200, r.text);
     assert.deepEqual(r.body.runs.map((run) => run.kind), ['takeoff', 'landing']);
-    assertClose(r.body, exampleValue(pointerOf('paths', '/v1/decks', 'post', 'responses', '200', 'content', 'application/json', 'examples', 'sample')), 'example');
+    assertClose(r.body, opExample('/v1/decks', 'post', 200, 'sample'), 'example');
     for (const run of r.body.runs) {
       const a = await main.request('GET', `/v1/aircraft/${run.aircraft_id}`);
       assert.equal(a.status, 200, `the deck's aircraft ${run.aircraft_id} is stored`);
@@ -492,7 +517,7 @@ describe('analyses', () => {
       assertRequestSchema(route, 'post', body, true);
       const first = await main.request('POST', route, { json: body });
       assert.equal(first.status, 200, first.text);
-      assertClose(first.body, responseExample(route), 'example');
+      assertClose(first.body, opExample(route, 'post', 200, 'sample'), 'example');
       const cache = route === '/v1/charts' ? 'x-cache-hits' : 'x-cache';
       const second = await main.request('POST', route, { json: body });
       assert.equal(second.text, first.text);
@@ -543,21 +568,20 @@ describe('analyses', () => {
   });
 
   test('POST /v1/charts as CSV: ?format=csv, Accept: text/csv, ?table=weight-limits, as the examples say', async () => {
-    const ok = deref(resolvePointer(pointerOf('paths', '/v1/charts', 'post', 'responses', '200'))).node;
-    const examplesCsv = ok.content['text/csv'].examples;
+    const csv = (name) => opExample('/v1/charts', 'post', 200, name, 'text/csv');
     const crlf = (text) => text.replace(/\n/g, '\r\n');
     const points = await main.request('POST', '/v1/charts?format=csv', { json: examples.charts });
     assert.equal(points.status, 200, points.text);
     assert.equal(points.headers.get('content-type'), 'text/csv; charset=utf-8; header=present');
     assert.equal(points.headers.get('content-disposition'), 'attachment; filename="milstol-chart.csv"');
-    assert.equal(points.text, crlf(examplesCsv.points.value));
+    assert.equal(points.text, crlf(csv('points')));
     const accepted = await main.request('POST', '/v1/charts', { json: examples.charts, headers: { Accept: 'text/csv' } });
     assert.equal(accepted.text, points.text);
     const limits = await main.request('POST', '/v1/aircraft/milstol-1973-sample/charts?format=csv&table=weight-limits', {
       json: examples.charts,
     });
     assert.equal(limits.status, 200, limits.text);
-    assert.equal(limits.text, crlf(examplesCsv['weight-limits'].value));
+    assert.equal(limits.text, crlf(csv('weight-limits')));
     const json = await main.request('POST', '/v1/charts?format=json', { json: examples.charts, headers: { Accept: 'text/csv;q=0.5, application/json' } });
     assert.equal(json.headers.get('content-type'), 'application/json');
     assert.equal(json.headers.get('content-disposition'), null);
@@ -603,46 +627,47 @@ const aircraftWith = (change) => {
 
 // schema: true when JSON Schema can say the request is invalid (the request
 // schema must then refuse it), false when only the server can (sizes that
-// depend on other fields, increasing breakpoints, the path's id).
+// depend on other fields, increasing breakpoints, the path's id). example: the
+// response example (response, name) that is this request's answer.
 const errorCases = [
-  { name: 'malformed JSON', path: '/v1/takeoff', body: '{"aircraft_id": "milstol-1973-sample", "conditions": {', status: 400, slug: 'malformed-json' },
+  { name: 'malformed JSON', path: '/v1/takeoff', body: '{"aircraft_id": "milstol-1973-sample", "conditions": {', status: 400, slug: 'malformed-json', example: ['BadRequestJson', 'malformed-json'] },
   { name: 'empty body', path: '/v1/takeoff', body: '', status: 400, slug: 'malformed-json' },
-  { name: 'nesting deeper than 32', path: '/v1/landing', body: `{"a":${'['.repeat(40)}${']'.repeat(40)}}`, status: 400, slug: 'too-deep' },
+  { name: 'nesting deeper than 32', path: '/v1/landing', body: `{"a":${'['.repeat(40)}${']'.repeat(40)}}`, status: 400, slug: 'too-deep', example: ['BadRequestJson', 'too-deep'] },
   { name: 'body not an object', path: '/v1/takeoff', json: [1, 2], status: 422, slug: 'wrong-type', schema: true },
-  { name: 'wrong type', path: '/v1/takeoff', json: takeoffWith({ conditions: { weight_lb: '135000' } }), status: 422, slug: 'wrong-type', pointer: '/conditions/weight_lb', schema: true },
+  { name: 'wrong type', path: '/v1/takeoff', json: takeoffWith({ conditions: { weight_lb: '135000' } }), status: 422, slug: 'wrong-type', pointer: '/conditions/weight_lb', schema: true, example: ['UnprocessableJson', 'wrong-type'] },
   { name: 'wrong type in a table', path: '/v1/aircraft', json: aircraftWith((a) => (a.aero_tables.alpha_deg[2] = 'four')), status: 422, slug: 'wrong-type', pointer: '/aero_tables/alpha_deg/2', schema: true },
-  { name: 'missing field', path: '/v1/takeoff', json: takeoffWith({ conditions: { runway_altitude_ft: 2500 } }), status: 422, slug: 'invalid-field', pointer: '/conditions/weight_lb', schema: true },
+  { name: 'missing field', path: '/v1/takeoff', json: takeoffWith({ conditions: { runway_altitude_ft: 2500 } }), status: 422, slug: 'invalid-field', pointer: '/conditions/weight_lb', schema: true, example: ['UnprocessableJson', 'missing-field'] },
   { name: 'missing takeoff rules', path: '/v1/takeoff', json: { ...S, conditions: { weight_lb: 135000 } }, status: 422, slug: 'invalid-field', pointer: '/rules', schema: true },
   { name: 'missing vmcg_kt', path: '/v1/takeoff', json: takeoffWith({ rules: { vmca_kt: 85 } }), status: 422, slug: 'invalid-field', pointer: '/rules/vmcg_kt', schema: true },
   { name: 'missing aircraft', path: '/v1/takeoff', json: { conditions: { weight_lb: 135000 }, rules: { vmcg_kt: 65 } }, status: 422, slug: 'invalid-field', pointer: '/aircraft', schema: true },
   { name: 'aircraft and aircraft_id', path: '/v1/landing', json: { ...S, aircraft: examples.aircraft, conditions: { weight_lb: 135000 } }, status: 422, slug: 'invalid-field', pointer: '/aircraft_id', schema: true },
   { name: 'missing aircraft field', path: '/v1/aircraft', json: aircraftWith((a) => delete a.wing_area_ft2), status: 422, slug: 'invalid-field', pointer: '/wing_area_ft2', schema: true },
   { name: 'out of range: weight', path: '/v1/takeoff', json: takeoffWith({ conditions: { weight_lb: -5 } }), status: 422, slug: 'invalid-field', pointer: '/conditions/weight_lb', schema: true },
-  { name: 'out of range: altitude', path: '/v1/landing', json: { ...S, conditions: { weight_lb: 135000, runway_altitude_ft: 60000 } }, status: 422, slug: 'invalid-field', pointer: '/conditions/runway_altitude_ft', schema: true },
+  { name: 'out of range: altitude', path: '/v1/landing', json: { ...S, conditions: { weight_lb: 135000, runway_altitude_ft: 60000 } }, status: 422, slug: 'invalid-field', pointer: '/conditions/runway_altitude_ft', schema: true, example: ['UnprocessableJson', 'out-of-range'] },
   { name: 'out of range: glide slope', path: '/v1/landing', json: { ...S, conditions: { weight_lb: 135000 }, rules: { glide_slope_deg: 3 } }, status: 422, slug: 'invalid-field', pointer: '/rules/glide_slope_deg', schema: true },
   { name: 'out of range: history interval', path: '/v1/takeoff', json: takeoffWith({ options: { history: 'all', history_interval_s: 500 } }), status: 422, slug: 'invalid-field', pointer: '/options/history_interval_s', schema: true },
   { name: 'out of range: engine count', path: '/v1/aircraft', json: aircraftWith((a) => (a.propulsion.engine_count = 2.5)), status: 422, slug: 'invalid-field', pointer: '/propulsion/engine_count', schema: true },
   { name: 'temperature_F without "day":"temperature"', path: '/v1/takeoff', json: takeoffWith({ conditions: { weight_lb: 135000, atmosphere: { day: 'hot', temperature_F: 100 } } }), status: 422, slug: 'invalid-field', pointer: '/conditions/atmosphere/temperature_F', schema: true },
-  { name: 'table size mismatch', path: '/v1/aircraft', json: aircraftWith((a) => a.aero_tables.lift_coefficient.pop()), status: 422, slug: 'invalid-field', pointer: '/aero_tables/lift_coefficient', schema: false },
+  { name: 'table size mismatch', path: '/v1/aircraft', json: aircraftWith((a) => a.aero_tables.lift_coefficient.pop()), status: 422, slug: 'invalid-field', pointer: '/aero_tables/lift_coefficient', schema: false, example: ['UnprocessableJson', 'table-size'] },
   { name: 'propulsion table size mismatch', path: '/v1/aircraft', json: aircraftWith((a) => a.propulsion.ram_drag_lb.pop()), status: 422, slug: 'invalid-field', pointer: '/propulsion/ram_drag_lb', schema: false },
-  { name: 'non-increasing breakpoints', path: '/v1/aircraft', json: aircraftWith((a) => (a.aero_tables.alpha_deg[3] = 0)), status: 422, slug: 'invalid-field', pointer: '/aero_tables/alpha_deg/3', schema: false },
-  { name: 'unknown enum: day', path: '/v1/takeoff', json: takeoffWith({ conditions: { weight_lb: 135000, atmosphere: { day: 'warm' } } }), status: 422, slug: 'invalid-field', pointer: '/conditions/atmosphere/day', schema: true },
+  { name: 'non-increasing breakpoints', path: '/v1/aircraft', json: aircraftWith((a) => (a.aero_tables.alpha_deg[3] = 0)), status: 422, slug: 'invalid-field', pointer: '/aero_tables/alpha_deg/3', schema: false, example: ['UnprocessableJson', 'breakpoints'] },
+  { name: 'unknown enum: day', path: '/v1/takeoff', json: takeoffWith({ conditions: { weight_lb: 135000, atmosphere: { day: 'warm' } } }), status: 422, slug: 'invalid-field', pointer: '/conditions/atmosphere/day', schema: true, example: ['UnprocessableJson', 'unknown-enum'] },
   { name: 'unknown enum: configuration', path: '/v1/aircraft', json: aircraftWith((a) => (a.configuration = 'tilt_rotor')), status: 422, slug: 'invalid-field', pointer: '/configuration', schema: true },
   { name: 'unknown enum: history', path: '/v1/landing', json: { ...S, conditions: { weight_lb: 135000 }, options: { history: 'some' } }, status: 422, slug: 'invalid-field', pointer: '/options/history', schema: true },
-  { name: 'unknown field', path: '/v1/takeoff', json: takeoffWith({ rules: { vmcg_kt: 65, vmcg: 65 } }), status: 422, slug: 'unknown-field', pointer: '/rules/vmcg', schema: true },
+  { name: 'unknown field', path: '/v1/takeoff', json: takeoffWith({ rules: { vmcg_kt: 65, vmcg: 65 } }), status: 422, slug: 'unknown-field', pointer: '/rules/vmcg', schema: true, example: ['UnprocessableJson', 'unknown-field'] },
   { name: 'unknown top-level field', path: '/v1/performance/matrix', json: { ...S, weights_lb: [135000], takeoff_rules: { vmcg_kt: 65 }, weight_lb: 1 }, status: 422, slug: 'unknown-field', pointer: '/weight_lb', schema: true },
   { name: 'unknown aircraft field', path: '/v1/aircraft', json: { ...examples.aircraft, wingarea_ft2: 1550 }, status: 422, slug: 'unknown-field', pointer: '/wingarea_ft2', schema: true },
-  { name: 'unknown id', path: '/v1/takeoff', json: takeoffWith({ aircraft_id: '0123456789abcdef0123456789abcdef' }), status: 404, slug: 'unknown-aircraft', pointer: '/aircraft_id' },
+  { name: 'unknown id', path: '/v1/takeoff', json: takeoffWith({ aircraft_id: '0123456789abcdef0123456789abcdef' }), status: 404, slug: 'unknown-aircraft', pointer: '/aircraft_id', example: ['UnknownAircraft', 'unknown-aircraft'] },
   { name: 'unknown id in the path', path: '/v1/aircraft/0123456789abcdef0123456789abcdef/landing', json: { conditions: { weight_lb: 135000 } }, status: 404, slug: 'unknown-aircraft' },
   { name: 'unknown id in the path (matrix)', path: '/v1/aircraft/0123456789abcdef0123456789abcdef/matrix', json: { weights_lb: [1], takeoff_rules: { vmcg_kt: 65 } }, status: 404, slug: 'unknown-aircraft' },
   { name: 'path id and a different body id', path: `/v1/aircraft/${SAMPLE}/takeoff`, json: takeoffWith({ aircraft_id: 'another' }), status: 422, slug: 'invalid-field', pointer: '/aircraft_id', schema: false },
   { name: 'path id and an inline aircraft', path: `/v1/aircraft/${SAMPLE}/takeoff`, json: { aircraft: examples.aircraft, conditions: { weight_lb: 135000 }, rules: { vmcg_kt: 65 } }, status: 422, slug: 'invalid-field', pointer: '/aircraft', schema: true },
-  { name: 'a table over its limit', path: '/v1/aircraft', json: aircraftWith((a) => (a.propulsion.airspeed_kt = Array.from({ length: 300 }, (_, i) => i))), status: 413, slug: 'too-large', pointer: '/propulsion/airspeed_kt', schema: true },
-  { name: 'grid too large', path: '/v1/performance/matrix', json: { ...S, weights_lb: Array.from({ length: 500 }, (_, i) => 100000 + 100 * i), runway_altitudes_ft: [0, 1000, 2000, 3000, 4000], takeoff_rules: { vmcg_kt: 65 } }, status: 422, slug: 'grid-too-large', pointer: '/weights_lb', schema: false },
+  { name: 'a table over its limit', path: '/v1/aircraft', json: aircraftWith((a) => (a.propulsion.airspeed_kt = Array.from({ length: 300 }, (_, i) => i))), status: 413, slug: 'too-large', pointer: '/propulsion/airspeed_kt', schema: true, example: ['PayloadTooLarge', 'too-large'] },
+  { name: 'grid too large', path: '/v1/performance/matrix', json: { ...S, weights_lb: Array.from({ length: 500 }, (_, i) => 100000 + 100 * i), runway_altitudes_ft: [0, 1000, 2000, 3000, 4000], takeoff_rules: { vmcg_kt: 65 } }, status: 422, slug: 'grid-too-large', pointer: '/weights_lb', schema: false, example: ['UnprocessableGrid', 'grid-too-large'] },
   { name: 'no rules for the grid', path: '/v1/performance/matrix', json: { ...S, weights_lb: [135000] }, status: 422, slug: 'invalid-field', pointer: '/takeoff_rules', schema: true },
   { name: 'empty grid axis', path: '/v1/performance/matrix', json: { ...S, weights_lb: [], takeoff_rules: { vmcg_kt: 65 } }, status: 422, slug: 'invalid-field', pointer: '/weights_lb', schema: true },
   { name: 'a grid value out of range', path: '/v1/performance/matrix', json: { ...S, weights_lb: [135000], headwinds_kt: [0, 500], takeoff_rules: { vmcg_kt: 65 } }, status: 422, slug: 'invalid-field', pointer: '/headwinds_kt/1', schema: true },
-  { name: 'weight-limit: a weight given', path: '/v1/takeoff/weight-limit', json: { ...examples.takeoffWeightLimit, conditions: { weight_lb: 1 } }, status: 422, slug: 'invalid-field', pointer: '/conditions/weight_lb', schema: true },
+  { name: 'weight-limit: a weight given', path: '/v1/takeoff/weight-limit', json: { ...examples.takeoffWeightLimit, conditions: { weight_lb: 1 } }, status: 422, slug: 'invalid-field', pointer: '/conditions/weight_lb', schema: true, example: ['UnprocessableJson', 'weight-is-found'] },
   { name: 'weight-limit: no runway length', path: '/v1/aircraft/milstol-1973-sample/takeoff/weight-limit', json: { ...examples.takeoffWeightLimit, runway_length_available_ft: undefined, aircraft_id: undefined }, status: 422, slug: 'invalid-field', pointer: '/runway_length_available_ft', schema: true },
   { name: 'weight-limit: an empty range', path: '/v1/landing/weight-limit', json: { ...examples.landingWeightLimit, max_weight_lb: 100000 }, status: 422, slug: 'invalid-field', pointer: '/max_weight_lb', schema: false },
   { name: 'weight-limit: no climb rate for a landing', path: '/v1/aircraft/milstol-1973-sample/landing/weight-limit', json: { ...examples.landingWeightLimit, aircraft_id: undefined, min_climb_rate_fpm: 100 }, status: 422, slug: 'unknown-field', pointer: '/min_climb_rate_fpm', schema: true },
@@ -650,13 +675,13 @@ const errorCases = [
   { name: 'sensitivities: no history', path: '/v1/aircraft/milstol-1973-sample/takeoff/sensitivities', json: { ...examples.conditions, options: { history: 'all' } }, status: 422, slug: 'unknown-field', pointer: '/options', schema: true },
   { name: 'sensitivities: a step of the wrong type', path: '/v1/landing/sensitivities', json: { ...examples.landing, steps: { headwind_kt: '2' } }, status: 422, slug: 'wrong-type', pointer: '/steps/headwind_kt', schema: true },
   { name: 'sensitivities: an unknown step', path: '/v1/aircraft/milstol-1973-sample/landing/sensitivities', json: { conditions: examples.landing.conditions, steps: { altitude_ft: 100 } }, status: 422, slug: 'unknown-field', pointer: '/steps/altitude_ft', schema: true },
-  { name: 'charts: a distance without its rules', path: '/v1/charts', json: { ...examples.charts, landing_rules: undefined }, status: 422, slug: 'invalid-field', pointer: '/landing_distance_available_ft', schema: true },
+  { name: 'charts: a distance without its rules', path: '/v1/charts', json: { ...examples.charts, landing_rules: undefined }, status: 422, slug: 'invalid-field', pointer: '/landing_distance_available_ft', schema: true, example: ['UnprocessableGrid', 'needs-rules'] },
   { name: 'charts: a weight range without a distance', path: '/v1/aircraft/milstol-1973-sample/charts', json: { ...examples.charts, aircraft_id: undefined, runway_length_available_ft: undefined, landing_distance_available_ft: undefined }, status: 422, slug: 'invalid-field', pointer: '/min_weight_lb', schema: true },
   { name: 'charts: a headwind axis', path: '/v1/charts', json: { ...examples.charts, headwinds_kt: [0, 10] }, status: 422, slug: 'unknown-field', pointer: '/headwinds_kt', schema: true },
-  { name: 'charts: weight limits over the case budget', path: '/v1/charts', json: { ...examples.charts, runway_altitudes_ft: Array.from({ length: 40 }, (_, i) => 100 * i) }, status: 422, slug: 'grid-too-large', pointer: '/weights_lb', schema: false },
+  { name: 'charts: weight limits over the case budget', path: '/v1/charts', json: { ...examples.charts, runway_altitudes_ft: Array.from({ length: 40 }, (_, i) => 100 * i) }, status: 422, slug: 'grid-too-large', pointer: '/weights_lb', schema: false, example: ['UnprocessableGrid', 'chart-too-large'] },
   { name: 'charts: an axis over its limit', path: '/v1/charts', json: { ...examples.charts, weights_lb: Array.from({ length: 1001 }, (_, i) => 100000 + i) }, status: 413, slug: 'too-large', pointer: '/weights_lb', schema: true },
   { name: 'charts: the weight-limits table without a distance', path: '/v1/charts?format=csv&table=weight-limits', json: { aircraft_id: SAMPLE, weights_lb: [120000], takeoff_rules: { vmcg_kt: 65 } }, status: 422, slug: 'invalid-field', pointer: '/runway_length_available_ft', schema: false },
-  { name: 'charts: an unknown format', path: '/v1/charts?format=xlsx', json: examples.charts, status: 400, slug: 'invalid-query' },
+  { name: 'charts: an unknown format', path: '/v1/charts?format=xlsx', json: examples.charts, status: 400, slug: 'invalid-query', example: ['BadRequestCharts', 'invalid-query'] },
   { name: 'charts: an unknown table', path: '/v1/aircraft/milstol-1973-sample/charts?format=csv&table=all', json: { ...examples.charts, aircraft_id: undefined }, status: 400, slug: 'invalid-query' },
   { name: 'accuracy: a tolerance with faithful', path: '/v1/takeoff', json: { ...examples.takeoff, accuracy: { tolerance: 1e-8 } }, status: 422, slug: 'invalid-field', pointer: '/accuracy/tolerance', schema: true },
   { name: 'accuracy: a tolerance out of range', path: '/v1/performance/matrix', json: { ...examples.matrix, accuracy: { mode: 'converged', tolerance: 0.01 } }, status: 422, slug: 'invalid-field', pointer: '/accuracy/tolerance', schema: true },
@@ -674,9 +699,9 @@ const errorCases = [
       { name: `malformed JSON (${byId})`, path: `/v1/aircraft/${SAMPLE}${route.slice(3)}`, body: '{', status: 400, slug: 'malformed-json' },
     ];
   }),
-  { name: 'wrong content type (JSON route)', path: '/v1/takeoff', body: JSON.stringify(takeoffWith({})), headers: { 'Content-Type': 'text/plain' }, status: 415, slug: 'unsupported-media-type' },
+  { name: 'wrong content type (JSON route)', path: '/v1/takeoff', body: JSON.stringify(takeoffWith({})), headers: { 'Content-Type': 'text/plain' }, status: 415, slug: 'unsupported-media-type', example: ['UnsupportedMediaType', 'unsupported-media-type'] },
   { name: 'wrong content type (deck route)', path: '/v1/decks', body: examples.deck, headers: { 'Content-Type': 'application/json' }, status: 415, slug: 'unsupported-media-type' },
-  { name: 'deck syntax', path: '/v1/decks', body: '$MAIN NWT=1, WTL=135000., NHF=1, HFL=2500., IATM=9 $\n', headers: { 'Content-Type': 'text/plain' }, status: 422, slug: 'deck-syntax', line: 1 },
+  { name: 'deck syntax', path: '/v1/decks', body: '$MAIN NWT=1, WTL=135000., NHF=1, HFL=2500., IATM=9 $\n', headers: { 'Content-Type': 'text/plain' }, status: 422, slug: 'deck-syntax', line: 1, example: ['UnprocessableDeck', 'deck-syntax'] },
   { name: 'deck physics', path: '/v1/decks', body: examples.deck.replace('WTL=135000.', 'WTL=-5.'), headers: { 'Content-Type': 'text/plain' }, status: 422, slug: 'invalid-field', line: 1, pointer: '/runs/0/weight_lb' },
 ];
 
@@ -690,6 +715,7 @@ describe('errors', () => {
       const r = await main.request('POST', c.path, { json: c.json, body: c.body, headers });
       assertProblem(r, c.status, c.slug, c.pointer);
       if (c.line !== undefined) assert.equal(r.body.line, c.line);
+      if (c.example) assert.deepEqual(r.body, componentExample(...c.example));
     });
   }
 
@@ -703,6 +729,7 @@ describe('errors', () => {
     for (const p of ['/v2/takeoff', '/v1/aircraft/x/y/z', '/v1/takeoff/extra']) {
       const r = await main.request('GET', p);
       assertProblem(r, 404, 'not-found');
+      if (p === '/v2/takeoff') assert.deepEqual(r.body, componentExample('NoSuchRoute', 'not-found'));
     }
     const posted = await main.request('POST', '/v1/nothing', { json: {} });
     assertProblem(posted, 404, 'not-found');
@@ -733,6 +760,7 @@ describe('errors', () => {
       const r = await main.request(method, p, init);
       assertProblem(r, 405, 'method-not-allowed');
       assert.equal(r.headers.get('allow'), allow, `${method} ${p}`);
+      if (method === 'GET' && p === '/v1/takeoff') assert.deepEqual(r.body, componentExample('MethodNotAllowed', 'method-not-allowed'));
     }
   });
 
@@ -869,6 +897,7 @@ describe('limits', () => {
   test('413 body-too-large: 200 kB to a server with --max-body-bytes 100000', async () => {
     const r = await smallBody.request('POST', '/v1/aircraft', { body: big, fresh: true, headers: { 'Content-Type': 'application/json' } });
     assertProblem(r, 413, 'body-too-large');
+    assert.deepEqual(r.body, componentExample('PayloadTooLarge', 'body-too-large'));
   });
 
   test('413 body-too-large: the same, sent chunked', async () => {
@@ -946,6 +975,7 @@ describe('limits', () => {
     assert.equal(done.status, 200, done.text);
     assert.ok(overloaded, 'no 503 while a 2000-case matrix was running on a server with --max-in-flight 1');
     assertProblem(overloaded, 503, 'overloaded');
+    assert.deepEqual(overloaded.body, componentExample('Overloaded', 'overloaded'));
     assert.equal(overloaded.headers.get('retry-after'), '1');
     assert.deepEqual(healthDuringLoad.map((r) => r.status), [200, 200]);
   });
@@ -954,6 +984,18 @@ describe('limits', () => {
 // ------------------------------------------------------------------ coverage
 
 describe('coverage', () => {
+  test('every response example was compared with a live answer', () => {
+    // The answers the test servers cannot be brought to give here.
+    const notLive = new Map([
+      ['#/paths/~1readyz/get/responses/503/content/application~1json/examples/draining', 'only between SIGTERM and the exit'],
+      ['#/components/responses/Refused/content/application~1problem+json/examples/request-timeout', 'takes 10 s of a slow client'],
+    ]);
+    const responseExamples = allExamples().map((e) => e.at).filter((at) => at.includes('/responses/'));
+    assert.ok(responseExamples.length >= 40, `${responseExamples.length} response examples`);
+    assert.deepEqual(responseExamples.filter((at) => !liveExamples.has(at) && !notLive.has(at)), []);
+    assert.deepEqual([...notLive.keys()].filter((at) => !responseExamples.includes(at)), []);
+  });
+
   test('every operation was answered with a 2xx', (t) => {
     // GET / may be a 404 when the binary was built without a web page.
     const answered = (template, method) =>
