@@ -4128,6 +4128,11 @@ components:
       unevaluatedProperties: false
 
     # ------------------------------------------------------------- outputs
+    AtmosphereEcho:
+      description: The atmosphere solved, its day present.
+      allOf:
+        - $ref: '#/components/schemas/Atmosphere'
+      required: [day]
     ConditionsEcho:
       description: The conditions solved, every field present.
       allOf:
@@ -4135,9 +4140,7 @@ components:
         - required: [weight_lb, runway_altitude_ft, headwind_kt, atmosphere]
           properties:
             atmosphere:
-              allOf:
-                - $ref: '#/components/schemas/Atmosphere'
-              required: [day]
+              $ref: '#/components/schemas/AtmosphereEcho'
     TakeoffRulesEcho:
       description: The takeoff rules solved, every field present.
       allOf:
@@ -4261,29 +4264,10 @@ components:
         - type: integer
         - type: integer
         - type: boolean
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-      items: false
+      items:
+        type: number
       minItems: 24
+      maxItems: 24
     TakeoffResult:
       type: object
       description: The balanced-field takeoff (report Table 4-8 summary).
@@ -4620,9 +4604,7 @@ components:
           type: number
           description: VWK (kt).
         atmosphere:
-          allOf:
-            - $ref: '#/components/schemas/Atmosphere'
-          required: [day]
+          $ref: '#/components/schemas/AtmosphereEcho'
         takeoff:
           $ref: '#/components/schemas/TakeoffResult'
         landing:
@@ -4675,9 +4657,7 @@ components:
         - required: [runway_altitude_ft, headwind_kt, atmosphere]
           properties:
             atmosphere:
-              allOf:
-                - $ref: '#/components/schemas/Atmosphere'
-              required: [day]
+              $ref: '#/components/schemas/AtmosphereEcho'
     WeightLimitStatus:
       type: string
       description: |
@@ -4869,32 +4849,38 @@ components:
       allOf:
         - $ref: '#/components/schemas/SensitivitySteps'
         - required: [weight_lb, runway_altitude_ft, temperature_F, headwind_kt]
-    SensitivityScheme:
-      type: string
-      description: |
-        `central`: (f(x+h) - f(x-h)) / 2h. `forward`: looking up from x; second
-        order, (-3f(x) + 4f(x+h) - f(x+2h)) / 2h, from a zero headwind or at the
-        bottom of the valid range (looking down, with a negative step, at its top);
-        first order, (f(x+h) - f(x)) / h, when a discrete change lies between x-h
-        and x. `backward`: first order, (f(x) - f(x-h)) / h, when a discrete change
-        lies between x and x+h.
-      enum: [central, forward, backward]
-    SensitivityValid:
-      type: boolean
-      description: Every run the difference needed gave a solution, and at most one side of a central difference spans a discrete change.
-    SensitivitySpansJump:
-      type: boolean
-      description: The runs within the step differ in a discrete choice (a liftoff or approach speed raise, what sets the liftoff speed, the balance status, a glide slope reset); `note` says which.
-    SensitivityJump:
-      type: number
-      description: 'The distance''s change across the discrete change located, in the direction of increasing variable, beyond what the slope accounts for (ft): f(x+h) - (f(x) + slope h) for one above x, f(x) - (f(x-h) + slope h) for one below; 0 when none was located.'
-    SensitivityNote:
-      type: string
-      description: Why the figure is not valid, or what jump it spans (empty when neither).
+    SensitivityFigure:
+      type: object
+      description: How a sensitivity was differenced and whether it holds, beside its slope and step.
+      required: [scheme, valid, spans_jump, jump_ft, note]
+      properties:
+        scheme:
+          type: string
+          description: |
+            `central`: (f(x+h) - f(x-h)) / 2h. `forward`: looking up from x; second
+            order, (-3f(x) + 4f(x+h) - f(x+2h)) / 2h, from a zero headwind or at the
+            bottom of the valid range (looking down, with a negative step, at its top);
+            first order, (f(x+h) - f(x)) / h, when a discrete change lies between x-h
+            and x. `backward`: first order, (f(x) - f(x-h)) / h, when a discrete change
+            lies between x and x+h.
+          enum: [central, forward, backward]
+        valid:
+          type: boolean
+          description: Every run the difference needed gave a solution, and at most one side of a central difference spans a discrete change.
+        spans_jump:
+          type: boolean
+          description: The runs within the step differ in a discrete choice (a liftoff or approach speed raise, what sets the liftoff speed, the balance status, a glide slope reset); `note` says which.
+        jump_ft:
+          type: number
+          description: 'The distance''s change across the discrete change located, in the direction of increasing variable, beyond what the slope accounts for (ft): f(x+h) - (f(x) + slope h) for one above x, f(x) - (f(x-h) + slope h) for one below; 0 when none was located.'
+        note:
+          type: string
+          description: Why the figure is not valid, or what jump it spans (empty when neither).
     WeightSensitivity:
       type: object
-      additionalProperties: false
-      required: [ft_per_1000_lb, step_lb, scheme, valid, spans_jump, jump_ft, note]
+      allOf:
+        - $ref: '#/components/schemas/SensitivityFigure'
+      required: [ft_per_1000_lb, step_lb]
       properties:
         ft_per_1000_lb:
           type: [number, 'null']
@@ -4902,20 +4888,12 @@ components:
         step_lb:
           type: number
           description: The step (lb); negative when the one-sided difference looks down.
-        scheme:
-          $ref: '#/components/schemas/SensitivityScheme'
-        valid:
-          $ref: '#/components/schemas/SensitivityValid'
-        spans_jump:
-          $ref: '#/components/schemas/SensitivitySpansJump'
-        jump_ft:
-          $ref: '#/components/schemas/SensitivityJump'
-        note:
-          $ref: '#/components/schemas/SensitivityNote'
+      unevaluatedProperties: false
     AltitudeSensitivity:
       type: object
-      additionalProperties: false
-      required: [ft_per_1000_ft, step_ft, scheme, valid, spans_jump, jump_ft, note]
+      allOf:
+        - $ref: '#/components/schemas/SensitivityFigure'
+      required: [ft_per_1000_ft, step_ft]
       properties:
         ft_per_1000_ft:
           type: [number, 'null']
@@ -4923,20 +4901,12 @@ components:
         step_ft:
           type: number
           description: The step (ft); negative when the one-sided difference looks down.
-        scheme:
-          $ref: '#/components/schemas/SensitivityScheme'
-        valid:
-          $ref: '#/components/schemas/SensitivityValid'
-        spans_jump:
-          $ref: '#/components/schemas/SensitivitySpansJump'
-        jump_ft:
-          $ref: '#/components/schemas/SensitivityJump'
-        note:
-          $ref: '#/components/schemas/SensitivityNote'
+      unevaluatedProperties: false
     TemperatureSensitivity:
       type: object
-      additionalProperties: false
-      required: [ft_per_deg_F, step_deg_F, scheme, valid, spans_jump, jump_ft, note]
+      allOf:
+        - $ref: '#/components/schemas/SensitivityFigure'
+      required: [ft_per_deg_F, step_deg_F]
       properties:
         ft_per_deg_F:
           type: [number, 'null']
@@ -4944,20 +4914,12 @@ components:
         step_deg_F:
           type: number
           description: The step (°F); negative when the one-sided difference looks down.
-        scheme:
-          $ref: '#/components/schemas/SensitivityScheme'
-        valid:
-          $ref: '#/components/schemas/SensitivityValid'
-        spans_jump:
-          $ref: '#/components/schemas/SensitivitySpansJump'
-        jump_ft:
-          $ref: '#/components/schemas/SensitivityJump'
-        note:
-          $ref: '#/components/schemas/SensitivityNote'
+      unevaluatedProperties: false
     HeadwindSensitivity:
       type: object
-      additionalProperties: false
-      required: [ft_per_kt, step_kt, scheme, valid, spans_jump, jump_ft, note]
+      allOf:
+        - $ref: '#/components/schemas/SensitivityFigure'
+      required: [ft_per_kt, step_kt]
       properties:
         ft_per_kt:
           type: [number, 'null']
@@ -4965,16 +4927,7 @@ components:
         step_kt:
           type: number
           description: The step (kt); negative when the one-sided difference looks down.
-        scheme:
-          $ref: '#/components/schemas/SensitivityScheme'
-        valid:
-          $ref: '#/components/schemas/SensitivityValid'
-        spans_jump:
-          $ref: '#/components/schemas/SensitivitySpansJump'
-        jump_ft:
-          $ref: '#/components/schemas/SensitivityJump'
-        note:
-          $ref: '#/components/schemas/SensitivityNote'
+      unevaluatedProperties: false
     Sensitivities:
       type: object
       additionalProperties: false
@@ -5118,9 +5071,7 @@ components:
           type: number
           description: HF (ft).
         atmosphere:
-          allOf:
-            - $ref: '#/components/schemas/Atmosphere'
-          required: [day]
+          $ref: '#/components/schemas/AtmosphereEcho'
         points:
           type: array
           description: One per weight, in the request's order.
@@ -5171,54 +5122,50 @@ components:
         mapping:
           takeoff: '#/components/schemas/TakeoffDeckRun'
           landing: '#/components/schemas/LandingDeckRun'
+    DeckRunFields:
+      type: object
+      description: What every run of a deck has.
+      required: [line, aircraft_id, cases]
+      properties:
+        line:
+          type: integer
+          description: The deck line of the namelist MAIN that started the case.
+          minimum: 1
+        aircraft_id:
+          type: string
+          description: The content hash of the aircraft the deck defined for this run; stored, so usable afterwards.
+          pattern: '^[0-9a-f]{32}$'
+        cases:
+          type: array
+          description: Runway altitudes (outer) by weights (inner); each case has the result its run's `kind` names.
+          items:
+            $ref: '#/components/schemas/MatrixCase'
     TakeoffDeckRun:
       type: object
       description: An EXSEQ 5, a takeoff for every case.
-      additionalProperties: false
-      required: [kind, line, aircraft_id, takeoff_rules, cases]
+      allOf:
+        - $ref: '#/components/schemas/DeckRunFields'
+      required: [kind, takeoff_rules]
       properties:
         kind:
           type: string
           const: takeoff
-        line:
-          type: integer
-          description: The deck line of the namelist MAIN that started the case.
-          minimum: 1
-        aircraft_id:
-          type: string
-          description: The content hash of the aircraft the deck defined for this run; stored, so usable afterwards.
-          pattern: '^[0-9a-f]{32}$'
         takeoff_rules:
           $ref: '#/components/schemas/TakeoffRulesEcho'
-        cases:
-          type: array
-          description: Runway altitudes (outer) by weights (inner); each case has `takeoff`.
-          items:
-            $ref: '#/components/schemas/MatrixCase'
+      unevaluatedProperties: false
     LandingDeckRun:
       type: object
       description: An EXSEQ 6, a landing for every case.
-      additionalProperties: false
-      required: [kind, line, aircraft_id, landing_rules, cases]
+      allOf:
+        - $ref: '#/components/schemas/DeckRunFields'
+      required: [kind, landing_rules]
       properties:
         kind:
           type: string
           const: landing
-        line:
-          type: integer
-          description: The deck line of the namelist MAIN that started the case.
-          minimum: 1
-        aircraft_id:
-          type: string
-          description: The content hash of the aircraft the deck defined for this run; stored, so usable afterwards.
-          pattern: '^[0-9a-f]{32}$'
         landing_rules:
           $ref: '#/components/schemas/LandingRulesEcho'
-        cases:
-          type: array
-          description: Runway altitudes (outer) by weights (inner); each case has `landing`.
-          items:
-            $ref: '#/components/schemas/MatrixCase'
+      unevaluatedProperties: false
     DeckResponse:
       type: object
       additionalProperties: false
