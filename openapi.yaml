@@ -2836,7 +2836,7 @@ components:
                 type: urn:milstol:problem:invalid-field
             out-of-range:
               value:
-                detail: '/conditions/runway_altitude_ft: must be <= 40000 ft for a runway'
+                detail: '/conditions/runway_altitude_ft: must be between -5000 and 40000'
                 pointer: /conditions/runway_altitude_ft
                 status: 422
                 title: A field breaks a rule
