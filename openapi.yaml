@@ -3708,6 +3708,21 @@ components:
           minimum: 0
           maximum: 100
           default: 0
+        history_format:
+          type: [string, 'null']
+          description: |
+            `rows`: one array of values per condition or step (`History`).
+            `columns`: one array per variable, with the units (`HistoryColumns`),
+            what a chart takes. Default `rows`.
+          enum: [rows, columns, null]
+          default: rows
+        history_digits:
+          type: [number, 'null']
+          description: Significant digits of each value, 3 to 17; 17 (the default) is every bit of the double, fewer shorten the answer (6 is ample for a chart).
+          minimum: 3
+          maximum: 17
+          multipleOf: 1
+          default: 17
 
     WeightsAxis:
       type: array
@@ -4329,6 +4344,34 @@ components:
           type: array
           items:
             $ref: '#/components/schemas/HistoryRow'
+    HistoryColumns:
+      type: object
+      description: |
+        The same history with `"history_format": "columns"`: one array per
+        variable (`series[i]` holds the values of `columns[i]`, one per
+        condition or step, in order), with each variable's unit.
+      additionalProperties: false
+      required: [columns, units, segments, series]
+      properties:
+        columns:
+          $ref: '#/components/schemas/History/properties/columns'
+        units:
+          type: array
+          description: The unit of each column (`s`, `ft`, `kt`, `ft/min`, `deg`, `deg/s`, `ft/s2`, `lb`; empty for a count, a flag or a coefficient).
+          items:
+            type: string
+          minItems: 24
+          maxItems: 24
+        segments:
+          $ref: '#/components/schemas/History/properties/segments'
+        series:
+          type: array
+          minItems: 24
+          maxItems: 24
+          items:
+            type: array
+            items:
+              type: [number, boolean, 'null']
     HistoryRow:
       type: array
       description: |
@@ -4501,7 +4544,9 @@ components:
           items:
             $ref: '#/components/schemas/Warning'
         history:
-          $ref: '#/components/schemas/History'
+          oneOf:
+            - $ref: '#/components/schemas/History'
+            - $ref: '#/components/schemas/HistoryColumns'
           description: 'Only with `"options":{"history":"conditions"}` or `"all"`. Segments: 1 liftoff alpha, 2 VLO increased to avoid ground contact, 3 R/C available at liftoff one engine out, 4 VLO to VR integration step, 5 conditions after VLO to VR, 6 VR to V1 integration step, 7 conditions after VR to V1, 8 V1 to stop integration step, 9 conditions after V1 to stop, 10 V=0 to V1 integration step, 11 conditions after the ground run to V1.'
     LandingResult:
       type: object
@@ -4637,7 +4682,9 @@ components:
           items:
             $ref: '#/components/schemas/Warning'
         history:
-          $ref: '#/components/schemas/History'
+          oneOf:
+            - $ref: '#/components/schemas/History'
+            - $ref: '#/components/schemas/HistoryColumns'
           description: 'Only with `"options":{"history":"conditions"}` or `"all"`. Segments: 1 touchdown alpha, 2 R/C available at touchdown one engine out, 3 obstacle alpha, 4 R/C available at the obstacle one engine out, 5 obstacle to touchdown, 6 touchdown to nosedown integration step, 7 conditions at nosedown, 8 nosedown to stop integration step, 9 conditions at stop.'
     TakeoffResponse:
       type: object

@@ -8,6 +8,7 @@ add_library(milstol_api
   src/deck.cpp
   src/field_schema.cpp
   src/hashing.cpp
+  src/history_wire.cpp
   src/json_reader.cpp
   src/request_body.cpp
   src/service.cpp

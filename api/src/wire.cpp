@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "field_wire.hpp"
+#include "history_wire.hpp"
 #include "json_reader.hpp"
 #include "milstol/errors.hpp"
 #include "milstol/input_fields.hpp"
@@ -36,6 +37,8 @@ const char* enum_name(Enum value, const std::pair<Enum, const char*> (&names)[N]
 
 constexpr std::pair<HistoryDetail, const char*> history_names[] = {
     {HistoryDetail::none, "none"}, {HistoryDetail::conditions, "conditions"}, {HistoryDetail::all, "all"}};
+constexpr std::pair<HistoryFormat, const char*> history_format_names[] = {{HistoryFormat::rows, "rows"},
+                                                                          {HistoryFormat::columns, "columns"}};
 
 // Runs a core validator and reports its complaint under `pointer`.
 template <typename F>
@@ -186,6 +189,11 @@ HistoryOptions parse_history_options(const json& j, const std::string& pointer) 
   h.interval_s = r.number("history_interval_s", 0.0);
   if (h.interval_s < 0.0 || h.interval_s > 100.0)
     throw invalid_field(r.pointer_of("history_interval_s"), "must be between 0 and 100");
+  h.format = parse_enum(r.string("history_format", "rows", 20), history_format_names, r.pointer_of("history_format"));
+  const double digits = r.number("history_digits", h.digits);
+  if (digits < 3 || digits > 17 || digits != std::floor(digits))
+    throw invalid_field(r.pointer_of("history_digits"), "must be a whole number from 3 to 17");
+  h.digits = static_cast<int>(digits);
   r.finish();
   return h;
 }
@@ -235,7 +243,10 @@ json to_json(const SensitivitySteps& s) {
 }
 
 json to_json(const HistoryOptions& h) {
-  return {{"history", enum_name(h.detail, history_names)}, {"history_interval_s", h.interval_s}};
+  return {{"history", enum_name(h.detail, history_names)},
+          {"history_interval_s", h.interval_s},
+          {"history_format", enum_name(h.format, history_format_names)},
+          {"history_digits", h.digits}};
 }
 
 json to_json(const AircraftDefinition& a) {
@@ -323,36 +334,6 @@ json warnings_json(const std::vector<Warning>& warnings) {
 }
 
 using detail::number;
-
-json history_json(const std::vector<HistoryRow>& rows, const HistoryOptions& options, const json& segment_names) {
-  static const json columns = {"segment", "iteration", "integration_step", "time_s", "distance_ft", "height_ft",
-                               "airspeed_kt", "rate_of_climb_fpm", "theta_deg", "alpha_deg", "gamma_deg",
-                               "theta_dot_dps", "normal_accel_fps2", "tangential_accel_fps2", "cl", "cd",
-                               "lift_lb", "drag_lb", "thrust_lb", "thrust_alpha_deg", "throttle", "altitude_ft",
-                               "flap_deg", "weight_lb"};
-  json out_rows = json::array();
-  double last_kept_s = 0.0;
-  int last_segment = -1;
-  for (const HistoryRow& r : rows) {
-    if (r.integration_step) {
-      if (options.detail != HistoryDetail::all) continue;
-      const bool new_segment = r.segment != last_segment;
-      if (!new_segment && std::abs(r.time_s - last_kept_s) < options.interval_s) continue;
-      last_kept_s = r.time_s;
-      last_segment = r.segment;
-    } else {
-      last_segment = -1;
-    }
-    json row = {r.segment, r.iteration, r.integration_step};
-    for (double v : {r.time_s, r.distance_ft, r.height_ft, r.airspeed_kt, r.rate_of_climb_fpm, r.theta_deg,
-                     r.alpha_deg, r.gamma_deg, r.theta_dot_dps, r.normal_accel_fps2, r.tangential_accel_fps2, r.cl,
-                     r.cd, r.lift_lb, r.drag_lb, r.thrust_lb, r.thrust_alpha_deg, r.throttle, r.altitude_ft,
-                     r.flap_deg, r.weight_lb})
-      row.push_back(number(v));
-    out_rows.push_back(std::move(row));
-  }
-  return {{"columns", columns}, {"segments", segment_names}, {"rows", std::move(out_rows)}};
-}
 
 }  // namespace
 

@@ -1,4 +1,4 @@
-set(api_test_sources wire_test.cpp service_test.cpp concurrency_test.cpp analyses_test.cpp)
+set(api_test_sources wire_test.cpp service_test.cpp concurrency_test.cpp analyses_test.cpp history_wire_test.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/deck_test.cpp)
   list(APPEND api_test_sources deck_test.cpp)
 endif()

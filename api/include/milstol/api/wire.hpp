@@ -37,9 +37,14 @@ json to_json(const TakeoffRules& r);
 json to_json(const LandingRules& r);
 
 enum class HistoryDetail { none, conditions, all };
+// rows: one array of values per condition or step; columns: one array per
+// variable, with the units (smaller, and what a chart takes).
+enum class HistoryFormat { rows, columns };
 struct HistoryOptions {
   HistoryDetail detail = HistoryDetail::none;
   double interval_s = 0.0;  // with `all`: keep a step only this far from the last kept one
+  HistoryFormat format = HistoryFormat::rows;
+  int digits = 17;  // significant digits of each value (17: every bit of the double)
 };
 HistoryOptions parse_history_options(const json& j, const std::string& pointer);
 json to_json(const HistoryOptions& h);
