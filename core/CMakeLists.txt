@@ -10,6 +10,7 @@ add_library(milstol_core
   src/analyses/weight_limit.cpp
   src/atmosphere.cpp
   src/conditions.cpp
+  src/environment.cpp
   src/equations_of_motion.cpp
   src/executive.cpp
   src/flight_state.cpp
@@ -20,7 +21,9 @@ add_library(milstol_core
   src/reference_case.cpp
   src/results.cpp
   src/run_log.cpp
+  src/runway.cpp
   src/stall_speed.cpp
+  src/surface_friction.cpp
   src/tables.cpp
   src/takeoff.cpp
   src/trim.cpp

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "milstol/errors.hpp"
+#include "surface_friction.hpp"
 #include "validation.hpp"
 
 namespace milstol {
@@ -75,6 +76,8 @@ void validate(const AircraftDefinition& d) {
   validate_limits(d.landing_limits, "landing_limits");
   validate_aero_tables(d.aero_tables);
   validate_propulsion(d.propulsion);
+  if (d.surface_friction) detail::validate(*d.surface_friction);
+  if (d.max_crosswind_kt) check::within(*d.max_crosswind_kt, 1.0, 100.0, "max_crosswind_kt");
 }
 
 std::shared_ptr<const Aircraft> Aircraft::build(AircraftDefinition definition) {

@@ -1,18 +1,80 @@
 #include "milstol/conditions.hpp"
+#include "milstol/errors.hpp"
 #include "milstol/solver.hpp"
 
 #include "validation.hpp"
 
 namespace milstol {
 
+namespace {
+
+template <class T>
+void validate_nested(const T& value, const char* prefix) {
+  try {
+    validate(value);
+  } catch (const InvalidInput& e) {
+    throw e.nested_in(prefix);
+  }
+}
+
+void validate_rule_set(RuleSet r) {
+  if (r != RuleSet::milstol_1973 && r != RuleSet::far_25)
+    throw InvalidInput("standard", "must be milstol-1973 or far-25");
+}
+
+// Under far-25 a factor may be more conservative than FAR 25.105(d)(1) and
+// 25.125(f), never less.
+void validate_wind_factors(const WindFactors& f, RuleSet r) {
+  check::within(f.headwind, 0.0, 1.0, "wind_factors/headwind");
+  check::within(f.tailwind, 1.0, 3.0, "wind_factors/tailwind");
+  if (r != RuleSet::far_25) return;
+  if (f.headwind > 0.5) throw InvalidInput("wind_factors/headwind", "must be <= 0.5 under far-25 (FAR 25.105(d)(1))");
+  if (f.tailwind < 1.5) throw InvalidInput("wind_factors/tailwind", "must be >= 1.5 under far-25 (FAR 25.105(d)(1))");
+}
+
+}  // namespace
+
 void validate(const Conditions& c) {
   check::positive(c.weight_lb, "weight_lb");
   if (c.weight_lb > 5.0e6) throw InvalidInput("weight_lb", "must be <= 5000000");
-  check_altitude(c.runway_altitude_ft, c.atmosphere, "runway_altitude_ft");
-  if (c.runway_altitude_ft > 40000.0) throw InvalidInput("runway_altitude_ft", "must be <= 40000 ft for a runway");
+  if (c.field) {
+    validate_nested(*c.field, "field");
+    if (c.runway_altitude_ft != 0.0)
+      throw InvalidInput("runway_altitude_ft", "must be 0 with a field elevation and altimeter setting (give one or the other)");
+  }
+  if (c.temperature) {
+    validate_nested(*c.temperature, "temperature");
+    if (c.atmosphere.day != DayType::standard)
+      throw InvalidInput("atmosphere/day", "must be left standard with a temperature (give one or the other)");
+  }
+  const Conditions n = normalized(c);
+  const char* altitude_field = c.field ? "field" : "runway_altitude_ft";
+  check_altitude(n.runway_altitude_ft, n.atmosphere, altitude_field);
+  if (n.runway_altitude_ft > 40000.0) throw InvalidInput(altitude_field, "must be <= 40000 ft for a runway");
   check::within(c.headwind_kt, -50.0, 100.0, "headwind_kt");
   if (c.atmosphere.day == DayType::user_temperature)
     check::within(c.atmosphere.temperature_F, -100.0, 160.0, "atmosphere/temperature_F");
+  if (c.runway) validate_nested(*c.runway, "runway");
+  if (c.wind) {
+    validate_nested(*c.wind, "wind");
+    if (!c.runway || !c.runway->heading_deg)
+      throw InvalidInput("runway/heading_deg", "is needed to resolve the wind into head and cross components");
+    if (c.headwind_kt != 0.0) throw InvalidInput("headwind_kt", "must be 0 with a wind (give one or the other)");
+  }
+}
+
+Conditions normalized(const Conditions& c) {
+  if (!c.field && !c.temperature) return c;
+  Conditions n = c;
+  if (c.field) {
+    n.runway_altitude_ft = pressure_altitude_ft(*c.field);
+    n.field.reset();
+  }
+  if (c.temperature) {
+    n.atmosphere = {DayType::user_temperature, fahrenheit(*c.temperature)};
+    n.temperature.reset();
+  }
+  return n;
 }
 
 void validate(const TakeoffRules& r) {
@@ -28,6 +90,23 @@ void validate(const TakeoffRules& r) {
   check::within(r.rotation_rate_dps, 0.0, 60.0, "rotation_rate_dps");
   check::within(r.reaction_time_s, 0.0, 60.0, "reaction_time_s");
   check::within(r.braking_delay_s, 0.0, 60.0, "braking_delay_s");
+  validate_rule_set(r.standard);
+  if (r.screen_height_ft) check::within(*r.screen_height_ft, 1.0, 1000.0, "screen_height_ft");
+  if (r.wind_factors) validate_wind_factors(*r.wind_factors, r.standard);
+  if (r.climb_attitude_deg) check::within(*r.climb_attitude_deg, 0.5, 45.0, "climb_attitude_deg");
+  check::within(r.v2_stall_margin, 1.0, 2.0, "v2_stall_margin");
+  const bool civil = r.standard == RuleSet::far_25;
+  if (r.v1.choice != V1Choice::balanced && !civil) throw InvalidInput("v1/choice", "is chosen only under far-25");
+  if (r.v1.choice == V1Choice::given) check::within(r.v1.speed_kt, 1.0, 400.0, "v1/speed_kt");
+  if (r.rotation_speed) {
+    if (!civil) throw InvalidInput("rotation_speed", "is given only under far-25 (milstol-1973 integrates back from VLOF)");
+    if (r.rotation_speed->reference == RotationReference::speed)
+      check::within(r.rotation_speed->value, 1.0, 400.0, "rotation_speed/value");
+    else
+      check::within(r.rotation_speed->value, 0.5, 3.0, "rotation_speed/value");
+    if (r.rotation_speed->reference == RotationReference::vmca && !(r.vmca_kt > 0.0))
+      throw InvalidInput("rotation_speed/reference", "vmca needs vmca_kt > 0");
+  }
 }
 
 void validate(const LandingRules& r) {
@@ -51,12 +130,45 @@ void validate(const LandingRules& r) {
   check::within(r.max_sink_rate_fps, 0.0, 100.0, "max_sink_rate_fps");
   check::within(r.vmcg_kt, 0.0, 400.0, "vmcg_kt");
   check::within(r.vmca_kt, 0.0, 400.0, "vmca_kt");
+  validate_rule_set(r.standard);
+  if (r.wind_factors) validate_wind_factors(*r.wind_factors, r.standard);
+  check::within(r.vref_stall_margin, 1.0, 2.0, "vref_stall_margin");
+  if (r.flare) {
+    if (r.standard != RuleSet::far_25) throw InvalidInput("flare", "is flown only under far-25 (milstol-1973 lands without one)");
+    const Flare& f = *r.flare;
+    check::positive(f.initiation_height_ft, "flare/initiation_height_ft");
+    if (f.initiation_height_ft > r.obstacle_height_ft)
+      throw InvalidInput("flare/initiation_height_ft", "must be <= obstacle_height_ft");
+    if (f.pitch_rate_dps.has_value() == f.load_factor_increment.has_value())
+      throw InvalidInput("flare", "give one of pitch_rate_dps and load_factor_increment");
+    if (f.pitch_rate_dps) check::within(*f.pitch_rate_dps, 0.1, 20.0, "flare/pitch_rate_dps");
+    if (f.load_factor_increment) check::within(*f.load_factor_increment, 0.01, 1.0, "flare/load_factor_increment");
+    check::within(f.touchdown_sink_rate_fps, 0.0, 20.0, "flare/touchdown_sink_rate_fps");
+  }
 }
 
 void validate(const AccuracyOptions& a) {
   if (a.mode != Accuracy::converged) return;
   check::finite(a.tolerance, "tolerance");
   if (a.tolerance < 1e-12 || a.tolerance > 1e-3) throw InvalidInput("tolerance", "must be between 1e-12 and 1e-3");
+}
+
+const char* to_string(RuleSet r) {
+  switch (r) {
+    case RuleSet::milstol_1973: return "milstol-1973";
+    case RuleSet::far_25: return "far-25";
+  }
+  return "unknown";
+}
+
+const char* to_string(V1Choice c) {
+  switch (c) {
+    case V1Choice::balanced: return "balanced";
+    case V1Choice::lowest: return "lowest";
+    case V1Choice::highest: return "highest";
+    case V1Choice::given: return "given";
+  }
+  return "unknown";
 }
 
 }  // namespace milstol

@@ -1,5 +1,7 @@
 #include "flight_state.hpp"
 
+#include <cmath>
+
 #include "milstol/constants.hpp"
 
 namespace milstol::detail {
@@ -19,6 +21,14 @@ Model::Model(const Aircraft& a, const AlphaLimits& limits, double flap, const At
       flap_deg(flap),
       flap_stencil(a.aero_table().flap_stencil(flap)),
       atmosphere(atm) {}
+
+void Model::set_runway(double slope_angle_rad, const Braking& runway_braking) {
+  sloped = slope_angle_rad != 0.0;
+  slope_rad = slope_angle_rad;
+  slope_sin = std::sin(slope_angle_rad);
+  slope_cos = std::cos(slope_angle_rad);
+  braking = runway_braking;
+}
 
 Numerics Numerics::for_accuracy(const AccuracyOptions& accuracy) {
   Numerics n;

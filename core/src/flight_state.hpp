@@ -8,6 +8,7 @@
 #include "milstol/atmosphere.hpp"
 #include "milstol/solver.hpp"
 #include "milstol/tables.hpp"
+#include "surface_friction.hpp"
 
 namespace milstol::detail {
 
@@ -42,8 +43,14 @@ struct Model {
   Stencil flap_stencil;             // LOOK's flap-axis points for DFLP
   AtmosphereSpec atmosphere;        // IATM, TEMF
   Numerics numerics;
+  // The runway (ours): its slope, and the braking coefficient on its surface
+  // (BCOEF on a runway without a surface report).
+  bool sloped = false;
+  double slope_rad = 0, slope_sin = 0, slope_cos = 1;
+  Braking braking;
 
   Model(const Aircraft& a, const AlphaLimits& limits, double flap, const AtmosphereSpec& atm);
+  void set_runway(double slope_angle_rad, const Braking& runway_braking);
 };
 
 // Gill's storage registers, one per integrated variable (GINTG's locals).

@@ -26,8 +26,8 @@ enum class Next { go_on, retry, stop };
 
 class LandingRun : PhaseRun<LandingResult, LandingStatus> {
  public:
-  LandingRun(const Aircraft& aircraft, const Conditions& c, const LandingRules& r, const SolveOptions& o)
-      : PhaseRun(aircraft, aircraft.definition().landing_limits, r.flap_deg, c, o,
+  LandingRun(const Aircraft& aircraft, const RunEnvironment& env, const LandingRules& r, const SolveOptions& o)
+      : PhaseRun(aircraft, aircraft.definition().landing_limits, r.flap_deg, env, o,
                  "a tailwind makes the airspeed negative at the end of the roll; the 1973 equations treat "
                  "it as positive there"),
         rules_(r) {}
@@ -436,7 +436,9 @@ LandingResult solve_landing(const Aircraft& aircraft, const Conditions& conditio
   validate(conditions);
   validate(rules);
   validate(options.accuracy);
-  return LandingRun(aircraft, conditions, rules, options).run();
+  const RunEnvironment env =
+      resolve_environment(aircraft, conditions, rules.standard, rules.wind_factors, rules.braking_friction);
+  return LandingRun(aircraft, env, rules, options).run();
 }
 
 }  // namespace milstol

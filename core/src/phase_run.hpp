@@ -16,14 +16,16 @@ namespace milstol::detail {
 template <typename Result, typename Status>
 class PhaseRun {
  protected:
-  PhaseRun(const Aircraft& aircraft, const AlphaLimits& limits, double flap_deg, const Conditions& c,
+  PhaseRun(const Aircraft& aircraft, const AlphaLimits& limits, double flap_deg, const RunEnvironment& env,
            const SolveOptions& o, const char* tailwind_note)
-      : model_(aircraft, limits, flap_deg, c.atmosphere),
-        s_(start_run(model_, c)),
+      : model_(aircraft, limits, flap_deg, env.conditions.atmosphere),
+        s_(start_run(model_, env)),
         log_(o, out_.warnings, out_.history),
-        runway_ft_(c.runway_altitude_ft) {
+        runway_ft_(env.conditions.runway_altitude_ft) {
     model_.numerics = Numerics::for_accuracy(o.accuracy);
-    if (c.headwind_kt < 0.0) log_.warn("TAILWIND", Severity::warning, tailwind_note);
+    model_.set_runway(env.slope_rad, env.braking);
+    out_.runway = env.report;
+    if (env.headwind_kt < 0.0) log_.warn("TAILWIND", Severity::warning, tailwind_note);
   }
 
   // Ends the run with `status`, or with deadline_exceeded when that is why.

@@ -25,8 +25,8 @@ enum class Next { go_on, retry, stop };
 
 class TakeoffRun : PhaseRun<TakeoffResult, TakeoffStatus> {
  public:
-  TakeoffRun(const Aircraft& aircraft, const Conditions& c, const TakeoffRules& r, const SolveOptions& o)
-      : PhaseRun(aircraft, aircraft.definition().takeoff_limits, r.flap_deg, c, o,
+  TakeoffRun(const Aircraft& aircraft, const RunEnvironment& env, const TakeoffRules& r, const SolveOptions& o)
+      : PhaseRun(aircraft, aircraft.definition().takeoff_limits, r.flap_deg, env, o,
                  "a tailwind makes the airspeed negative at the start of the run; the 1973 equations "
                  "treat it as positive there"),
         rules_(r) {}
@@ -553,7 +553,9 @@ TakeoffResult solve_takeoff(const Aircraft& aircraft, const Conditions& conditio
   validate(conditions);
   validate(rules);
   validate(options.accuracy);
-  return TakeoffRun(aircraft, conditions, rules, options).run();
+  const RunEnvironment env =
+      resolve_environment(aircraft, conditions, rules.standard, rules.wind_factors, rules.braking_friction);
+  return TakeoffRun(aircraft, env, rules, options).run();
 }
 
 }  // namespace milstol

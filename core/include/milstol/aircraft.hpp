@@ -3,6 +3,7 @@
 // report's namelists AERT1 and THT1) and as the solver uses it (Aircraft:
 // validated once, tables built, shared read-only between runs).
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,23 @@ struct PropulsionData {
   bool operator==(const PropulsionData&) const = default;
 };
 
+// FAR 25.109(c)(2)'s anti-skid system types.
+enum class AntiskidSystem { on_off, quasi_modulating, fully_modulating };
+
+// The airplane braking coefficient on reported surfaces, for this aircraft.
+// Absent (or an empty table within it): the defaults of docs/method.md,
+// "Surface". Every coefficient is capped at the dry one.
+struct SurfaceFrictionData {
+  std::optional<double> dry_braking_friction = std::nullopt;  // default: the rules' braking_friction
+  std::vector<double> rcr;                   // runway condition readings, increasing
+  std::vector<double> rcr_braking_friction;  // the coefficient at each (linear between, held beyond)
+  std::vector<double> rcam_braking_friction;  // 5 values, runway condition codes 1 to 5 (6 is dry)
+  double max_tire_pressure_psi = 200.0;       // FAR 25.109(c)(1)
+  AntiskidSystem antiskid = AntiskidSystem::fully_modulating;  // FAR 25.109(c)(2)
+  std::optional<double> antiskid_efficiency = std::nullopt;   // a demonstrated one instead
+  bool operator==(const SurfaceFrictionData&) const = default;
+};
+
 struct AircraftDefinition {
   std::string name;
   Configuration configuration = Configuration::externally_blown_flap;
@@ -76,6 +94,9 @@ struct AircraftDefinition {
   AlphaLimits landing_limits;
   AeroTableData aero_tables;
   PropulsionData propulsion;
+  // Beyond the 1973 decks; absent, nothing changes.
+  std::optional<SurfaceFrictionData> surface_friction = std::nullopt;
+  std::optional<double> max_crosswind_kt = std::nullopt;  // demonstrated crosswind (FAR 25.237)
   bool operator==(const AircraftDefinition&) const = default;
 };
 

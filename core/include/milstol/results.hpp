@@ -1,8 +1,11 @@
 #pragma once
 // What a run returns: summary figures, structured warnings, a status, and
 // (when asked) every printed condition and integration step.
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "milstol/runway.hpp"
 
 namespace milstol {
 
@@ -24,6 +27,28 @@ struct HistoryRow {
   double lift_lb = 0, thrust_lb = 0, time_s = 0, distance_ft = 0, height_ft = 0;
   double gamma_deg = 0, alpha_deg = 0, theta_dot_dps = 0, tangential_accel_fps2 = 0;
   double cd = 0, drag_lb = 0, thrust_alpha_deg = 0, throttle = 0;
+};
+
+// What the runway and environment inputs came to (present when any was
+// given, or a rule set other than milstol-1973).
+struct RunwayReport {
+  double pressure_altitude_ft = 0;   // of the runway, as the run used it
+  double temperature_F = 0;          // at the runway
+  double slope_percent = 0;
+  std::optional<WindComponents> wind = std::nullopt;  // the reported wind's components, unfactored
+  double headwind_used_kt = 0;       // along the runway after the rule set's wind factors
+  bool headwind_is_true = false;     // true knots (from a wind) or equivalent knots (headwind_kt)
+  std::optional<double> crosswind_limit_kt = std::nullopt;  // the aircraft's
+  // The larger of the steady and gust crosswinds against the limit.
+  std::optional<bool> crosswind_within_limit = std::nullopt;
+  std::string braking_source;        // rules, explicit, rcam N, rcr N, dry, wet (FAR 25.109(c))
+  double braking_friction = 0;       // the constant; with the wet curve, its dry cap
+  bool wet_braking_curve = false;    // FAR 25.109(c): the coefficient falls with ground speed
+  double tire_pressure_psi = 0, antiskid_efficiency = 0;  // with the wet curve
+  bool wet = false;                  // not dry, for the rules
+  std::optional<double> takeoff_run_available_ft = std::nullopt, takeoff_distance_available_ft = std::nullopt,
+                        accelerate_stop_distance_available_ft = std::nullopt,
+                        landing_distance_available_ft = std::nullopt;
 };
 
 enum class TakeoffStatus {
@@ -65,6 +90,7 @@ struct TakeoffResult {
   int stall_iterations = 0;
   std::vector<Warning> warnings;
   std::vector<HistoryRow> history;
+  std::optional<RunwayReport> runway = std::nullopt;
 };
 
 struct LandingResult {
@@ -84,6 +110,7 @@ struct LandingResult {
   int stall_iterations = 0;
   std::vector<Warning> warnings;
   std::vector<HistoryRow> history;
+  std::optional<RunwayReport> runway = std::nullopt;
 };
 
 const char* to_string(TakeoffStatus status);

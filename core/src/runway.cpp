@@ -1,0 +1,128 @@
+#include "milstol/runway.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "milstol/errors.hpp"
+#include "validation.hpp"
+
+namespace milstol {
+namespace {
+
+// The 1962 US Standard Atmosphere's troposphere, as an altimeter is built
+// on it: T0 / L in feet (288.15 K / 0.0019812 K/ft) and R L / g0.
+constexpr double troposphere_scale_ft = 145442.156;
+constexpr double pressure_exponent = 0.190263;
+constexpr double standard_pressure_hPa = 1013.25;
+constexpr double hPa_per_inHg = 33.8638866667;
+
+constexpr double max_declared_distance_ft = 50000.0;
+
+void validate_distance(const std::optional<double>& d, const char* field) {
+  if (!d) return;
+  check::positive(*d, field);
+  if (*d > max_declared_distance_ft) throw InvalidInput(field, "must be <= 50000 ft");
+}
+
+void validate(const DeclaredDistances& d) {
+  validate_distance(d.takeoff_run_available_ft, "distances/takeoff_run_available_ft");
+  validate_distance(d.landing_distance_available_ft, "distances/landing_distance_available_ft");
+  check::within(d.clearway_ft, 0.0, max_declared_distance_ft, "distances/clearway_ft");
+  check::within(d.stopway_ft, 0.0, max_declared_distance_ft, "distances/stopway_ft");
+  if ((d.clearway_ft > 0.0 || d.stopway_ft > 0.0) && !d.takeoff_run_available_ft)
+    throw InvalidInput(d.clearway_ft > 0.0 ? "distances/clearway_ft" : "distances/stopway_ft",
+                       "needs takeoff_run_available_ft (a clearway or stopway lies beyond the runway's end)");
+  if (d.takeoff_run_available_ft && d.clearway_ft > 0.5 * *d.takeoff_run_available_ft)
+    throw InvalidInput("distances/clearway_ft",
+                       "must be <= half the takeoff run available (ICAO Annex 14, 3.5.1)");
+}
+
+void validate(const Surface& s) {
+  if (s.rcr && (*s.rcr < 1 || *s.rcr > 26))
+    throw InvalidInput("surface/rcr", "must be a runway condition reading from 1 to 26");
+  if (s.rcam && *s.rcam == 0)
+    throw InvalidInput("surface/rcam", "0 is nil braking action: no takeoff or landing is permitted");
+  if (s.rcam && (*s.rcam < 0 || *s.rcam > 6))
+    throw InvalidInput("surface/rcam", "must be a runway condition code from 1 to 6");
+  if (s.braking_friction) check::within(*s.braking_friction, 0.0, 1.0, "surface/braking_friction");
+}
+
+}  // namespace
+
+std::optional<double> DeclaredDistances::takeoff_distance_available_ft() const {
+  if (!takeoff_run_available_ft) return std::nullopt;
+  return *takeoff_run_available_ft + clearway_ft;
+}
+
+std::optional<double> DeclaredDistances::accelerate_stop_distance_available_ft() const {
+  if (!takeoff_run_available_ft) return std::nullopt;
+  return *takeoff_run_available_ft + stopway_ft;
+}
+
+WindComponents wind_components(const Wind& wind, double runway_heading_deg) {
+  // The angle between where the wind comes from and where the runway points,
+  // reduced to (-180, 180]; a right angle gives an exact zero headwind.
+  double angle_deg = std::remainder(wind.from_deg - runway_heading_deg, 360.0);
+  auto components = [&](double speed_kt, double& along, double& across) {
+    if (std::abs(angle_deg) == 90.0) {
+      along = 0.0;
+      across = angle_deg > 0 ? speed_kt : -speed_kt;
+      return;
+    }
+    const double a = angle_deg * std::numbers::pi / 180.0;  // exact, not the listing's RTOD
+    along = speed_kt * std::cos(a);
+    across = speed_kt * std::sin(a);
+  };
+  WindComponents out;
+  components(wind.speed_kt, out.headwind_kt, out.crosswind_kt);
+  components(wind.gust_kt.value_or(wind.speed_kt), out.gust_headwind_kt, out.gust_crosswind_kt);
+  return out;
+}
+
+double pressure_altitude_ft(const FieldPressure& field) {
+  const double qnh_hPa = field.unit == PressureUnit::hPa ? field.altimeter_setting
+                                                          : field.altimeter_setting * hPa_per_inHg;
+  // The altimeter reads h = H (1 - (p / QNH)^n); the pressure altitude is
+  // H (1 - (p / p0)^n). Eliminating the field pressure p:
+  //   Hp = h (QNH/p0)^n + H (1 - (QNH/p0)^n).
+  const double ratio = std::pow(qnh_hPa / standard_pressure_hPa, pressure_exponent);
+  return field.elevation_ft * ratio + troposphere_scale_ft * (1.0 - ratio);
+}
+
+double fahrenheit(const Temperature& t) {
+  return t.unit == TemperatureUnit::F ? t.value : t.value * 1.8 + 32.0;
+}
+
+void validate(const Runway& r) {
+  if (r.heading_deg) check::within(*r.heading_deg, 0.0, 360.0, "heading_deg");
+  check::within(r.slope_percent, -5.0, 5.0, "slope_percent");
+  validate(r.distances);
+  if (r.surface) validate(*r.surface);
+}
+
+void validate(const Wind& w) {
+  check::within(w.from_deg, 0.0, 360.0, "from_deg");
+  check::within(w.speed_kt, 0.0, 100.0, "speed_kt");
+  if (w.gust_kt) {
+    check::within(*w.gust_kt, 0.0, 150.0, "gust_kt");
+    if (*w.gust_kt < w.speed_kt) throw InvalidInput("gust_kt", "must be >= speed_kt (the gust is the peak speed)");
+  }
+}
+
+void validate(const FieldPressure& f) {
+  check::within(f.elevation_ft, -1500.0, 40000.0, "elevation_ft");
+  if (f.unit == PressureUnit::inHg)
+    check::within(f.altimeter_setting, 25.0, 32.5, "altimeter_setting");
+  else
+    check::within(f.altimeter_setting, 846.0, 1100.0, "altimeter_setting");
+}
+
+void validate(const Temperature& t) {
+  if (t.unit == TemperatureUnit::F)
+    check::within(t.value, -100.0, 160.0, "value");
+  else
+    check::within(t.value, -73.0, 71.0, "value");
+}
+
+}  // namespace milstol
