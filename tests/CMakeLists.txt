@@ -20,6 +20,7 @@ add_executable(core_tests
   core/converged_test.cpp
   core/analyses_test.cpp
   core/runway_inputs_test.cpp
+  core/slope_test.cpp
 )
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(core_tests PRIVATE milstol_test_support GTest::gtest_main)

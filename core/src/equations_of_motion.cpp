@@ -18,6 +18,12 @@ constexpr double alpha_perturbation_rad = 0.0034906584;
 constexpr double throttle_perturbation = -0.02;
 constexpr int max_trim_evaluations = 33;
 
+// The modes that describe the aircraft on the runway or integrated along it;
+// the steady-flight trims (3, 4, 6) are in the horizon's frame.
+bool in_runway_frame(EomMode mode) {
+  return mode == EomMode::ground || mode == EomMode::given_alpha_gamma || mode == EomMode::solve_alpha_tangential;
+}
+
 struct Residuals {
   double normal_g;      // ACN
   double tangential_g;  // ACT
@@ -40,11 +46,19 @@ Residuals evaluate(const Model& m, FlightState& s, EomMode mode, double target_g
     sin_gamma = std::sin(s.gamma_rad);
   }
   const double cos_gamma = std::cos(s.gamma_rad);
-  s.excess_lift_lb = s.lift_lb + s.gross_thrust_lb * sin_th - s.weight_lb * cos_gamma;
+  // On a sloped runway the integrated segments and the liftoff trim are
+  // written in the runway's frame (x along it, z normal to it): the weight's
+  // components take the path's angle to the horizon, gamma + slope.
+  double weight_sin = sin_gamma, weight_cos = cos_gamma;
+  if (m.sloped && in_runway_frame(mode)) {
+    weight_sin = sin_gamma * m.slope_cos + cos_gamma * m.slope_sin;
+    weight_cos = cos_gamma * m.slope_cos - sin_gamma * m.slope_sin;
+  }
+  s.excess_lift_lb = s.lift_lb + s.gross_thrust_lb * sin_th - s.weight_lb * weight_cos;
   s.an_fps2 = s.excess_lift_lb * g_per_weight;
   const double friction =
       (mode == EomMode::ground && s.excess_lift_lb < 0.0) ? s.friction * s.excess_lift_lb : 0.0;
-  s.at_fps2 = (along_path + friction - s.weight_lb * sin_gamma) * g_per_weight;
+  s.at_fps2 = (along_path + friction - s.weight_lb * weight_sin) * g_per_weight;
   s.ax_fps2 = s.at_fps2 * cos_gamma - s.an_fps2 * sin_gamma;
   s.az_fps2 = s.an_fps2 * cos_gamma + s.at_fps2 * sin_gamma;
   return {s.an_fps2 / constants::gravity_fps2 - target_gn, s.at_fps2 / constants::gravity_fps2 - target_gt};

@@ -234,8 +234,15 @@ Next LandingRun::air_distance() {
          "THETA IS LT. ZERO - CONFIGURATION LANDS NOSEWHEEL FIRST - RETURN");
     return Next::stop;
   }
-  air_time_s_ = rules_.obstacle_height_ft / (approach_fps_ * std::sin(std::abs(s_.gamma_rad)));
-  air_distance_ft_ = air_time_s_ * approach_fps_ * std::cos(s_.gamma_rad);
+  // On a sloped runway the glide closes on the surface at gamma - slope.
+  const double to_runway_rad = model_.sloped ? s_.gamma_rad - model_.slope_rad : s_.gamma_rad;
+  if (to_runway_rad >= 0.0) {
+    fail(LandingStatus::gamma_not_negative, "GAMMA_NOT_NEGATIVE",
+         "the glide is not steeper than the downhill runway: it never reaches the surface");
+    return Next::stop;
+  }
+  air_time_s_ = rules_.obstacle_height_ft / (approach_fps_ * std::sin(std::abs(to_runway_rad)));
+  air_distance_ft_ = air_time_s_ * approach_fps_ * std::cos(to_runway_rad);
   s_.time_s = air_time_s_;
   s_.xe_ft = air_distance_ft_;
   s_.ze_ft = 0.0;
@@ -254,6 +261,15 @@ Next LandingRun::touchdown_to_nosedown() {
   s_.time_s = 0.0;
   s_.throttle = 0.0;
   s_.xe_ft = s_.ze_ft = 0.0;
+  if (model_.sloped) {  // into the runway's frame: path and attitude measured from its surface
+    s_.gamma_rad -= model_.slope_rad;
+    s_.theta_rad -= model_.slope_rad;
+    if (s_.theta_rad < -0.001) {
+      fail(LandingStatus::nosewheel_first, "NOSEWHEEL_FIRST",
+           "on this uphill runway the touchdown attitude is below the surface's: it lands nosewheel first");
+      return Next::stop;
+    }
+  }
   s_.xe_dot = approach_fps_ * std::cos(s_.gamma_rad);
   s_.ze_dot = 0.0;
   s_.gamma_rad = 0.0;
