@@ -26,6 +26,7 @@ add_library(milstol_core
   src/surface_friction.cpp
   src/tables.cpp
   src/takeoff.cpp
+  src/takeoff_segments.cpp
   src/trim.cpp
 )
 add_library(milstol::core ALIAS milstol_core)

@@ -44,20 +44,27 @@ Vec rates(const Model& m, FlightState& s, const Vec& y, double t) {
   s.ze_dot = y[3];
   s.theta_rad = y[4];
   s.time_s = t;
-  evaluate_at_state(m, s, EomMode::ground);
+  // Airborne (the climb to the screen, the flare) nothing touches the ground.
+  evaluate_at_state(m, s, s.integrate == Integrate::with_height ? EomMode::given_alpha_gamma : EomMode::ground);
   const bool height = s.integrate == Integrate::with_height;
   const bool attitude = s.integrate != Integrate::speed_distance;
   return {s.xe_dot - s.headwind_fps, s.ax_fps2, height ? s.ze_dot : 0.0, height ? s.az_fps2 : 0.0,
           attitude ? s.pitch_rate_rps : 0.0};
 }
 
-double event_value(const Event& e, const FlightState& s, const Vec& y) {
+double event_value(const Model& m, FlightState& s, const Event& e, const Vec& y, double t) {
   switch (e.kind) {
     case Event::Kind::none: return 1.0;
     case Event::Kind::airspeed_falls_to: return std::hypot(y[1], y[3]) - e.speed_fps;
     case Event::Kind::airspeed_rises_to: return e.speed_fps - std::hypot(y[1], y[3]);
     case Event::Kind::attitude_falls_to_zero: return y[4] - ((y[1] == 0.0) ? 0.0 : std::atan(y[3] / y[1]));
     case Event::Kind::ground_speed_falls_to_zero: return y[1] - s.headwind_fps;
+    case Event::Kind::normal_load_vanishes:
+      rates(m, s, y, t);
+      return -s.excess_lift_lb;
+    case Event::Kind::height_rises_to: return e.value - y[2];
+    case Event::Kind::height_falls_to_zero: return y[2];
+    case Event::Kind::sink_rate_falls_to: return -y[3] - e.value;
   }
   return 1.0;
 }
@@ -122,7 +129,7 @@ double locate(const Model& m, FlightState& s, const Event& e, const Vec& y, cons
     double tau = (a * gb - b * ga) / (gb - ga);
     if (!(std::min(a, b) < tau && tau < std::max(a, b))) tau = 0.5 * (a + b);
     const Vec y_tau = dormand_prince(m, s, y, k1, t, tau, false).y;
-    const double g = event_value(e, s, y_tau);
+    const double g = event_value(m, s, e, y_tau, t + tau);
     if (g <= 0.0) {
       b = tau;
       gb = g;
@@ -143,6 +150,10 @@ double locate(const Model& m, FlightState& s, const Event& e, const Vec& y, cons
 
 }  // namespace
 
+double event_value_at(const Model& m, FlightState& s, const Event& e) {
+  return event_value(m, s, e, state_of(s), s.time_s);
+}
+
 Advance advance_adaptive(const Model& m, FlightState& s, const Event& event, double time_limit_s,
                          StepObserver& observer) {
   const double direction = s.step_s < 0.0 ? -1.0 : 1.0;
@@ -150,7 +161,7 @@ Advance advance_adaptive(const Model& m, FlightState& s, const Event& event, dou
   double t = s.time_s;
   Vec y = state_of(s);
   Vec k1 = rates(m, s, y, t);
-  double g = event_value(event, s, y);
+  double g = event_value(m, s, event, y, t);
   if (event.kind != Event::Kind::none && g <= 0.0) return Advance::event;  // already there
   for (;;) {
     const double proposed = h;
@@ -166,7 +177,7 @@ Advance advance_adaptive(const Model& m, FlightState& s, const Event& event, dou
       }
       continue;
     }
-    const double g_end = event_value(event, s, trial.y);
+    const double g_end = event_value(m, s, event, trial.y, t + h);
     if (event.kind != Event::Kind::none && g_end <= 0.0 && g > 0.0) {
       Vec y_event = trial.y;
       const double tau = locate(m, s, event, y, k1, t, h, g, g_end, y_event);

@@ -17,10 +17,19 @@ struct Event {
     airspeed_rises_to,       // the ground run to V1
     attitude_falls_to_zero,  // alpha down to the wing incidence (theta = 0 on the ground)
     ground_speed_falls_to_zero,  // a stop
+    normal_load_vanishes,    // liftoff: lift and thrust carry the weight's normal component
+    height_rises_to,         // the screen height (ze, above the runway)
+    height_falls_to_zero,    // touchdown
+    sink_rate_falls_to,      // the flare: -ze_dot down to `value`
   };
   Kind kind = Kind::none;
   double speed_fps = 0;
+  double value = 0;  // ft (heights), ft/s (sink rate)
 };
+
+// The event's function at the state s holds (positive before the event);
+// the liftoff's needs the forces, which it evaluates there.
+double event_value_at(const Model& m, FlightState& s, const Event& e);
 
 enum class Advance { event, time_limit, step_limit, non_finite };
 

@@ -56,8 +56,10 @@ Residuals evaluate(const Model& m, FlightState& s, EomMode mode, double target_g
   }
   s.excess_lift_lb = s.lift_lb + s.gross_thrust_lb * sin_th - s.weight_lb * weight_cos;
   s.an_fps2 = s.excess_lift_lb * g_per_weight;
+  double coefficient = s.friction;
+  if (s.wet_braking) coefficient = m.braking.at((s.xe_dot - s.headwind_fps) * constants::knots_per_fps);
   const double friction =
-      (mode == EomMode::ground && s.excess_lift_lb < 0.0) ? s.friction * s.excess_lift_lb : 0.0;
+      (mode == EomMode::ground && s.excess_lift_lb < 0.0) ? coefficient * s.excess_lift_lb : 0.0;
   s.at_fps2 = (along_path + friction - s.weight_lb * weight_sin) * g_per_weight;
   s.ax_fps2 = s.at_fps2 * cos_gamma - s.an_fps2 * sin_gamma;
   s.az_fps2 = s.an_fps2 * cos_gamma + s.at_fps2 * sin_gamma;

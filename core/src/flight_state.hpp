@@ -112,6 +112,7 @@ struct FlightState {
   bool reverse_on = false;     // IREV
   bool dumpers_on = false;     // ISP
   int engine_mode = 1;         // NENG: 0 all engines, 1 reversing, 2 one engine out
+  bool wet_braking = false;    // ours: the braking coefficient follows Model::braking's wet curve
   // static locals of the listing
   bool clmax_first_call_done = false;  // AERO1's II
   GillRegisters gill;

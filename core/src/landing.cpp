@@ -356,13 +356,16 @@ Next LandingRun::nosedown_to_stop() {
 template <typename Passed>
 void LandingRun::switch_rollout_aids(Passed passed) {
   if (passed(rules_.dumper_delay_s)) s_.dumpers_on = true;
-  if (passed(rules_.brake_delay_s)) s_.friction = rules_.braking_friction;
+  if (passed(rules_.brake_delay_s)) {
+    s_.friction = model_.braking.coefficient;  // BCOEF, or the surface's
+    s_.wet_braking = model_.braking.wet_curve;
+  }
   if (passed(rules_.reverse_delay_s)) s_.reverse_on = true;
   if (s_.dumpers_on && !dumpers_reported_) {
     dumpers_reported_ = true;
     log_.warn("LIFT_DUMPERS_DEPLOYED", Severity::info, "LIFT DUMPERS DEPLOYED");
   }
-  if (s_.friction == rules_.braking_friction && !brakes_reported_) {
+  if (s_.friction == model_.braking.coefficient && !brakes_reported_) {
     brakes_reported_ = true;
     log_.warn("BRAKES_ON", Severity::info, "BRAKES ON");
   }

@@ -73,6 +73,61 @@ class PhaseRun {
            "segment " + std::to_string(segment) + " produced a speed or distance that is not a finite number");
     return a;
   }
+  // Our segments (not the listing's): integrate forward from the current
+  // state until `event` or the time `time_limit_s`, whichever comes first.
+  // Faithful: Gill's method at s_.step_s, a last step shortened to land on
+  // the time limit, the event found by linear interpolation of the
+  // integrated variables between the two steps around it (as the listing
+  // finds its events). Converged: the adaptive integrator. On `event` and
+  // `time_limit` the state is there with its forces evaluated; otherwise the
+  // run has failed (step cap, deadline, a state that is not finite).
+  Advance integrate_until(const Event& event, double time_limit_s, int segment) {
+    if (converged()) return advance(event, time_limit_s, segment);
+    const EomMode mode = s_.integrate == Integrate::with_height ? EomMode::given_alpha_gamma : EomMode::ground;
+    const double nominal_s = s_.step_s;
+    const double direction = nominal_s < 0.0 ? -1.0 : 1.0;
+    double g = event_value_at(model_, s_, event);
+    evaluate_at_state(model_, s_, mode);
+    if (event.kind != Event::Kind::none && g <= 0.0) return Advance::event;
+    for (;;) {
+      const double remaining_s = (time_limit_s - s_.time_s) * direction;
+      if (remaining_s <= 0.0) return Advance::time_limit;
+      const bool to_limit = remaining_s <= std::abs(nominal_s) * (1.0 + 1e-9);
+      if (to_limit && remaining_s != std::abs(nominal_s)) {
+        s_.step_s = remaining_s * direction;
+        s_.gill_pass = 1;  // Gill's registers hold for one step size only
+      }
+      const FlightState before = s_;
+      if (!step(mode, segment)) {
+        s_.step_s = nominal_s;
+        return Advance::step_limit;
+      }
+      const double g_end = event_value_at(model_, s_, event);
+      if (event.kind != Event::Kind::none && g_end <= 0.0) {
+        const double f = g / (g - g_end);
+        s_.time_s = before.time_s + f * (s_.time_s - before.time_s);
+        s_.xe_ft = before.xe_ft + f * (s_.xe_ft - before.xe_ft);
+        s_.xe_dot = before.xe_dot + f * (s_.xe_dot - before.xe_dot);
+        s_.ze_ft = before.ze_ft + f * (s_.ze_ft - before.ze_ft);
+        s_.ze_dot = before.ze_dot + f * (s_.ze_dot - before.ze_dot);
+        s_.theta_rad = before.theta_rad + f * (s_.theta_rad - before.theta_rad);
+        evaluate_at_state(model_, s_, mode);
+        log_.row(model_, s_, segment);
+        s_.step_s = nominal_s;
+        s_.gill_pass = 1;
+        return Advance::event;
+      }
+      g = g_end;
+      if (to_limit) {
+        s_.time_s = time_limit_s;
+        evaluate_at_state(model_, s_, mode);
+        s_.step_s = nominal_s;
+        s_.gill_pass = 1;
+        return Advance::time_limit;
+      }
+    }
+  }
+
   // The time limit that never comes, in the direction of the current step.
   double no_time_limit() const {
     return s_.step_s < 0.0 ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();

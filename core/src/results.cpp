@@ -38,4 +38,13 @@ const char* to_string(Severity severity) {
   return "unknown";
 }
 
+const char* to_string(V1Bound bound) {
+  switch (bound) {
+    case V1Bound::none: return "none";
+    case V1Bound::vmcg: return "vmcg";
+    case V1Bound::vr: return "vr";
+  }
+  return "unknown";
+}
+
 }  // namespace milstol

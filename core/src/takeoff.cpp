@@ -4,8 +4,8 @@
 
 #include "equations_of_motion.hpp"
 #include "milstol/constants.hpp"
-#include "phase_run.hpp"
 #include "stall_speed.hpp"
+#include "takeoff_segments.hpp"
 
 namespace milstol {
 namespace {
@@ -23,13 +23,10 @@ constexpr double ground_run_step_s = 1.0;     // V = 0 to V1
 
 enum class Next { go_on, retry, stop };
 
-class TakeoffRun : PhaseRun<TakeoffResult, TakeoffStatus> {
+class TakeoffRun : TakeoffSegments {
  public:
   TakeoffRun(const Aircraft& aircraft, const RunEnvironment& env, const TakeoffRules& r, const SolveOptions& o)
-      : PhaseRun(aircraft, aircraft.definition().takeoff_limits, r.flap_deg, env, o,
-                 "a tailwind makes the airspeed negative at the start of the run; the 1973 equations "
-                 "treat it as positive there"),
-        rules_(r) {}
+      : TakeoffSegments(aircraft, env, r, o) {}
 
   TakeoffResult run();
 
@@ -53,7 +50,8 @@ class TakeoffRun : PhaseRun<TakeoffResult, TakeoffStatus> {
   Next stopped_after_abort();
   void idle_after_reaction() { s_.throttle = 0.0; }
   void brake_after_delay() {
-    s_.friction = rules_.braking_friction;
+    s_.friction = model_.braking.coefficient;  // BCOEF, or the surface's
+    s_.wet_braking = model_.braking.wet_curve;
     s_.reverse_on = true;
     s_.engine_mode = 2;
     s_.dumpers_on = true;
@@ -68,7 +66,8 @@ class TakeoffRun : PhaseRun<TakeoffResult, TakeoffStatus> {
     return out_;
   }
 
-  const TakeoffRules& rules_;
+  void screen_paths();
+
   double vmca_fps_ = 0, vmcg_fps_ = 0, v1_fps_ = 0, vlof_fps_ = 0, vr_fps_ = 0;
   double liftoff_alpha_rad_ = 0;  // ALFLO
   int raises_ = 0;                // IVSC
@@ -114,6 +113,7 @@ Next TakeoffRun::liftoff_alpha() {
     s_.dumpers_on = false;
     s_.reverse_on = false;
     s_.friction = rules_.rolling_friction;
+    s_.wet_braking = false;
     s_.time_s = s_.xe_ft = s_.ze_ft = 0.0;
     s_.pitch_rate_rps = 0.0;
     at_runway();
@@ -446,6 +446,7 @@ Next TakeoffRun::ground_run_to_v1() {
   s_.engines_operating += 1.0;
   s_.engine_mode = 0;
   s_.friction = rules_.rolling_friction;
+  s_.wet_braking = false;
   s_.dumpers_on = false;
   s_.reverse_on = false;
   s_.xe_dot = s_.headwind_fps;
@@ -543,7 +544,32 @@ TakeoffResult TakeoffRun::run() {
   }
   if (ground_run_to_v1() == Next::stop) return stopped();
   summarize();
+  if (rules_.screen_height_ft) screen_paths();
   return out_;
+}
+
+// Ours, when a screen height is asked for: past the 1973 liftoff with the
+// engine out, and the all-engines takeoff through the 1973 VR, to the screen.
+void TakeoffRun::screen_paths() {
+  const double screen_ft = *rules_.screen_height_ft;
+  TakeoffPath engine_out;
+  engine_out.v1_kt = out_.v1_kt;
+  engine_out.vr_kt = out_.vr_kt;
+  set_engines(Engines::one_out);
+  at_runway();
+  s_.throttle = 1.0;
+  s_.reverse_on = s_.dumpers_on = s_.wet_braking = false;
+  s_.friction = rules_.rolling_friction;
+  s_.xe_ft = out_.continued_distance_ft;
+  s_.time_s = out_.continued_time_s;
+  s_.xe_dot = vlof_fps_;
+  s_.ze_ft = s_.ze_dot = 0.0;
+  s_.theta_rad = liftoff_alpha_rad_ - model_.wing_incidence_rad;
+  climb_path(screen_ft, false, engine_out);
+  out_.engine_out_path = engine_out;
+  TakeoffPath all_engines;
+  all_engines_path(vr_fps_, screen_ft, all_engines);
+  out_.all_engines_path = all_engines;
 }
 
 }  // namespace

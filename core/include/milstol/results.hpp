@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "milstol/rule_set.hpp"
 #include "milstol/runway.hpp"
 
 namespace milstol {
@@ -51,6 +52,89 @@ struct RunwayReport {
                         landing_distance_available_ft = std::nullopt;
 };
 
+// A point of the takeoff path past liftoff.
+struct ScreenPoint {
+  double height_ft = 0;               // above the runway surface
+  double distance_ft = 0;             // from brake release, along the runway
+  double time_s = 0;                  // from brake release
+  double airspeed_kt = 0;             // true airspeed (V2 achieved, at the screen)
+  double climb_gradient_percent = 0;  // the flight path's, in the air mass, above the horizon
+};
+
+// One takeoff from brake release past liftoff to the screen height, engine
+// out from V1 or with all engines (docs/method.md, "Past liftoff").
+struct TakeoffPath {
+  bool engine_out = true;
+  bool reached_screen = false;  // false: the climb did not reach the screen (a warning says why)
+  double v1_kt = 0;             // the engine failure speed (0 with all engines)
+  double vr_kt = 0;
+  double liftoff_speed_kt = 0, liftoff_distance_ft = 0, liftoff_time_s = 0;
+  double climb_attitude_deg = 0;  // the attitude the pitch law holds, above the horizon
+  ScreenPoint screen;             // at the screen height
+  // With a screen below 35 ft (far-25 on a wet runway): the 35 ft point,
+  // where FAR 25.107 reads V2.
+  std::optional<ScreenPoint> at_35_ft = std::nullopt;
+};
+
+// A required distance against its declared one.
+struct DistanceCheck {
+  double required_ft = 0;
+  double available_ft = 0;
+  bool fits = false;  // required <= available
+};
+
+// Where the far-25 V1 came to rest: inside its bounds, or at one of them.
+enum class V1Bound { none, vmcg, vr };
+
+// The engine failure speeds at which the takeoff fits the declared
+// distances: ASD <= ASDA, TOD <= TODA and TOR <= TORA all hold.
+struct V1Range {
+  bool exists = false;
+  double lowest_kt = 0, highest_kt = 0;
+  std::string lowest_set_by;   // "vmcg", "takeoff_distance", "takeoff_run"
+  std::string highest_set_by;  // "vr", "accelerate_stop"
+};
+
+struct ClimbGradientCheck {
+  double speed_kt = 0;  // V2
+  double gradient_percent = 0, required_percent = 0;
+  bool meets = false;
+};
+
+struct SpeedMarginCheck {
+  double speed_kt = 0;                  // V2, or VREF
+  double reference_stall_speed_kt = 0;  // VSR: the power-off 1 g stall speed (FAR 25.103)
+  double stall_margin = 0;              // 1.13 (V2), 1.23 (VREF)
+  double vmc_kt = 0, vmc_margin = 0;    // VMCA and 1.10 (V2)
+  double minimum_kt = 0;
+  bool meets_stall_margin = false, meets_vmc_margin = false;
+};
+
+// FAR 25.109, 25.111, 25.113, 25.121 at the chosen V1 (docs/method.md, "far-25").
+struct Far25Takeoff {
+  V1Choice v1_choice = V1Choice::balanced;
+  double v1_kt = 0;
+  V1Bound v1_bound = V1Bound::none;
+  double balanced_v1_kt = 0, balanced_field_length_ft = 0;
+  V1Bound balanced_v1_bound = V1Bound::none;
+  double screen_height_ft = 0;
+  bool reverse_thrust_credited = false;
+  double v1_credit_ft = 0;  // 2 s at V1, in each accelerate-stop distance
+  double accelerate_stop_engine_out_ft = 0, accelerate_stop_all_engines_ft = 0, accelerate_stop_distance_ft = 0;
+  double stop_engine_out_ft = 0, stop_all_engines_ft = 0;  // V1 to rest
+  double takeoff_distance_engine_out_ft = 0;
+  double takeoff_distance_all_engines_ft = 0;  // 1.15 x the all-engines distance
+  double takeoff_distance_ft = 0;
+  double takeoff_run_engine_out_ft = 0, takeoff_run_all_engines_ft = 0, takeoff_run_ft = 0;  // = TOD without a clearway
+  std::optional<V1Range> v1_range = std::nullopt;  // with declared distances
+  // Against TORA, TODA and ASDA, when declared.
+  std::optional<DistanceCheck> takeoff_run = std::nullopt, takeoff_distance = std::nullopt,
+                               accelerate_stop = std::nullopt;
+  bool fits_declared_distances = false;
+  ClimbGradientCheck second_segment;  // FAR 25.121(b)
+  SpeedMarginCheck v2;                // FAR 25.107(b), (c)
+};
+
 enum class TakeoffStatus {
   balanced,                   // continued and aborted within 2 ft
   balanced_at_vmcg,           // aborted <= continued at V1 = VMCG: balanced by definition
@@ -91,6 +175,10 @@ struct TakeoffResult {
   std::vector<Warning> warnings;
   std::vector<HistoryRow> history;
   std::optional<RunwayReport> runway = std::nullopt;
+  // Past liftoff to the screen height: engine out at V1, and all engines.
+  std::optional<TakeoffPath> engine_out_path = std::nullopt;
+  std::optional<TakeoffPath> all_engines_path = std::nullopt;
+  std::optional<Far25Takeoff> far25 = std::nullopt;
 };
 
 struct LandingResult {
@@ -116,5 +204,6 @@ struct LandingResult {
 const char* to_string(TakeoffStatus status);
 const char* to_string(LandingStatus status);
 const char* to_string(Severity severity);
+const char* to_string(V1Bound bound);
 
 }  // namespace milstol
