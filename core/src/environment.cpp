@@ -12,6 +12,13 @@ WindFactors default_wind_factors(RuleSet rules) {
   return rules == RuleSet::far_25 ? WindFactors{0.5, 1.5} : WindFactors{1.0, 1.0};
 }
 
+RunEnvironment dry_runway(const RunEnvironment& env) {
+  RunEnvironment dry = env;
+  dry.braking = Braking{env.dry_braking};
+  dry.wet = false;
+  return dry;
+}
+
 RunEnvironment resolve_environment(const Aircraft& aircraft, const Conditions& conditions, RuleSet rules,
                                    const std::optional<WindFactors>& factors, double rules_braking_friction) {
   RunEnvironment env;
@@ -20,6 +27,7 @@ RunEnvironment resolve_environment(const Aircraft& aircraft, const Conditions& c
   const std::optional<Surface> surface = c.runway ? c.runway->surface : std::nullopt;
   const SurfaceBraking braking = surface_braking(aircraft.definition(), surface, rules_braking_friction);
   env.braking = braking.braking;
+  env.dry_braking = braking.dry_coefficient;
   env.wet = braking.wet;
 
   const WindFactors f = factors.value_or(default_wind_factors(rules));

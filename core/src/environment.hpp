@@ -20,12 +20,16 @@ struct RunEnvironment {
   bool headwind_is_true = false;
   double slope_rad = 0.0;  // atan(slope / 100); 0 on a level runway
   Braking braking;         // the braking coefficient on the reported surface
+  double dry_braking = 0;  // the same runway's, dry
   bool wet = false;        // the runway is not dry, for the rules
   std::optional<RunwayReport> report;  // present when any runway input or a rule set was given
 };
 
 RunEnvironment resolve_environment(const Aircraft& aircraft, const Conditions& conditions, RuleSet rules,
                                    const std::optional<WindFactors>& factors, double rules_braking_friction);
+
+// The same runway reported dry: its braking and the rules that follow.
+RunEnvironment dry_runway(const RunEnvironment& env);
 
 // The factors a rule set applies unless told otherwise.
 WindFactors default_wind_factors(RuleSet rules);

@@ -12,6 +12,7 @@ const char* to_string(TakeoffStatus status) {
     case TakeoffStatus::trim_failed: return "trim_failed";
     case TakeoffStatus::integration_limit: return "integration_limit";
     case TakeoffStatus::deadline_exceeded: return "deadline_exceeded";
+    case TakeoffStatus::screen_not_reached: return "screen_not_reached";
   }
   return "unknown";
 }

@@ -19,6 +19,12 @@ class RunLog {
   void warn(const char* code, Severity severity, std::string message) {
     warnings_.push_back(Warning{code, severity, std::move(message)});
   }
+  // Once per run for a code (a search that meets the same case many times).
+  void warn_once(const char* code, Severity severity, std::string message) {
+    for (const Warning& w : warnings_)
+      if (w.code == code) return;
+    warn(code, severity, std::move(message));
+  }
   void row(const Model& m, const FlightState& s, int segment, bool integration_step = false);
   void set_iteration(int iteration) { iteration_ = iteration; }
   size_t row_count() const { return history_.size(); }

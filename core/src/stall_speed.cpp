@@ -72,4 +72,12 @@ StallSpeed engine_out_stall_speed(const Model& m, FlightState& s, const StallIte
   return out;
 }
 
+double reference_stall_speed_fps(const Model& m, FlightState s) {
+  s.airspeed_fps = 0.0;  // AERO1's first call: power off
+  s.engine_mode = 0;
+  s.clmax_first_call_done = false;
+  evaluate_clmax(m, s);
+  return s.stall_speed_fps;
+}
+
 }  // namespace milstol::detail

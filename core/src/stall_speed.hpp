@@ -21,4 +21,9 @@ struct StallIterationRules {
 // s.stall_speed_fps set, as the listing does; the caller restores the engines.
 StallSpeed engine_out_stall_speed(const Model& m, FlightState& s, const StallIterationRules& rules);
 
+// Ours: FAR 25.103's reference stall speed VSR, the 1 g stall with zero
+// thrust (CLmax at a thrust coefficient of 0, no engine-out increment), at
+// the state's altitude and weight.
+double reference_stall_speed_fps(const Model& m, FlightState s);
+
 }  // namespace milstol::detail

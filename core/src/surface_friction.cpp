@@ -82,11 +82,12 @@ double Braking::at(double ground_speed_kt) const {
 SurfaceBraking surface_braking(const AircraftDefinition& aircraft, const std::optional<Surface>& surface,
                                double rules_braking_friction) {
   SurfaceBraking out;
-  out.braking.coefficient = rules_braking_friction;
+  out.braking.coefficient = out.dry_coefficient = rules_braking_friction;
   out.source = "rules";
   if (!surface) return out;
   const SurfaceFrictionData* data = aircraft.surface_friction ? &*aircraft.surface_friction : nullptr;
   const double dry = data && data->dry_braking_friction ? *data->dry_braking_friction : rules_braking_friction;
+  out.dry_coefficient = dry;
   const Surface& s = *surface;
   if (s.condition) out.wet = *s.condition == SurfaceCondition::wet;
   else if (s.rcam) out.wet = *s.rcam < 6;

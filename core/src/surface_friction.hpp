@@ -24,6 +24,7 @@ struct Braking {
 
 struct SurfaceBraking {
   Braking braking;
+  double dry_coefficient = 0.0;  // the same runway dry (FAR 25.109(b)(1) compares with it)
   bool wet = false;    // not dry, for the rules
   std::string source;  // "rules", "explicit", "rcam 3", "rcr 12", "dry", "wet (FAR 25.109(c))"
 };

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "equations_of_motion.hpp"
+#include "far25_takeoff.hpp"
 #include "milstol/constants.hpp"
 #include "stall_speed.hpp"
 #include "takeoff_segments.hpp"
@@ -36,7 +37,6 @@ class TakeoffRun : TakeoffSegments {
     equations_of_motion(model_, s_, EomMode::ground);
     log_.row(model_, s_, segment);
   }
-  void at_runway() { set_altitude(model_, s_, runway_ft_ + model_.quarter_chord_height_ft); }
 
   void set_liftoff_speed();
   Next liftoff_alpha();
@@ -581,6 +581,7 @@ TakeoffResult solve_takeoff(const Aircraft& aircraft, const Conditions& conditio
   validate(options.accuracy);
   const RunEnvironment env =
       resolve_environment(aircraft, conditions, rules.standard, rules.wind_factors, rules.braking_friction);
+  if (rules.standard == RuleSet::far_25) return solve_far25_takeoff(aircraft, env, rules, options);
   return TakeoffRun(aircraft, env, rules, options).run();
 }
 

@@ -42,7 +42,7 @@ void TakeoffSegments::set_engines(Engines engines) {
 
 void TakeoffSegments::start_from_rest(Engines engines) {
   set_engines(engines);
-  set_altitude(model_, s_, runway_ft_ + model_.quarter_chord_height_ft);
+  at_runway();
   s_.time_s = s_.xe_ft = s_.ze_ft = 0.0;
   s_.theta_rad = 0.0;
   s_.throttle = 1.0;
@@ -133,20 +133,26 @@ double TakeoffSegments::climb_attitude_rad() {
   if (rules_.climb_attitude_deg) {
     attitude_rad = *rules_.climb_attitude_deg * radians_per_degree - model_.slope_rad;
   } else {
-    FlightState steady = s_;
-    steady.airspeed_fps = std::hypot(s_.xe_dot, s_.ze_dot);
-    steady.alpha_rad = model_.wing_incidence_rad + s_.theta_rad;
-    steady.gamma_rad = 0.0;
-    steady.gn = 1.0;
-    steady.gt = 0.0;
-    steady.qs_lb = half_rho_s(model_, steady) * steady.airspeed_fps * steady.airspeed_fps;
-    equations_of_motion(model_, steady, EomMode::solve_alpha_gamma);
+    const FlightState steady = steady_climb(std::hypot(s_.xe_dot, s_.ze_dot));
     const double horizon_rad = steady.alpha_rad - model_.wing_incidence_rad + steady.gamma_rad;
     const bool usable = !steady.trim_singular && std::isfinite(horizon_rad);
     attitude_rad = usable ? horizon_rad - model_.slope_rad : s_.theta_rad;
     attitude_rad = std::min(attitude_rad, highest_rad);
   }
   return std::max(attitude_rad, s_.theta_rad);
+}
+
+FlightState TakeoffSegments::steady_climb(double airspeed_fps) const {
+  FlightState steady = s_;
+  steady.airspeed_fps = airspeed_fps;
+  steady.alpha_rad = model_.wing_incidence_rad + s_.theta_rad;
+  steady.gamma_rad = 0.0;
+  steady.gn = 1.0;
+  steady.gt = 0.0;
+  steady.reverse_on = steady.dumpers_on = false;
+  steady.qs_lb = half_rho_s(model_, steady) * airspeed_fps * airspeed_fps;
+  equations_of_motion(model_, steady, EomMode::solve_alpha_gamma);
+  return steady;
 }
 
 ScreenPoint TakeoffSegments::point_here() const {
@@ -187,7 +193,7 @@ bool TakeoffSegments::climb_to(const std::vector<double>& heights_ft, double att
         s_.pitch_rate_rps = 0.0;
       }
       if (s_.ze_ft < sink_back_ft || s_.time_s - liftoff_s > max_climb_s) {
-        log_.warn("SCREEN_NOT_REACHED", Severity::warning,
+        log_.warn_once("SCREEN_NOT_REACHED", Severity::warning,
                   "the climb did not reach " + format_fixed(height_ft, 1) + " FT (" +
                       (s_.ze_ft < sink_back_ft ? "it sank back to the runway" : "not within 120 s") + ")");
         return false;

@@ -35,6 +35,7 @@ class TakeoffSegments : protected PhaseRun<TakeoffResult, TakeoffStatus> {
   TakeoffSegments(const Aircraft& aircraft, const RunEnvironment& env, const TakeoffRules& rules,
                   const SolveOptions& options);
 
+  void at_runway() { set_altitude(model_, s_, runway_ft_ + model_.quarter_chord_height_ft); }
   void set_engines(Engines engines);
   // At rest at the start of the runway with the brakes released: full
   // thrust, rolling friction, zero attitude.
@@ -51,6 +52,10 @@ class TakeoffSegments : protected PhaseRun<TakeoffResult, TakeoffStatus> {
   // with the current engines; never below the current attitude, nor above
   // the one that puts alpha at its maximum on the runway's path.
   double climb_attitude_rad();
+  // The steady climb (a_n = a_t = 0, AEQFM mode 3) at `airspeed_fps` with
+  // the state's engines and throttle, in the air at the runway's altitude:
+  // a copy of the state, trimmed (check its trim_singular).
+  FlightState steady_climb(double airspeed_fps) const;
   // From liftoff: the rotation rate up to `attitude_rad`, then held, to
   // each height in turn (ascending); one crossing per height.
   bool climb_to(const std::vector<double>& heights_ft, double attitude_rad, std::vector<ScreenPoint>& crossings);

@@ -126,11 +126,23 @@ struct Far25Takeoff {
   double takeoff_distance_all_engines_ft = 0;  // 1.15 x the all-engines distance
   double takeoff_distance_ft = 0;
   double takeoff_run_engine_out_ft = 0, takeoff_run_all_engines_ft = 0, takeoff_run_ft = 0;  // = TOD without a clearway
+  // On a wet runway: the dry runway's takeoff distance (at its own V1), a
+  // floor of this one (FAR 25.113(b)(1)); the stops above are at least the
+  // dry runway's at the same V1 (25.109(b)(1)).
+  std::optional<double> dry_runway_takeoff_distance_ft = std::nullopt;
   std::optional<V1Range> v1_range = std::nullopt;  // with declared distances
   // Against TORA, TODA and ASDA, when declared.
   std::optional<DistanceCheck> takeoff_run = std::nullopt, takeoff_distance = std::nullopt,
                                accelerate_stop = std::nullopt;
   bool fits_declared_distances = false;
+  // The V1 at which the largest excess over TORA, TODA and ASDA is least,
+  // with the three excesses there (all <= 0: the takeoff fits): what the
+  // weight limit steps on and names as binding.
+  struct DeclaredFit {
+    double v1_kt = 0;
+    double takeoff_run_excess_ft = 0, takeoff_distance_excess_ft = 0, accelerate_stop_excess_ft = 0;
+  };
+  std::optional<DeclaredFit> declared_fit = std::nullopt;
   ClimbGradientCheck second_segment;  // FAR 25.121(b)
   SpeedMarginCheck v2;                // FAR 25.107(b), (c)
 };
@@ -144,6 +156,7 @@ enum class TakeoffStatus {
   trim_failed,                // a trim could not be solved (singular derivatives)
   integration_limit,          // a segment did not reach its end within the step cap
   deadline_exceeded,          // the caller's compute deadline passed
+  screen_not_reached,         // far-25: the engine-out climb does not reach the screen height
 };
 
 enum class LandingStatus {

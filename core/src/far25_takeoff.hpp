@@ -1,0 +1,11 @@
+#pragma once
+// The far-25 takeoff (docs/method.md, "far-25: the takeoff").
+#include "environment.hpp"
+#include "milstol/solver.hpp"
+
+namespace milstol::detail {
+
+TakeoffResult solve_far25_takeoff(const Aircraft& aircraft, const RunEnvironment& env, const TakeoffRules& rules,
+                                  const SolveOptions& options);
+
+}  // namespace milstol::detail
