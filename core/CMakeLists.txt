@@ -13,6 +13,7 @@ add_library(milstol_core
   src/environment.cpp
   src/equations_of_motion.cpp
   src/executive.cpp
+  src/far25_landing.cpp
   src/far25_takeoff.cpp
   src/flight_state.cpp
   src/integration.cpp

@@ -65,6 +65,7 @@ double event_value(const Model& m, FlightState& s, const Event& e, const Vec& y,
     case Event::Kind::height_rises_to: return e.value - y[2];
     case Event::Kind::height_falls_to_zero: return y[2];
     case Event::Kind::sink_rate_falls_to: return -y[3] - e.value;
+    case Event::Kind::flare_ends: return std::min(y[2], -y[3] - e.value);
   }
   return 1.0;
 }

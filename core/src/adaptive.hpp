@@ -20,7 +20,8 @@ struct Event {
     normal_load_vanishes,    // liftoff: lift and thrust carry the weight's normal component
     height_rises_to,         // the screen height (ze, above the runway)
     height_falls_to_zero,    // touchdown
-    sink_rate_falls_to,      // the flare: -ze_dot down to `value`
+    sink_rate_falls_to,      // -ze_dot down to `value`
+    flare_ends,              // the sink rate down to `value`, or touchdown, whichever first
   };
   Kind kind = Kind::none;
   double speed_fps = 0;

@@ -294,31 +294,6 @@ Next LandingRun::nosedown_to_stop() {
   return stopped_on_runway();
 }
 
-// Dumpers, brakes and reverse thrust, each once its delay from touchdown has
-// passed (`passed(delay_s)`), reported the first time.
-template <typename Passed>
-void LandingRun::switch_rollout_aids(Passed passed) {
-  if (passed(rules_.dumper_delay_s)) s_.dumpers_on = true;
-  if (passed(rules_.brake_delay_s)) {
-    s_.friction = model_.braking.coefficient;  // BCOEF, or the surface's
-    s_.wet_braking = model_.braking.wet_curve;
-  }
-  if (passed(rules_.reverse_delay_s)) s_.reverse_on = true;
-  if (s_.dumpers_on && !dumpers_reported_) {
-    dumpers_reported_ = true;
-    log_.warn("LIFT_DUMPERS_DEPLOYED", Severity::info, "LIFT DUMPERS DEPLOYED");
-  }
-  if (s_.friction == model_.braking.coefficient && !brakes_reported_) {
-    brakes_reported_ = true;
-    log_.warn("BRAKES_ON", Severity::info, "BRAKES ON");
-  }
-  if (s_.reverse_on && !reverse_reported_) {
-    reverse_reported_ = true;
-    s_.engine_mode = 1;
-    log_.warn("REVERSE_THRUST_ON", Severity::info, "REVERSE THRUST ON");
-  }
-}
-
 // The same roll with each aid switched at its exact time (segment time
 // delay - nosedown time), the stop found by root finding.
 Next LandingRun::converged_nosedown_to_stop() {
@@ -375,6 +350,7 @@ void LandingRun::summarize() {
 }
 
 LandingResult LandingRun::run() {
+  if (far25_) vsr0_fps_ = reference_stall_speed_fps(model_, s_);
   approach_speed();
   for (;;) {
     if (touchdown() == Next::stop) return stopped();
@@ -383,6 +359,12 @@ LandingResult LandingRun::run() {
     const Next next = obstacle();
     if (next == Next::stop) return stopped();
     if (next == Next::go_on) break;
+  }
+  if (far25_) {
+    if (far25_air() == Next::stop) return stopped();
+    if (far25_rollout() == Next::stop) return stopped();
+    far25_summary();
+    return out_;
   }
   if (air_distance() == Next::stop) return stopped();
   if (touchdown_to_nosedown() == Next::stop) return stopped();
@@ -400,6 +382,7 @@ LandingResult solve_landing(const Aircraft& aircraft, const Conditions& conditio
   validate(options.accuracy);
   const detail::RunEnvironment env =
       detail::resolve_environment(aircraft, conditions, rules.standard, rules.wind_factors, rules.braking_friction);
+  if (rules.standard == RuleSet::far_25) return detail::solve_far25_landing(aircraft, env, rules, options);
   return detail::LandingRun(aircraft, env, rules, options).run();
 }
 

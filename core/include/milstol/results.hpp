@@ -147,6 +147,24 @@ struct Far25Takeoff {
   SpeedMarginCheck v2;                // FAR 25.107(b), (c)
 };
 
+// The far-25 landing: 14 CFR 25.125 from the screen height, with the
+// operating factors of 14 CFR 121.195(b) and (d) (docs/method.md, "far-25:
+// the landing").
+struct Far25Landing {
+  double screen_height_ft = 0;
+  bool flare = false;
+  double glide_distance_ft = 0;                  // screen to the flare, or to touchdown
+  double flare_distance_ft = 0, flare_time_s = 0;  // the flare's initiation to touchdown
+  double touchdown_airspeed_kt = 0, touchdown_sink_rate_fps = 0;
+  double landing_distance_ft = 0;      // screen to rest, on the reported surface
+  double dry_landing_distance_ft = 0;  // the same runway dry (the landing distance itself when dry)
+  double operating_factor = 0;         // 1 / 0.6, and 1.15 more when wet
+  double required_landing_distance_ft = 0;  // dry_landing_distance_ft x operating_factor
+  bool reverse_thrust_credited = false;
+  std::optional<DistanceCheck> landing_distance_available = std::nullopt;  // required against LDA
+  SpeedMarginCheck vref;  // the approach speed against 1.23 VSR0 and VMCL (given as vmca_kt)
+};
+
 enum class TakeoffStatus {
   balanced,                   // continued and aborted within 2 ft
   balanced_at_vmcg,           // aborted <= continued at V1 = VMCG: balanced by definition
@@ -212,6 +230,7 @@ struct LandingResult {
   std::vector<Warning> warnings;
   std::vector<HistoryRow> history;
   std::optional<RunwayReport> runway = std::nullopt;
+  std::optional<Far25Landing> far25 = std::nullopt;
 };
 
 const char* to_string(TakeoffStatus status);
