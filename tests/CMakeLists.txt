@@ -25,6 +25,7 @@ add_executable(core_tests
   core/surface_test.cpp
   core/far25_takeoff_test.cpp
   core/far25_landing_test.cpp
+  core/runway_analyses_test.cpp
 )
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(core_tests PRIVATE milstol_test_support GTest::gtest_main)

@@ -29,6 +29,9 @@ constexpr double wet_screen_ft = 15.0;           // 25.113(b)(2)
 constexpr double vr_vmca_margin = 1.05;          // 25.107(e)(1)(ii)
 constexpr double v2_vmca_margin = 1.10;          // 25.107(b)(2)
 constexpr int max_v1_evaluations = 40;
+// The V1 searches close to this (or to the converged mode's balance
+// tolerance, when tighter): the weight limit fits declared distances to 1 ft.
+constexpr double v1_search_tolerance_ft = 0.1;
 constexpr double infinite_ft = std::numeric_limits<double>::infinity();
 
 // 25.121(b)(1): the second segment's minimum gradient by engine count.
@@ -72,6 +75,7 @@ class Far25TakeoffRun : TakeoffSegments {
  private:
   bool set_speeds();
   bool trial(double v1_fps, Trial& t);
+  double v1_tolerance_ft() const { return std::min(model_.numerics.balance_tolerance_ft, v1_search_tolerance_ft); }
   bool stop_from(const FlightState& at_v1, Engines engines, bool reverse, double& distance_ft, double& time_s);
   // A trial's figures that the searches step on (each increasing with V1).
   double tod(const Trial& t) const {
@@ -231,7 +235,7 @@ double Far25TakeoffRun::v1_root(F&& f, V1Bound& bound) {
   }
   bound = V1Bound::none;
   const SpeedRoot root = increasing_root([&](double v1) { return failed_trial_ ? 0.0 : f(at(v1)); }, vmcg_fps_,
-                                         f_lo, vr_fps_, f_hi, model_.numerics.balance_tolerance_ft,
+                                         f_lo, vr_fps_, f_hi, v1_tolerance_ft(),
                                          max_v1_evaluations);
   return root.speed_fps;
 }
@@ -245,8 +249,8 @@ void Far25TakeoffRun::v1_range() {
   const double low = v1_root([&](const Trial& t) { return -continued_excess(t); }, low_bound);
   const double high = v1_root([&](const Trial& t) { return stop_excess(t); }, high_bound);
   if (failed_trial_) return;
-  const bool low_ok = continued_excess(at(low)) <= model_.numerics.balance_tolerance_ft;
-  const bool high_ok = stop_excess(at(high)) <= model_.numerics.balance_tolerance_ft;
+  const bool low_ok = continued_excess(at(low)) <= v1_tolerance_ft();
+  const bool high_ok = stop_excess(at(high)) <= v1_tolerance_ft();
   range.lowest_kt = low * knots_per_fps;
   range.highest_kt = high * knots_per_fps;
   range.lowest_set_by = low_bound == V1Bound::vmcg ? "vmcg"
@@ -351,7 +355,13 @@ void Far25TakeoffRun::report(const Trial& t, double v1_fps, V1Bound bound) {
     far_.takeoff_run = DistanceCheck{tor(t), *tora_, tor(t) <= *tora_};
     far_.takeoff_distance = DistanceCheck{tod(t), *toda_, tod(t) <= *toda_};
     far_.accelerate_stop = DistanceCheck{t.asd(), *asda_, t.asd() <= *asda_};
-    far_.fits_declared_distances = far_.takeoff_run->fits && far_.takeoff_distance->fits && far_.accelerate_stop->fits;
+    far_.fits_declared_distances = far_.v1_range && far_.v1_range->exists;
+    const bool chosen_fits = far_.takeoff_run->fits && far_.takeoff_distance->fits && far_.accelerate_stop->fits;
+    if (far_.fits_declared_distances && !chosen_fits)
+      log_.warn("V1_OUTSIDE_RANGE", Severity::warning,
+                "the takeoff fits the declared distances for V1 from " + format_fixed(far_.v1_range->lowest_kt, 2) +
+                    " to " + format_fixed(far_.v1_range->highest_kt, 2) + " KTS, not at the " +
+                    to_string(rules_.v1.choice) + " V1 of " + format_fixed(far_.v1_kt, 2) + " KTS");
   }
   second_segment_and_v2(t);
 

@@ -93,7 +93,7 @@ TEST_F(Far25Takeoff_, WithoutStopwayOrClearwayTheFieldIsBalanced) {
     const TakeoffResult t = solve(light, far, mode);
     const Far25Takeoff& f = *t.far25;
     ASSERT_EQ(f.v1_bound, V1Bound::none);
-    const double tolerance_ft = mode == Accuracy::faithful ? 2.0 : 0.01;
+    const double tolerance_ft = mode == Accuracy::faithful ? 0.1 : 0.01;
     EXPECT_NEAR(f.accelerate_stop_distance_ft, f.takeoff_distance_ft, tolerance_ft);
     EXPECT_EQ(f.balanced_v1_kt, f.v1_kt);
     EXPECT_NEAR(t.balanced_field_length_ft, f.balanced_field_length_ft, 1e-9);
@@ -112,19 +112,23 @@ TEST_F(Far25Takeoff_, TheUnbalancedV1RangeWidensWithStopway) {
     ASSERT_TRUE(r.exists) << stopway_ft;
     ASSERT_EQ(r.highest_set_by, "accelerate_stop") << stopway_ft;
     EXPECT_GT(r.highest_kt - r.lowest_kt, previous_width) << stopway_ft;
-    if (previous_width >= 0) EXPECT_NEAR(r.lowest_kt, lowest, 1e-6);  // the takeoff side does not change
+    if (previous_width >= 0) {
+      EXPECT_NEAR(r.lowest_kt, lowest, 1e-6);  // the takeoff side does not change
+    }
     previous_width = r.highest_kt - r.lowest_kt;
     lowest = r.lowest_kt;
-    // At both ends of the range the takeoff fits (within the search's 2 ft).
+    // At both ends of the range the takeoff fits (within the search's 0.1 ft).
     TakeoffRules at_end = far;
     for (const V1Choice choice : {V1Choice::lowest, V1Choice::highest}) {
       at_end.v1.choice = choice;
-      const Far25Takeoff& g = *solve(with_runway(2800.0, stopway_ft, 0.0), at_end).far25;
+      const TakeoffResult end = solve(with_runway(2800.0, stopway_ft, 0.0), at_end);
+      ASSERT_TRUE(end.far25);
+      const Far25Takeoff& g = *end.far25;
       EXPECT_EQ(g.v1_kt, choice == V1Choice::lowest ? r.lowest_kt : r.highest_kt);
-      EXPECT_LE(g.takeoff_distance_ft, g.takeoff_distance->available_ft + 2.0);
-      EXPECT_LE(g.accelerate_stop_distance_ft, g.accelerate_stop->available_ft + 2.0);
+      EXPECT_LE(g.takeoff_distance_ft, g.takeoff_distance->available_ft + 0.1);
+      EXPECT_LE(g.accelerate_stop_distance_ft, g.accelerate_stop->available_ft + 0.1);
       EXPECT_NEAR(choice == V1Choice::lowest ? g.takeoff_distance_ft : g.accelerate_stop_distance_ft,
-                  choice == V1Choice::lowest ? g.takeoff_distance->available_ft : g.accelerate_stop->available_ft, 2.0);
+                  choice == V1Choice::lowest ? g.takeoff_distance->available_ft : g.accelerate_stop->available_ft, 0.1);
     }
   }
 }

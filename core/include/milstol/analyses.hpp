@@ -18,9 +18,15 @@ namespace milstol {
 // runway available and, when given, its engine-out climb rate at liftoff is
 // at least min_climb_rate_fpm. A landing fits when the run ends `ok` and its
 // total distance is within the landing distance available.
+// With declared distances on conditions.runway (TORA for the takeoff, LDA
+// for the landing), give distance_available_ft as 0: the declared distances
+// are the limits (under far-25 the takeoff must fit TORA, TODA and ASDA at
+// some V1 and meet the second-segment gradient; the landing's required
+// distance must fit LDA). A crosswind beyond the aircraft's limit fits no
+// weight.
 struct WeightLimitQuery {
   Conditions conditions;           // weight_lb is ignored: it is what is sought
-  double distance_available_ft = 0;  // takeoff run available, or landing distance available
+  double distance_available_ft = 0;  // the runway's length for the field length, or the landing distance available
   double min_weight_lb = 0, max_weight_lb = 0;  // the aircraft's valid range, searched
   std::optional<double> min_climb_rate_fpm;      // takeoff only
   double weight_tolerance_lb = 1.0;              // the search stops when the bracket is this narrow
@@ -41,11 +47,22 @@ enum class BindingConstraint {
   climb_rate,            // engine-out climb rate at liftoff falls below the minimum
   max_weight,            // the top of the searched range
   solver_status,         // the heavier weight has no valid solution: see binding_status
+  // The declared distances and the civil rules.
+  takeoff_run_available,               // TORA: the takeoff run (far-25), the field length (milstol-1973)
+  takeoff_distance_available,          // TODA (far-25)
+  accelerate_stop_distance_available,  // ASDA (far-25)
+  climb_gradient,                      // the second-segment gradient, or no engine-out climb to the screen (far-25)
+  landing_distance_available,          // LDA: the required landing distance (far-25), the landing distance (milstol-1973)
+  crosswind,                           // beyond the aircraft's crosswind limit, at any weight
 };
 
 struct TakeoffWeightLimit {
   WeightLimitStatus status = WeightLimitStatus::found;
   BindingConstraint binding = BindingConstraint::field_length;
+  // Every limit that binds: `binding` first, then each other distance
+  // within 1 ft of its available one at weight_lb (a balanced V1 binds the
+  // takeoff distance and the accelerate-stop distance together).
+  std::vector<BindingConstraint> binding_limits;
   std::string binding_status;   // with solver_status (or none_fits): the status that stopped it
   double weight_lb = 0;          // the heaviest weight that fits (0 with none_fits)
   double next_weight_lb = 0;     // the lightest weight known not to fit (bracket's other end)
@@ -62,6 +79,7 @@ struct TakeoffWeightLimit {
 struct LandingWeightLimit {
   WeightLimitStatus status = WeightLimitStatus::found;
   BindingConstraint binding = BindingConstraint::field_length;
+  std::vector<BindingConstraint> binding_limits;
   std::string binding_status;
   double weight_lb = 0;
   double next_weight_lb = 0;
@@ -88,6 +106,8 @@ struct SensitivitySteps {
   double altitude_ft = 500.0;
   double temperature_F = 5.0;
   double headwind_kt = 2.0;
+  double slope_percent = 0.5;  // with a runway
+  double wind_kt = 2.0;        // with a reported wind: its speed
 };
 
 // central:  (f(x+h) - f(x-h)) / 2h, the default.
@@ -98,11 +118,17 @@ struct SensitivitySteps {
 //           x-h and x (spans_jump, jump_ft and note say so).
 // backward: first order, (f(x) - f(x-h)) / h, when a discrete change lies
 //           between x and x+h.
-enum class DifferenceScheme { central, forward, backward };
+// comparison: not a derivative, the difference between two runs (the
+//           surface: the reported one against the same runway dry).
+enum class DifferenceScheme { central, forward, backward, comparison };
 
 struct Sensitivity {
-  std::string variable;            // "weight", "runway_altitude", "temperature", "headwind"
-  std::string unit;                // "ft per 1000 lb", "ft per 1000 ft", "ft per deg F", "ft per kt"
+  // "weight", "runway_altitude", "temperature", "headwind"; with a runway
+  // also "runway_slope" and, with a surface report, "surface"; with a
+  // reported wind, "wind_speed".
+  std::string variable;
+  std::string unit;                // "ft per 1000 lb", "ft per 1000 ft", "ft per deg F", "ft per kt",
+                                   // "ft per percent", "ft against dry"
   double value = 0;                // in `unit`
   double step = 0;                 // in the variable's own unit (lb, ft, deg F, kt); negative when
                                    // the second-order forward difference looks down (at the top
@@ -130,7 +156,7 @@ struct SensitivityReport {
   double base_value_ft = 0;        // balanced field length, or total landing distance
   bool base_valid = false;
   std::string base_status;
-  std::vector<Sensitivity> sensitivities;  // weight, runway_altitude, temperature, headwind
+  std::vector<Sensitivity> sensitivities;  // weight, runway_altitude, temperature, headwind, and those above
   int solver_runs = 0;
 };
 
@@ -151,7 +177,10 @@ struct ChartRequest {
   std::vector<double> runway_altitudes_ft;
   std::vector<AtmosphereSpec> atmospheres;  // the "temperatures" of the chart
   double headwind_kt = 0;
-  // When given: the field-limited weight at every altitude x atmosphere.
+  std::optional<Runway> runway = std::nullopt;  // every point's (Conditions::runway)
+  std::optional<Wind> wind = std::nullopt;      // every point's (Conditions::wind)
+  // When given, or declared on the runway (TORA, LDA; then not given here):
+  // the field-limited weight at every altitude x atmosphere.
   std::optional<double> takeoff_distance_available_ft, landing_distance_available_ft;
   double min_weight_lb = 0, max_weight_lb = 0;  // the weight-limit search range
 };

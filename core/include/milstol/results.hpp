@@ -131,10 +131,10 @@ struct Far25Takeoff {
   // dry runway's at the same V1 (25.109(b)(1)).
   std::optional<double> dry_runway_takeoff_distance_ft = std::nullopt;
   std::optional<V1Range> v1_range = std::nullopt;  // with declared distances
-  // Against TORA, TODA and ASDA, when declared.
+  // Against TORA, TODA and ASDA at the chosen V1, when declared.
   std::optional<DistanceCheck> takeoff_run = std::nullopt, takeoff_distance = std::nullopt,
                                accelerate_stop = std::nullopt;
-  bool fits_declared_distances = false;
+  bool fits_declared_distances = false;  // some V1 fits all three: the V1 range exists
   // The V1 at which the largest excess over TORA, TODA and ASDA is least,
   // with the three excesses there (all <= 0: the takeoff fits): what the
   // weight limit steps on and names as binding.

@@ -61,6 +61,8 @@ struct MatrixRequest {
   std::vector<double> runway_altitudes_ft;
   double headwind_kt = 0.0;
   AtmosphereSpec atmosphere;
+  std::optional<Runway> runway = std::nullopt;  // every case's (Conditions::runway)
+  std::optional<Wind> wind = std::nullopt;      // every case's (Conditions::wind)
 };
 
 struct MatrixCase {

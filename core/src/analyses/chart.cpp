@@ -7,6 +7,18 @@
 namespace milstol {
 namespace {
 
+bool declared_tora(const ChartRequest& r) { return r.runway && r.runway->distances.takeoff_run_available_ft; }
+bool declared_lda(const ChartRequest& r) { return r.runway && r.runway->distances.landing_distance_available_ft; }
+bool takeoff_limit_asked(const ChartRequest& r) { return r.takeoff_distance_available_ft || declared_tora(r); }
+bool landing_limit_asked(const ChartRequest& r) { return r.landing_distance_available_ft || declared_lda(r); }
+
+Conditions at(const ChartRequest& r, double weight_lb, double altitude_ft, const AtmosphereSpec& atmosphere) {
+  Conditions c{weight_lb, altitude_ft, r.headwind_kt, atmosphere};
+  c.runway = r.runway;
+  c.wind = r.wind;
+  return c;
+}
+
 // Every case the chart will run is valid, checked before any runs, with the
 // field named as the request names it.
 void validate_request(const ChartRequest& request, const TakeoffRules* takeoff_rules,
@@ -18,7 +30,11 @@ void validate_request(const ChartRequest& request, const TakeoffRules* takeoff_r
     check::positive(*request.takeoff_distance_available_ft, "takeoff_distance_available_ft");
   if (request.landing_distance_available_ft)
     check::positive(*request.landing_distance_available_ft, "landing_distance_available_ft");
-  const bool limits = request.takeoff_distance_available_ft || request.landing_distance_available_ft;
+  if (request.takeoff_distance_available_ft && declared_tora(request))
+    throw InvalidInput("takeoff_distance_available_ft", "must be absent with the runway's declared distances");
+  if (request.landing_distance_available_ft && declared_lda(request))
+    throw InvalidInput("landing_distance_available_ft", "must be absent with the runway's declared distances");
+  const bool limits = takeoff_limit_asked(request) || landing_limit_asked(request);
   if (limits) {
     check::positive(request.min_weight_lb, "min_weight_lb");
     check::finite(request.max_weight_lb, "max_weight_lb");
@@ -29,8 +45,7 @@ void validate_request(const ChartRequest& request, const TakeoffRules* takeoff_r
     for (size_t k = 0; k < request.atmospheres.size(); ++k) {
       for (size_t i = 0; i < request.weights_lb.size(); ++i) {
         try {
-          validate(Conditions{request.weights_lb[i], request.runway_altitudes_ft[j], request.headwind_kt,
-                              request.atmospheres[k]});
+          validate(at(request, request.weights_lb[i], request.runway_altitudes_ft[j], request.atmospheres[k]));
         } catch (const InvalidInput& e) {
           if (e.field() == "weight_lb") throw InvalidInput("weights_lb/" + std::to_string(i), e.rule());
           if (e.field() == "runway_altitude_ft")
@@ -63,7 +78,7 @@ std::vector<ChartCurve> chart_curves(const Aircraft& aircraft, const ChartReques
       curve.atmosphere = atmosphere;
       curve.points.reserve(request.weights_lb.size());
       for (double weight_lb : request.weights_lb) {
-        const Conditions c{weight_lb, altitude_ft, request.headwind_kt, atmosphere};
+        const Conditions c = at(request, weight_lb, altitude_ft, atmosphere);
         ChartPoint point;
         point.weight_lb = weight_lb;
         if (takeoff_rules) point.takeoff = solve_takeoff(aircraft, c, *takeoff_rules, summary);
@@ -71,15 +86,15 @@ std::vector<ChartCurve> chart_curves(const Aircraft& aircraft, const ChartReques
         curve.points.push_back(std::move(point));
       }
       WeightLimitQuery query;
-      query.conditions = {request.min_weight_lb, altitude_ft, request.headwind_kt, atmosphere};
+      query.conditions = at(request, request.min_weight_lb, altitude_ft, atmosphere);
       query.min_weight_lb = request.min_weight_lb;
       query.max_weight_lb = request.max_weight_lb;
-      if (takeoff_rules && request.takeoff_distance_available_ft) {
-        query.distance_available_ft = *request.takeoff_distance_available_ft;
+      if (takeoff_rules && takeoff_limit_asked(request)) {
+        query.distance_available_ft = request.takeoff_distance_available_ft.value_or(0.0);
         curve.takeoff_limit = takeoff_weight_limit(aircraft, query, *takeoff_rules, summary);
       }
-      if (landing_rules && request.landing_distance_available_ft) {
-        query.distance_available_ft = *request.landing_distance_available_ft;
+      if (landing_rules && landing_limit_asked(request)) {
+        query.distance_available_ft = request.landing_distance_available_ft.value_or(0.0);
         curve.landing_limit = landing_weight_limit(aircraft, query, *landing_rules, summary);
       }
       curves.push_back(std::move(curve));

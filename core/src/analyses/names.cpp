@@ -18,6 +18,12 @@ const char* to_string(BindingConstraint b) {
     case BindingConstraint::climb_rate: return "climb_rate";
     case BindingConstraint::max_weight: return "max_weight";
     case BindingConstraint::solver_status: return "solver_status";
+    case BindingConstraint::takeoff_run_available: return "takeoff_run_available";
+    case BindingConstraint::takeoff_distance_available: return "takeoff_distance_available";
+    case BindingConstraint::accelerate_stop_distance_available: return "accelerate_stop_distance_available";
+    case BindingConstraint::climb_gradient: return "climb_gradient";
+    case BindingConstraint::landing_distance_available: return "landing_distance_available";
+    case BindingConstraint::crosswind: return "crosswind";
   }
   return "unknown";
 }
@@ -27,6 +33,7 @@ const char* to_string(DifferenceScheme s) {
     case DifferenceScheme::central: return "central";
     case DifferenceScheme::forward: return "forward";
     case DifferenceScheme::backward: return "backward";
+    case DifferenceScheme::comparison: return "comparison";
   }
   return "unknown";
 }

@@ -68,6 +68,15 @@ inline std::string speed_change(double lower, double upper, const char* speed) {
 inline std::string discrete_change(const TakeoffResult& a, const TakeoffResult& b) {
   if (a.status != b.status)
     return std::string("a change of status from ") + to_string(a.status) + " to " + to_string(b.status);
+  // far-25 has no speed raises (its VR is given or continuous, its liftoff
+  // found by integration) and its V1 search counts trials, not a balance:
+  // what changes discretely is where V1 comes to rest.
+  if (a.far25 && b.far25) {
+    if (a.far25->v1_bound != b.far25->v1_bound)
+      return std::string("a change of the V1 bound from ") + to_string(a.far25->v1_bound) + " to " +
+             to_string(b.far25->v1_bound);
+    return "";
+  }
   if (a.liftoff_speed_set_by_stall != b.liftoff_speed_set_by_stall)
     return a.liftoff_speed_set_by_stall ? "a switch of the liftoff speed from the stall speed to VMCA"
                                         : "a switch of the liftoff speed from VMCA to the stall speed";

@@ -1,4 +1,5 @@
 // Sensitivities by differences of solver runs, written once for both phases.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -61,14 +62,19 @@ void append(std::string& note, const std::string& more) {
 }
 
 template <class Rules>
-SensitivityReport sensitivities(const Aircraft& aircraft, const Conditions& conditions, const Rules& rules,
+SensitivityReport sensitivities(const Aircraft& aircraft, const Conditions& given, const Rules& rules,
                                 const SolveOptions& options, const SensitivitySteps& steps) {
-  validate(conditions);
+  validate(given);
   validate(rules);
   check::positive(steps.weight_lb, "steps/weight_lb");
   check::positive(steps.altitude_ft, "steps/altitude_ft");
   check::positive(steps.temperature_F, "steps/temperature_F");
   check::positive(steps.headwind_kt, "steps/headwind_kt");
+  check::positive(steps.slope_percent, "steps/slope_percent");
+  check::positive(steps.wind_kt, "steps/wind_kt");
+  // A field pressure and a temperature become the pressure altitude and the
+  // user day the altitude and temperature axes vary (the same runs).
+  const Conditions conditions = normalized(given);
 
   SensitivityReport report;
   SolveOptions quiet = options;
@@ -94,7 +100,7 @@ SensitivityReport sensitivities(const Aircraft& aircraft, const Conditions& cond
   at_t0.atmosphere = {DayType::user_temperature, t0_F};
   constexpr double no_floor = -std::numeric_limits<double>::infinity();
 
-  const Axis axes[] = {
+  std::vector<Axis> axes = {
       {"weight", "ft per 1000 lb", "lb", 1000.0, steps.weight_lb, conditions, true, conditions.weight_lb, no_floor,
        [](Conditions c, double x) { c.weight_lb = x; return c; }},
       {"runway_altitude", "ft per 1000 ft", "ft", 1000.0, steps.altitude_ft, conditions, true,
@@ -104,6 +110,19 @@ SensitivityReport sensitivities(const Aircraft& aircraft, const Conditions& cond
       {"headwind", "ft per kt", "kt", 1.0, steps.headwind_kt, conditions, true, conditions.headwind_kt, 0.0,
        [](Conditions c, double x) { c.headwind_kt = x; return c; }},
   };
+  // The runway's slope and the reported wind's speed (its direction held),
+  // when the conditions have them.
+  if (conditions.runway)
+    axes.push_back({"runway_slope", "ft per percent", "percent", 1.0, steps.slope_percent, conditions, true,
+                    conditions.runway->slope_percent, no_floor,
+                    [](Conditions c, double x) { c.runway->slope_percent = x; return c; }});
+  if (conditions.wind)
+    axes.push_back({"wind_speed", "ft per kt", "kt", 1.0, steps.wind_kt, conditions, true, conditions.wind->speed_kt,
+                    0.0, [](Conditions c, double x) {
+                      c.wind->speed_kt = x;
+                      if (c.wind->gust_kt) c.wind->gust_kt = std::max(*c.wind->gust_kt, x);
+                      return c;
+                    }});
 
   for (const Axis& axis : axes) {
     Sensitivity s;
@@ -188,6 +207,24 @@ SensitivityReport sensitivities(const Aircraft& aircraft, const Conditions& cond
       append(s.note, "spans a jump: " + change);
     }
     if (s.valid) s.value = (-3 * f(runs[0]) + 4 * f(runs[1]) - f(runs[2])) / (2 * signed_h) * axis.per_unit;
+    report.sensitivities.push_back(std::move(s));
+  }
+  // The surface is a report, not a number: its effect is the difference
+  // from the same runway dry.
+  if (conditions.runway && conditions.runway->surface) {
+    Sensitivity s;
+    s.variable = "surface";
+    s.unit = "ft against dry";
+    s.scheme = DifferenceScheme::comparison;
+    Conditions dry = conditions;
+    dry.runway->surface = Surface{};
+    dry.runway->surface->condition = SurfaceCondition::dry;
+    const Result on_dry = run(dry);
+    const detail::Reading dry_reading = detail::read(on_dry);
+    s.valid = base_reading.solved && dry_reading.solved;
+    if (!dry_reading.solved) s.note = std::string("the run on the dry runway ended ") + dry_reading.status;
+    if (!base_reading.solved) append(s.note, std::string("the base run ended ") + base_reading.status);
+    if (s.valid) s.value = base_reading.distance_ft - dry_reading.distance_ft;
     report.sensitivities.push_back(std::move(s));
   }
   return report;

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "analyses/limits.hpp"
 #include "analyses/phase.hpp"
 #include "milstol/analyses.hpp"
 #include "milstol/errors.hpp"
@@ -13,8 +14,11 @@
 
 namespace milstol::detail {
 
-inline void validate_query(const WeightLimitQuery& q) {
-  check::positive(q.distance_available_ft, "distance_available_ft");
+// `declared`: the phase's declared distance on the runway (TORA, LDA).
+inline void validate_query(const WeightLimitQuery& q, const std::optional<double>& declared) {
+  if (declared && q.distance_available_ft != 0.0)
+    throw InvalidInput("distance_available_ft", "must be 0 with the runway's declared distances (give one or the other)");
+  if (!declared) check::positive(q.distance_available_ft, "distance_available_ft");
   check::positive(q.min_weight_lb, "min_weight_lb");
   check::finite(q.max_weight_lb, "max_weight_lb");
   if (!(q.max_weight_lb > q.min_weight_lb)) throw InvalidInput("max_weight_lb", "must be > min_weight_lb");
@@ -32,31 +36,6 @@ inline void validate_query(const WeightLimitQuery& q) {
   }
 }
 
-// How one run stands against the query.
-struct Verdict {
-  Reading reading;
-  std::optional<BindingConstraint> failure;  // empty when the weight fits
-  // The excess over each limit (<= 0 within it): what the secant steps on.
-  double field_excess_ft = 0, climb_excess_fpm = 0;
-
-  double excess(BindingConstraint limit) const {
-    return limit == BindingConstraint::climb_rate ? climb_excess_fpm : field_excess_ft;
-  }
-};
-
-inline Verdict judge(const Reading& r, const WeightLimitQuery& q) {
-  Verdict v{r, std::nullopt, 0, 0};
-  if (!r.solved) {
-    v.failure = BindingConstraint::solver_status;
-    return v;
-  }
-  v.field_excess_ft = r.distance_ft - q.distance_available_ft;
-  if (q.min_climb_rate_fpm && r.climb_rate_fpm) v.climb_excess_fpm = *q.min_climb_rate_fpm - *r.climb_rate_fpm;
-  if (v.field_excess_ft > 0) v.failure = BindingConstraint::field_length;
-  else if (v.climb_excess_fpm > 0) v.failure = BindingConstraint::climb_rate;
-  return v;
-}
-
 // Below this margin (ft) the lighter end is as close to the distance
 // available as is worth getting: the search stops there.
 inline constexpr double close_enough_ft = 0.25;
@@ -64,8 +43,8 @@ inline constexpr double close_enough_ft = 0.25;
 // Limit is TakeoffWeightLimit or LandingWeightLimit (the same fields).
 template <class Limit, class Rules>
 Limit search_weight_limit(const Aircraft& aircraft, const WeightLimitQuery& q, const Rules& rules,
-                          const SolveOptions& options) {
-  validate_query(q);
+                          const SolveOptions& options, const std::optional<double>& declared) {
+  validate_query(q, declared);
   validate(rules);
   using Result = decltype(solve(aircraft, q.conditions, rules, options));
   struct Probe {
@@ -86,7 +65,7 @@ Limit search_weight_limit(const Aircraft& aircraft, const WeightLimitQuery& q, c
   // when asked (runs are deterministic, so the figures are the same).
   auto probe = [&](double weight_lb) {
     Probe p{weight_lb, run(weight_lb, false), {}};
-    p.verdict = judge(read(p.result), q);
+    p.verdict = judge(p.result, q);
     return p;
   };
   // Called after out.status is set: a history run that meets the deadline
@@ -104,7 +83,8 @@ Limit search_weight_limit(const Aircraft& aircraft, const WeightLimitQuery& q, c
     out.next_weight_lb = no_fit.weight_lb;
     out.next_distance_ft = no_fit.verdict.reading.solved ? no_fit.verdict.reading.distance_ft : 0.0;
     out.binding = *no_fit.verdict.failure;
-    if (out.binding == BindingConstraint::solver_status) out.binding_status = no_fit.verdict.reading.status;
+    if (out.binding == BindingConstraint::solver_status || out.binding == BindingConstraint::climb_gradient)
+      if (!no_fit.verdict.reading.solved) out.binding_status = no_fit.verdict.reading.status;
   };
 
   Probe lo = probe(q.min_weight_lb);
@@ -116,6 +96,7 @@ Limit search_weight_limit(const Aircraft& aircraft, const WeightLimitQuery& q, c
     out.status = WeightLimitStatus::none_fits;
     report_next(lo);
     out.binding_status = lo.verdict.reading.status;
+    out.binding_limits = {out.binding};
     return out;
   }
   Probe hi = probe(q.max_weight_lb);
@@ -127,6 +108,7 @@ Limit search_weight_limit(const Aircraft& aircraft, const WeightLimitQuery& q, c
   if (!hi.verdict.failure) {
     out.status = WeightLimitStatus::max_weight_fits;
     out.binding = BindingConstraint::max_weight;
+    out.binding_limits = {out.binding};
     report_fit(hi, options.record_history);
     return out;
   }
@@ -139,11 +121,10 @@ Limit search_weight_limit(const Aircraft& aircraft, const WeightLimitQuery& q, c
   double scaled_lo = 0, scaled_hi = 0;
   int last_side = 0;  // -1: the lighter end moved last, +1: the heavier; 0: secant restarts
   int slow_steps = 0;
-  while (hi.weight_lb - lo.weight_lb > tol &&
-         q.distance_available_ft - lo.verdict.reading.distance_ft > close_enough_ft) {
+  while (hi.weight_lb - lo.weight_lb > tol && lo.verdict.slack_ft > close_enough_ft) {
     const double width = hi.weight_lb - lo.weight_lb;
     const BindingConstraint limit = *hi.verdict.failure;
-    const bool secant = limit != BindingConstraint::solver_status && slow_steps < 2;
+    const bool secant = hi.verdict.steppable && slow_steps < 2;
     double w = 0.5 * (lo.weight_lb + hi.weight_lb);
     if (secant) {
       if (last_side == 0) {
@@ -166,7 +147,7 @@ Limit search_weight_limit(const Aircraft& aircraft, const WeightLimitQuery& q, c
     const int side = p.verdict.failure ? +1 : -1;
     (side > 0 ? hi : lo) = std::move(p);
     if (!secant) continue;
-    if (*hi.verdict.failure != limit) {
+    if (*hi.verdict.failure != limit || !hi.verdict.steppable) {
       last_side = 0;  // the heavier end now fails for another reason
     } else {
       if (side > 0) scaled_hi = hi.verdict.excess(limit);
@@ -179,6 +160,7 @@ Limit search_weight_limit(const Aircraft& aircraft, const WeightLimitQuery& q, c
 
   out.status = WeightLimitStatus::found;
   report_next(hi);
+  out.binding_limits = binding_limits(out.binding, lo.verdict);
   out.distance_jumps = hi.verdict.reading.solved && hi.weight_lb - lo.weight_lb <= tol &&
                        hi.verdict.reading.distance_ft - lo.verdict.reading.distance_ft > jump_threshold_ft;
   report_fit(lo, options.record_history);
