@@ -13,6 +13,7 @@
 #include "equations_of_motion.hpp"
 #include "landing_run.hpp"
 #include "milstol/constants.hpp"
+#include "speed_margins.hpp"
 
 namespace milstol::detail {
 namespace {
@@ -171,17 +172,8 @@ Next LandingRun::far25_rollout() {
 }
 
 void LandingRun::far25_summary() {
-  report_speeds();
-  out_.air_distance_ft = air_distance_ft_;
-  out_.air_time_s = air_time_s_;
-  out_.nosedown_distance_ft = nosedown_distance_ft_;
-  out_.nosedown_time_s = nosedown_time_s_;
-  out_.braking_distance_ft = s_.xe_ft - nosedown_distance_ft_;
-  out_.braking_time_s = s_.time_s - nosedown_time_s_;
-  out_.ground_distance_ft = s_.xe_ft;
-  out_.ground_time_s = s_.time_s;
-  out_.total_distance_ft = out_.ground_distance_ft + air_distance_ft_;
-  out_.total_time_s = out_.ground_time_s + air_time_s_;
+  // The rollout's distance and time run on from touchdown through the nosedown.
+  summarize(s_.xe_ft - nosedown_distance_ft_, s_.time_s - nosedown_time_s_);
 
   far_.landing_distance_ft = out_.total_distance_ft;
   far_.reverse_thrust_credited = reverse_credited_;
@@ -191,15 +183,8 @@ void LandingRun::far25_summary() {
   if (lda_)
     far_.landing_distance_available =
         DistanceCheck{far_.required_landing_distance_ft, *lda_, far_.required_landing_distance_ft <= *lda_};
-  SpeedMarginCheck& vref = far_.vref;
-  vref.speed_kt = approach_fps_ * knots_per_fps;
-  vref.reference_stall_speed_kt = vsr0_fps_ * knots_per_fps;
-  vref.stall_margin = rules_.vref_stall_margin;
-  vref.vmc_kt = rules_.vmca_kt;
-  vref.vmc_margin = vref_vmcl_margin;
-  vref.minimum_kt = std::max(vref.stall_margin * vref.reference_stall_speed_kt, vref.vmc_margin * vref.vmc_kt);
-  vref.meets_stall_margin = vref.speed_kt >= vref.stall_margin * vref.reference_stall_speed_kt;
-  vref.meets_vmc_margin = vref.speed_kt >= vref.vmc_margin * vref.vmc_kt;
+  far_.vref = speed_margins(approach_fps_ * knots_per_fps, vsr0_fps_ * knots_per_fps, rules_.vref_stall_margin,
+                            rules_.vmca_kt, vref_vmcl_margin);
   out_.far25 = far_;
 }
 

@@ -11,6 +11,7 @@
 #include <deque>
 
 #include "milstol/constants.hpp"
+#include "speed_margins.hpp"
 #include "speed_search.hpp"
 #include "stall_speed.hpp"
 #include "takeoff_segments.hpp"
@@ -322,15 +323,7 @@ void Far25TakeoffRun::second_segment_and_v2(const Trial& t) {
   climb.gradient_percent = 100.0 * std::tan(at_v2.gamma_rad);
   climb.meets = eo.reached_screen && !at_v2.trim_singular && climb.gradient_percent >= climb.required_percent;
   out_.climb_rate_at_liftoff_fpm = 60.0 * at_liftoff.airspeed_fps * std::sin(at_liftoff.gamma_rad);
-  SpeedMarginCheck& v2 = far_.v2;
-  v2.speed_kt = v2_kt;
-  v2.reference_stall_speed_kt = vsr_fps_ * knots_per_fps;
-  v2.stall_margin = rules_.v2_stall_margin;
-  v2.vmc_kt = rules_.vmca_kt;
-  v2.vmc_margin = v2_vmca_margin;
-  v2.minimum_kt = std::max(v2.stall_margin * v2.reference_stall_speed_kt, v2.vmc_margin * v2.vmc_kt);
-  v2.meets_stall_margin = v2_kt >= v2.stall_margin * v2.reference_stall_speed_kt;
-  v2.meets_vmc_margin = v2_kt >= v2.vmc_margin * v2.vmc_kt;
+  far_.v2 = speed_margins(v2_kt, vsr_fps_ * knots_per_fps, rules_.v2_stall_margin, rules_.vmca_kt, v2_vmca_margin);
 }
 
 void Far25TakeoffRun::report(const Trial& t, double v1_fps, V1Bound bound) {

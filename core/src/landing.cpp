@@ -335,16 +335,16 @@ void LandingRun::report_speeds() {
 }
 
 // 350: the summary.
-void LandingRun::summarize() {
+void LandingRun::summarize(double braking_ft, double braking_s) {
   report_speeds();
   out_.air_distance_ft = air_distance_ft_;
   out_.air_time_s = air_time_s_;
   out_.nosedown_distance_ft = nosedown_distance_ft_;
   out_.nosedown_time_s = nosedown_time_s_;
-  out_.braking_distance_ft = s_.xe_ft;
-  out_.braking_time_s = s_.time_s;
-  out_.ground_distance_ft = nosedown_distance_ft_ + s_.xe_ft;
-  out_.ground_time_s = nosedown_time_s_ + s_.time_s;
+  out_.braking_distance_ft = braking_ft;
+  out_.braking_time_s = braking_s;
+  out_.ground_distance_ft = nosedown_distance_ft_ + braking_ft;
+  out_.ground_time_s = nosedown_time_s_ + braking_s;
   out_.total_distance_ft = out_.ground_distance_ft + air_distance_ft_;
   out_.total_time_s = out_.ground_time_s + air_time_s_;
 }
@@ -369,7 +369,7 @@ LandingResult LandingRun::run() {
   if (air_distance() == Next::stop) return stopped();
   if (touchdown_to_nosedown() == Next::stop) return stopped();
   if (nosedown_to_stop() == Next::stop) return stopped();
-  summarize();
+  summarize(s_.xe_ft, s_.time_s);  // the roll from the nosedown starts at 0
   return out_;
 }
 

@@ -56,7 +56,8 @@ class LandingRun : PhaseRun<LandingResult, LandingStatus> {
   Next stopped_on_runway();
   template <typename Passed>
   void switch_rollout_aids(Passed passed);
-  void summarize();
+  // 350: the summary, given the braking segment's (nosedown to rest) distance and time.
+  void summarize(double braking_ft, double braking_s);
   void report_speeds();
   LandingResult stopped() {
     report_speeds();

@@ -439,19 +439,7 @@ Next TakeoffRun::balance() {
 // 800-840: all engines from V = 0 to V1.
 Next TakeoffRun::ground_run_to_v1() {
   s_.step_s = ground_run_step_s;
-  at_runway();
-  s_.time_s = s_.xe_ft = s_.ze_ft = 0.0;
-  s_.theta_rad = 0.0;
-  s_.throttle = 1.0;
-  s_.engines_operating += 1.0;
-  s_.engine_mode = 0;
-  s_.friction = rules_.rolling_friction;
-  s_.wet_braking = false;
-  s_.dumpers_on = false;
-  s_.reverse_on = false;
-  s_.xe_dot = s_.headwind_fps;
-  s_.ze_dot = 0.0;
-  s_.pitch_rate_rps = 0.0;
+  start_from_rest(Engines::all);  // ENGNO back to all engines, NENG 0
   s_.gill_pass = 1;
   log_.start_segment();
   if (converged()) {

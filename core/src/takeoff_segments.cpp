@@ -55,12 +55,16 @@ void TakeoffSegments::start_from_rest(Engines engines) {
   s_.pitch_rate_rps = 0.0;
 }
 
-bool TakeoffSegments::accelerate_to(double airspeed_fps, int segment_number) {
-  s_.integrate = Integrate::speed_distance;
-  s_.pitch_rate_rps = 0.0;
-  s_.step_s = ground_step_s;
+void TakeoffSegments::begin(Integrate variables, double step_s) {
+  s_.integrate = variables;
+  s_.step_s = step_s;
   s_.gill_pass = 1;
   log_.start_segment();
+}
+
+bool TakeoffSegments::accelerate_to(double airspeed_fps, int segment_number) {
+  begin(Integrate::speed_distance, ground_step_s);
+  s_.pitch_rate_rps = 0.0;
   if (integrate_until({Event::Kind::airspeed_rises_to, airspeed_fps}, no_time_limit(), segment_number) ==
       Advance::event)
     return true;
@@ -70,13 +74,10 @@ bool TakeoffSegments::accelerate_to(double airspeed_fps, int segment_number) {
 }
 
 bool TakeoffSegments::stop(const StopProcedure& p) {
-  s_.integrate = Integrate::speed_distance;
+  begin(Integrate::speed_distance, stop_step_s);
   s_.pitch_rate_rps = 0.0;
   s_.theta_rad = 0.0;
   s_.ze_dot = 0.0;
-  s_.step_s = stop_step_s;
-  s_.gill_pass = 1;
-  log_.start_segment();
   const Event rest{Event::Kind::ground_speed_falls_to_zero};
   const double idle_at_s = s_.time_s + p.reaction_time_s;
   const double brakes_at_s = idle_at_s + p.braking_delay_s;
@@ -102,11 +103,8 @@ bool TakeoffSegments::stop(const StopProcedure& p) {
 }
 
 bool TakeoffSegments::rotate_to_liftoff() {
-  s_.integrate = Integrate::with_attitude;
+  begin(Integrate::with_attitude, rotation_step_s);
   s_.ze_ft = s_.ze_dot = 0.0;
-  s_.step_s = rotation_step_s;
-  s_.gill_pass = 1;
-  log_.start_segment();
   const double rate_rps = rules_.rotation_rate_dps * radians_per_degree;
   const double max_attitude_rad = model_.ground_contact_alpha_rad - model_.wing_incidence_rad;
   const double give_up_s = s_.time_s + max_rotation_s;
@@ -167,11 +165,8 @@ ScreenPoint TakeoffSegments::point_here() const {
 
 bool TakeoffSegments::climb_to(const std::vector<double>& heights_ft, double attitude_rad,
                                std::vector<ScreenPoint>& crossings) {
-  s_.integrate = Integrate::with_height;
+  begin(Integrate::with_height, climb_step_s);
   s_.ze_ft = s_.ze_dot = 0.0;
-  s_.step_s = climb_step_s;
-  s_.gill_pass = 1;
-  log_.start_segment();
   const double rate_rps = rules_.rotation_rate_dps * radians_per_degree;
   const double liftoff_s = s_.time_s;
   bool pitching = attitude_rad > s_.theta_rad;

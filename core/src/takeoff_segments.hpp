@@ -37,6 +37,8 @@ class TakeoffSegments : protected PhaseRun<TakeoffResult, TakeoffStatus> {
 
   void at_runway() { set_altitude(model_, s_, runway_ft_ + model_.quarter_chord_height_ft); }
   void set_engines(Engines engines);
+  // A new segment integrating `variables` at `step_s` (faithful mode).
+  void begin(Integrate variables, double step_s);
   // At rest at the start of the runway with the brakes released: full
   // thrust, rolling friction, zero attitude.
   void start_from_rest(Engines engines);
