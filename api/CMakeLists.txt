@@ -6,10 +6,12 @@ add_library(milstol_api
   src/analyses_wire.cpp
   src/chart_csv.cpp
   src/deck.cpp
+  src/field_schema.cpp
   src/hashing.cpp
   src/json_reader.cpp
   src/request_body.cpp
   src/service.cpp
+  src/text.cpp
   src/wire.cpp
 )
 add_library(milstol::api ALIAS milstol_api)

@@ -16,6 +16,7 @@ add_library(milstol_core
   src/far25_landing.cpp
   src/far25_takeoff.cpp
   src/flight_state.cpp
+  src/input_fields.cpp
   src/integration.cpp
   src/landing.cpp
   src/matrix.cpp

@@ -19,4 +19,8 @@ FlightState start_run(const Model& m, const RunEnvironment& env) {
   return s;
 }
 
+FlightState start_run(const Model& m, const Conditions& conditions) {
+  return start_run(m, resolve_environment(m.aircraft, conditions, RuleSet::milstol_1973, std::nullopt, 0.0));
+}
+
 }  // namespace milstol::detail

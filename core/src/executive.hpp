@@ -9,5 +9,7 @@
 namespace milstol::detail {
 
 FlightState start_run(const Model& m, const RunEnvironment& environment);
+// The same for conditions under the 1973 rules (their environment resolved here).
+FlightState start_run(const Model& m, const Conditions& conditions);
 
 }  // namespace milstol::detail

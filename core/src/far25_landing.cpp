@@ -197,6 +197,7 @@ LandingResult solve_far25_landing(const Aircraft& aircraft, const RunEnvironment
   LandingRun wet(aircraft, env, rules, options);
   wet.set_dry_landing_distance(dry.status == LandingStatus::ok ? dry.total_distance_ft : 0.0);
   LandingResult out = wet.run();
+  out.equation_evaluations += dry.equation_evaluations;
   if (dry.status != LandingStatus::ok && out.status == LandingStatus::ok) {
     out.status = dry.status;
     out.warnings.push_back({"DRY_LANDING_FAILED", Severity::error,

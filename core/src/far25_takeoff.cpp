@@ -412,30 +412,30 @@ void Far25TakeoffRun::without_a_takeoff_distance() {
 }
 
 TakeoffResult Far25TakeoffRun::run() {
-  if (!set_speeds()) return out_;
+  if (!set_speeds()) return finished();
   screen_ft_ = rules_.screen_height_ft.value_or(wet_ ? wet_screen_ft : dry_screen_ft);
   if (!all_engines_path(vr_fps_, dry_screen_ft, all_engines_)) {
     if (!all_engines_.reached_screen && out_.status != TakeoffStatus::integration_limit)
       out_.status = TakeoffStatus::screen_not_reached;
     out_.all_engines_path = all_engines_;
-    return out_;
+    return finished();
   }
   tod_all_engines_ft_ = all_engines_factor * all_engines_.screen.distance_ft;
   const double lof = all_engines_.liftoff_distance_ft;
   tor_all_engines_ft_ = clearway_ ? all_engines_factor * (lof + 0.5 * (all_engines_.screen.distance_ft - lof))
                                   : tod_all_engines_ft_;
   far_.balanced_v1_kt = v1_root([&](const Trial& t) { return balance(t); }, far_.balanced_v1_bound) * knots_per_fps;
-  if (failed_trial_) return out_;
+  if (failed_trial_) return finished();
   far_.balanced_field_length_ft = std::max(tod(at(far_.balanced_v1_kt * fps_per_knot)),
                                            at(far_.balanced_v1_kt * fps_per_knot).asd());
   if (tora_) v1_range();
-  if (failed_trial_) return out_;
+  if (failed_trial_) return finished();
   V1Bound bound = V1Bound::none;
   const double v1 = chosen_v1(bound);
   const Trial& t = at(v1);
-  if (failed_trial_) return out_;
+  if (failed_trial_) return finished();
   report(t, v1, bound);
-  return out_;
+  return finished();
 }
 
 }  // namespace
@@ -451,6 +451,7 @@ TakeoffResult solve_far25_takeoff(const Aircraft& aircraft, const RunEnvironment
   if (dry.far25) wet.set_dry_runway_takeoff_distance(dry.far25->takeoff_distance_ft);
   TakeoffResult out = wet.run();
   if (out.far25 && dry.far25) out.far25->dry_runway_takeoff_distance_ft = dry.far25->takeoff_distance_ft;
+  out.equation_evaluations += dry.equation_evaluations;
   return out;
 }
 

@@ -4,6 +4,8 @@
 // here is shared between runs. The listing's names are given beside ours.
 #include <limits>
 
+#include "aero_rows.hpp"
+#include "kept_sincos.hpp"
 #include "milstol/aircraft.hpp"
 #include "milstol/atmosphere.hpp"
 #include "milstol/solver.hpp"
@@ -97,6 +99,8 @@ struct FlightState {
   // LIST5, cached per altitude
   AirState air;
   double air_altitude_ft = std::numeric_limits<double>::quiet_NaN();
+  KeptAeroRows aero_rows;      // AERO2's lookup, kept while alpha stays put
+  KeptSinCos thrust_alpha_trig, gamma_trig;  // of ALTHR and GAMR
   // LIST8
   double friction = 0;         // COEF
   double gn = 1, gt = 0;       // GN, GT load factors the trims aim at
@@ -118,6 +122,9 @@ struct FlightState {
   GillRegisters gill;
   int trim_failures = 0;       // IERR = 3 events
   bool trim_singular = false;
+  // What the run has cost: evaluations of the forces and accelerations
+  // (AEQFM's labels 120-180), each trim iteration and integration pass one.
+  int equation_evaluations = 0;
 };
 
 // ATMOS at `altitude_ft`, evaluated only when the altitude changes.

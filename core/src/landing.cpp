@@ -364,13 +364,13 @@ LandingResult LandingRun::run() {
     if (far25_air() == Next::stop) return stopped();
     if (far25_rollout() == Next::stop) return stopped();
     far25_summary();
-    return out_;
+    return finished();
   }
   if (air_distance() == Next::stop) return stopped();
   if (touchdown_to_nosedown() == Next::stop) return stopped();
   if (nosedown_to_stop() == Next::stop) return stopped();
   summarize(s_.xe_ft, s_.time_s);  // the roll from the nosedown starts at 0
-  return out_;
+  return finished();
 }
 
 }  // namespace detail

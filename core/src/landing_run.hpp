@@ -61,7 +61,7 @@ class LandingRun : PhaseRun<LandingResult, LandingStatus> {
   void report_speeds();
   LandingResult stopped() {
     report_speeds();
-    return out_;
+    return finished();
   }
   void raise_approach_speed();
 

@@ -98,9 +98,10 @@ Stencil Axis::find(double x) const {
   if (std::isnan(x)) return not_a_number();
   if (x < x_.front()) return linear(0, x);
   if (x > x_.back()) return linear(n - 2, x);
-  // DO 10: the first interval [XC(I), XC(I+1)] holding x (1-based I).
+  // DO 10: the first interval [XC(I), XC(I+1)] holding x (1-based I). With
+  // x within the table that is the first I whose upper end is not below x.
   int i = 1;
-  while (i < n - 1 && !(x >= x_[static_cast<size_t>(i) - 1] && x <= x_[static_cast<size_t>(i)])) ++i;
+  while (x > x_[static_cast<size_t>(i)]) ++i;
   if (x == x_[static_cast<size_t>(i) - 1]) return exact(i - 1);
   if (x == x_[static_cast<size_t>(i)]) return exact(i);
   // Fewer than four points: FIND's label 50, a line (docs/method.md).
@@ -153,11 +154,14 @@ LiftDrag AeroTable::lookup(double alpha_deg, double thrust_coefficient, const St
     const double nan = std::numeric_limits<double>::quiet_NaN();
     return {nan, nan};
   }
+  return across_thrust_coefficient(c, rows(a, c, flap));
+}
+
+// LOOK's order: alpha innermost, then flap, then thrust coefficient.
+AeroTable::Rows AeroTable::rows(const Stencil& a, const Stencil& c, const Stencil& flap) const {
   const size_t nx = alpha_.values().size(), ny = ct_.values().size();
-  // LOOK's order: alpha innermost, then flap, then thrust coefficient.
-  LiftDrag out;
+  Rows out{};
   for (size_t j = 0; j < 4; ++j) {
-    double cl_j = 0.0, cd_j = 0.0;
     for (size_t k = 0; k < 4; ++k) {
       const LiftDrag* row = cells_.data() + static_cast<size_t>(a.first) +
                             nx * (static_cast<size_t>(c.first) + j + ny * (static_cast<size_t>(flap.first) + k));
@@ -165,11 +169,9 @@ LiftDrag AeroTable::lookup(double alpha_deg, double thrust_coefficient, const St
                           a.weight[3] * row[3].cl;
       const double cd_k = a.weight[0] * row[0].cd + a.weight[1] * row[1].cd + a.weight[2] * row[2].cd +
                           a.weight[3] * row[3].cd;
-      cl_j += flap.weight[k] * cl_k;
-      cd_j += flap.weight[k] * cd_k;
+      out[j].cl += flap.weight[k] * cl_k;
+      out[j].cd += flap.weight[k] * cd_k;
     }
-    out.cl += c.weight[j] * cl_j;
-    out.cd += c.weight[j] * cd_j;
   }
   return out;
 }
