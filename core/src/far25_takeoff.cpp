@@ -74,11 +74,12 @@ class Far25TakeoffRun : TakeoffSegments {
   void set_dry_runway_takeoff_distance(double distance_ft) { dry_runway_tod_ft_ = distance_ft; }
 
  private:
-  bool set_speeds();
+  void set_speeds();
   bool trial(double v1_fps, Trial& t);
   double v1_tolerance_ft() const { return std::min(model_.numerics.balance_tolerance_ft, v1_search_tolerance_ft); }
   bool stop_from(const FlightState& at_v1, Engines engines, bool reverse, double& distance_ft, double& time_s);
-  // A trial's figures that the searches step on (each increasing with V1).
+  // A trial's figures that the searches step on: the accelerate-stop
+  // distance rises with V1, the takeoff distance and run fall.
   double tod(const Trial& t) const {
     return std::max({t.tod_engine_out_ft, tod_all_engines_ft_, dry_runway_tod_ft_});
   }
@@ -111,7 +112,7 @@ class Far25TakeoffRun : TakeoffSegments {
 };
 
 // VS (the 1973 engine-out power-on stall speed), VSR, and VR by 25.107(e).
-bool Far25TakeoffRun::set_speeds() {
+void Far25TakeoffRun::set_speeds() {
   at_runway();
   vmca_fps_ = rules_.vmca_kt * fps_per_knot;
   vmcg_fps_ = rules_.vmcg_kt * fps_per_knot;
@@ -140,7 +141,6 @@ bool Far25TakeoffRun::set_speeds() {
               "VR " + format_fixed(vr_fps_ * knots_per_fps, 2) + " KTS raised to VMCG: V1 >= VMCG and VR >= V1");
     vr_fps_ = vmcg_fps_;
   }
-  return true;
 }
 
 bool Far25TakeoffRun::trial(double v1_fps, Trial& t) {
@@ -412,7 +412,7 @@ void Far25TakeoffRun::without_a_takeoff_distance() {
 }
 
 TakeoffResult Far25TakeoffRun::run() {
-  if (!set_speeds()) return finished();
+  set_speeds();
   screen_ft_ = rules_.screen_height_ft.value_or(wet_ ? wet_screen_ft : dry_screen_ft);
   if (!all_engines_path(vr_fps_, dry_screen_ft, all_engines_)) {
     if (!all_engines_.reached_screen && out_.status != TakeoffStatus::integration_limit)

@@ -20,7 +20,9 @@ struct Warning {
 
 // One row of Tables 4-8/4-9: a reported condition or an integration step.
 struct HistoryRow {
-  int segment = 0;          // the listing's ISEG
+  int segment = 0;          // the listing's ISEG (1-11); ours: 20-24 the takeoff pieces
+                            // (core/src/takeoff_segments.hpp), 30-33 the far-25 landing's glide,
+                            // flare, nose lowering and roll
   int iteration = 0;        // balancing iteration (takeoff); 0 for the landing
   bool integration_step = false;
   double altitude_ft = 0, flap_deg = 0, weight_lb = 0, airspeed_kt = 0;
