@@ -72,6 +72,8 @@ class Far25TakeoffRun : TakeoffSegments {
   TakeoffResult run();
   // 25.113(b)(1): on a wet runway the takeoff distance is at least the dry runway's.
   void set_dry_runway_takeoff_distance(double distance_ft) { dry_runway_tod_ft_ = distance_ft; }
+  // Without a given rotation speed: the 1973 method's VR for the same case.
+  void set_default_rotation_speed(double vr_fps) { default_vr_fps_ = vr_fps; }
 
  private:
   void set_speeds();
@@ -106,6 +108,7 @@ class Far25TakeoffRun : TakeoffSegments {
   TakeoffPath all_engines_;
   double tod_all_engines_ft_ = 0, tor_all_engines_ft_ = 0;
   double dry_runway_tod_ft_ = 0;
+  double default_vr_fps_ = 0;
   std::deque<Trial> trials_;  // references to them stay valid as they are added
   bool failed_trial_ = false;
   Far25Takeoff far_;
@@ -128,8 +131,12 @@ void Far25TakeoffRun::set_speeds() {
     vr_fps_ = vr.reference == RotationReference::speed         ? vr.value * fps_per_knot
               : vr.reference == RotationReference::stall_speed ? vr.value * vs_fps_
                                                                : vr.value * vmca_fps_;
+  } else if (default_vr_fps_ > 0.0) {
+    vr_fps_ = default_vr_fps_;
   } else {
     vr_fps_ = std::max(vr_vmca_margin * vmca_fps_, vs_fps_ * std::sqrt(1.0 + rules_.liftoff_load_factor_increment));
+    log_.warn("VR_FROM_FORMULA", Severity::warning,
+              "the 1973 method found no rotation speed here: VR = max(1.05 VMCA, VS sqrt(1 + DGLO))");
   }
   if (vr_fps_ < vr_vmca_margin * vmca_fps_) {
     log_.warn("VR_RAISED", Severity::warning,
@@ -440,18 +447,47 @@ TakeoffResult Far25TakeoffRun::run() {
 
 }  // namespace
 
+namespace {
+
+// One far-25 solution on `env`, its VR (when not given) the 1973 method's:
+// the speed from which the nose, at the rotation rate, reaches at VLOF the
+// liftoff attitude the 1973 rules found (raising VLOF while the attitude
+// exceeds the ground-contact angle).
+TakeoffResult solve_on(const Aircraft& aircraft, const RunEnvironment& env, const TakeoffRules& rules,
+                       const SolveOptions& options, std::optional<double> dry_runway_tod_ft, int& evaluations) {
+  Far25TakeoffRun run(aircraft, env, rules, options);
+  if (!rules.rotation_speed) {
+    TakeoffRules method_1973 = rules;
+    method_1973.standard = RuleSet::milstol_1973;
+    method_1973.screen_height_ft.reset();
+    method_1973.v1 = {};
+    SolveOptions quiet = options;
+    quiet.record_history = false;
+    const TakeoffResult m = solve_1973_takeoff(aircraft, env, method_1973, quiet);
+    evaluations += m.equation_evaluations;
+    if (m.status == TakeoffStatus::balanced || m.status == TakeoffStatus::balanced_at_vmcg)
+      run.set_default_rotation_speed(m.vr_kt * fps_per_knot);
+  }
+  if (dry_runway_tod_ft) run.set_dry_runway_takeoff_distance(*dry_runway_tod_ft);
+  TakeoffResult out = run.run();
+  out.equation_evaluations += evaluations;
+  return out;
+}
+
+}  // namespace
+
 TakeoffResult solve_far25_takeoff(const Aircraft& aircraft, const RunEnvironment& env, const TakeoffRules& rules,
                                   const SolveOptions& options) {
-  if (!env.wet) return Far25TakeoffRun(aircraft, env, rules, options).run();
+  int evaluations = 0;
+  if (!env.wet) return solve_on(aircraft, env, rules, options, std::nullopt, evaluations);
   // 25.113(b)(1): the dry runway's takeoff distance, at the dry runway's own V1.
   SolveOptions quiet = options;
   quiet.record_history = false;
-  const TakeoffResult dry = Far25TakeoffRun(aircraft, dry_runway(env), rules, quiet).run();
-  Far25TakeoffRun wet(aircraft, env, rules, options);
-  if (dry.far25) wet.set_dry_runway_takeoff_distance(dry.far25->takeoff_distance_ft);
-  TakeoffResult out = wet.run();
+  const TakeoffResult dry = solve_on(aircraft, dry_runway(env), rules, quiet, std::nullopt, evaluations);
+  evaluations = dry.equation_evaluations;
+  TakeoffResult out = solve_on(aircraft, env, rules, options,
+                               dry.far25 ? std::optional(dry.far25->takeoff_distance_ft) : std::nullopt, evaluations);
   if (out.far25 && dry.far25) out.far25->dry_runway_takeoff_distance_ft = dry.far25->takeoff_distance_ft;
-  out.equation_evaluations += dry.equation_evaluations;
   return out;
 }
 

@@ -5,6 +5,10 @@
 
 namespace milstol::detail {
 
+// The 1973 method's takeoff (takeoff.cpp), for far-25's default VR.
+TakeoffResult solve_1973_takeoff(const Aircraft& aircraft, const RunEnvironment& env, const TakeoffRules& rules,
+                                 const SolveOptions& options);
+
 TakeoffResult solve_far25_takeoff(const Aircraft& aircraft, const RunEnvironment& env, const TakeoffRules& rules,
                                   const SolveOptions& options);
 

@@ -564,6 +564,11 @@ void TakeoffRun::screen_paths() {
 
 }  // namespace
 
+TakeoffResult detail::solve_1973_takeoff(const Aircraft& aircraft, const RunEnvironment& env, const TakeoffRules& rules,
+                                         const SolveOptions& options) {
+  return TakeoffRun(aircraft, env, rules, options).run();
+}
+
 TakeoffResult solve_takeoff(const Aircraft& aircraft, const Conditions& conditions, const TakeoffRules& rules,
                             const SolveOptions& options) {
   validate(conditions);

@@ -120,7 +120,8 @@ bool TakeoffSegments::rotate_to_liftoff() {
   }
   if (a == Advance::event) return true;
   fail(TakeoffStatus::liftoff_speed_not_found, "LIFTOFF_NOT_REACHED",
-       a == Advance::time_limit ? "the rotation did not lift the aircraft off within 60 s"
+       a == Advance::time_limit ? "from VR the rotation did not lift the aircraft off within 60 s "
+                                  "(the nose up, it stops accelerating): give a higher rotation speed"
                                 : "the rotation segment did not end");
   return false;
 }

@@ -9,6 +9,7 @@
 #include "milstol/constants.hpp"
 #include "milstol/reference_case.hpp"
 #include "milstol/solver.hpp"
+#include "random_cases.hpp"
 
 using namespace milstol;
 
@@ -294,6 +295,42 @@ TEST_F(Far25Takeoff_, AnAircraftThatCannotClimbEngineOutHasNoTakeoffDistance) {
   EXPECT_EQ(t.far25->takeoff_distance_ft, 0.0);
   EXPECT_FALSE(t.far25->second_segment.meets);
   EXPECT_TRUE(std::isfinite(t.balanced_field_length_ft));
+}
+
+}  // namespace
+
+namespace {
+
+// Over seeded random cases of the sample: every far-25 answer is one of the
+// three outcomes, its V1 lies within VMCG and VR, an interior balance closes
+// to 0.1 ft, and no figure is infinite or NaN.
+TEST(Far25TakeoffProperties, RandomCasesKeepTheInvariants) {
+  const auto aircraft = Aircraft::build(reference::sample_aircraft());
+  TakeoffRules far = reference::sample_takeoff_rules();
+  far.standard = RuleSet::far_25;
+  fixtures::Draw draw(25);
+  int balanced = 0;
+  for (int i = 0; i < 40; ++i) {
+    Conditions c = fixtures::random_conditions(draw);
+    c.weight_lb = draw(90000, 130000);
+    const TakeoffResult t = solve_takeoff(*aircraft, c, far);
+    ASSERT_TRUE(t.far25) << i;
+    const Far25Takeoff& f = *t.far25;
+    EXPECT_TRUE(t.status == TakeoffStatus::balanced || t.status == TakeoffStatus::balanced_at_vmcg ||
+                t.status == TakeoffStatus::screen_not_reached)
+        << i << " " << to_string(t.status);
+    for (double x : {t.balanced_field_length_ft, f.takeoff_distance_ft, f.accelerate_stop_distance_ft, t.v1_kt,
+                     f.second_segment.gradient_percent})
+      EXPECT_TRUE(std::isfinite(x)) << i;
+    EXPECT_GE(t.v1_kt, t.vmcg_kt - 1e-9) << i;
+    EXPECT_LE(t.v1_kt, t.vr_kt + 1e-9) << i;
+    if (t.status == TakeoffStatus::balanced && f.v1_bound == V1Bound::none) {
+      ++balanced;
+      EXPECT_NEAR(f.accelerate_stop_distance_ft, f.takeoff_distance_ft, 0.1) << i;
+      EXPECT_GE(f.takeoff_distance_ft, f.takeoff_distance_all_engines_ft);
+    }
+  }
+  EXPECT_GT(balanced, 10);  // measured 17 interior, 12 at VR, 11 that cannot climb out
 }
 
 }  // namespace
