@@ -10,8 +10,11 @@ add_library(milstol_core
   src/analyses/weight_limit.cpp
   src/atmosphere.cpp
   src/conditions.cpp
+  src/environment.cpp
   src/equations_of_motion.cpp
   src/executive.cpp
+  src/far25_landing.cpp
+  src/far25_takeoff.cpp
   src/flight_state.cpp
   src/input_fields.cpp
   src/integration.cpp
@@ -21,9 +24,12 @@ add_library(milstol_core
   src/reference_case.cpp
   src/results.cpp
   src/run_log.cpp
+  src/runway.cpp
   src/stall_speed.cpp
+  src/surface_friction.cpp
   src/tables.cpp
   src/takeoff.cpp
+  src/takeoff_segments.cpp
   src/trim.cpp
 )
 add_library(milstol::core ALIAS milstol_core)

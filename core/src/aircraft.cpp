@@ -4,6 +4,7 @@
 
 #include "milstol/errors.hpp"
 #include "milstol/input_fields.hpp"
+#include "surface_friction.hpp"
 #include "validation.hpp"
 
 namespace milstol {
@@ -56,6 +57,8 @@ void validate(const AircraftDefinition& d) {
   input::check_fields(d.landing_limits, input::alpha_limit_fields(), "landing_limits/");
   validate_aero_tables(d.aero_tables);
   validate_propulsion(d.propulsion);
+  if (d.surface_friction) detail::validate(*d.surface_friction);
+  if (d.max_crosswind_kt) check::within(*d.max_crosswind_kt, 1.0, 100.0, "max_crosswind_kt");
 }
 
 std::shared_ptr<const Aircraft> Aircraft::build(AircraftDefinition definition) {

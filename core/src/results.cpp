@@ -12,6 +12,7 @@ const char* to_string(TakeoffStatus status) {
     case TakeoffStatus::trim_failed: return "trim_failed";
     case TakeoffStatus::integration_limit: return "integration_limit";
     case TakeoffStatus::deadline_exceeded: return "deadline_exceeded";
+    case TakeoffStatus::screen_not_reached: return "screen_not_reached";
   }
   return "unknown";
 }
@@ -34,6 +35,15 @@ const char* to_string(Severity severity) {
     case Severity::info: return "info";
     case Severity::warning: return "warning";
     case Severity::error: return "error";
+  }
+  return "unknown";
+}
+
+const char* to_string(V1Bound bound) {
+  switch (bound) {
+    case V1Bound::none: return "none";
+    case V1Bound::vmcg: return "vmcg";
+    case V1Bound::vr: return "vr";
   }
   return "unknown";
 }
