@@ -66,8 +66,9 @@ TEST_F(Converged, TighteningTenfoldMovesLessThanATenthOfAFootOverRandomCases) {
     ASSERT_TRUE(balanced(t)) << i << " " << to_string(t.status);
     EXPECT_EQ(t.status, solve_takeoff(*aircraft, c, rules).status) << i;
     EXPECT_LT(std::abs(t.balanced_field_length_ft - tight.balanced_field_length_ft), 0.1) << i;
-    if (t.status == TakeoffStatus::balanced)
+    if (t.status == TakeoffStatus::balanced) {
       EXPECT_LE(std::abs(t.continued_distance_ft - t.aborted_distance_ft), 0.01) << i;
+    }
     const LandingResult l = solve_landing(*aircraft, c, landing_rules, converged(1e-8));
     const LandingResult l_tight = solve_landing(*aircraft, c, landing_rules, converged(1e-9));
     ASSERT_EQ(l.status, LandingStatus::ok) << i;
@@ -130,8 +131,12 @@ TEST_F(Converged, TimedSwitchesHappenAtTheirTimes) {
   for (const HistoryRow& r : t.history) {
     if (r.segment != 8 || !r.integration_step || r.iteration != t.balance_iterations) continue;
     if (std::abs(r.time_s - 0.7) < 1e-12) row_at_switch = true;
-    if (r.time_s < 0.7 - 1e-12) EXPECT_EQ(r.throttle, 1.0) << r.time_s;
-    if (r.time_s > 0.7 + 1e-12) EXPECT_EQ(r.throttle, 0.0) << r.time_s;
+    if (r.time_s < 0.7 - 1e-12) {
+      EXPECT_EQ(r.throttle, 1.0) << r.time_s;
+    }
+    if (r.time_s > 0.7 + 1e-12) {
+      EXPECT_EQ(r.throttle, 0.0) << r.time_s;
+    }
   }
   EXPECT_TRUE(row_at_switch);
 }
