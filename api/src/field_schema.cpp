@@ -18,7 +18,8 @@ void add_numbers(json& out, std::span<const input::NumberField<Struct>> fields) 
     const bool required = f.presence == input::Presence::required;
     json j = described(f.name, f.label, f.unit, f.listing, required);
     j["type"] = "number";
-    if (!required) j["default"] = defaults.*f.member;
+    // An optional member has no default: absent is the 1973 behaviour.
+    if (const auto d = input::value_of(defaults, f.member); d && !required) j["default"] = *d;
     const input::Range& r = f.range;
     if (r.lower == input::Bound::inclusive) j["minimum"] = r.min;
     if (r.lower == input::Bound::exclusive) j["exclusiveMinimum"] = r.min;
@@ -41,7 +42,7 @@ void add_choice(json& out, const input::ChoiceField<Struct, Enum>& f, bool requi
   json names = json::array();
   for (const input::Choice<Enum>& c : f.choices) names.push_back(c.name);
   j["enum"] = std::move(names);
-  if (!required) j["default"] = input::choice_name(f.choices, Struct{}.*f.member);
+  if (const auto d = input::value_of(Struct{}, f.member); d && !required) j["default"] = input::choice_name(f.choices, *d);
   out.push_back(std::move(j));
 }
 

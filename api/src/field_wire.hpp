@@ -12,14 +12,20 @@
 namespace milstol::api {
 
 template <class Struct>
+void read_field(ObjectReader& r, Struct& s, const input::NumberField<Struct>& f) {
+  if (f.presence == input::Presence::required) input::assign(s, f.member, r.required_number(f.name));
+  else if (r.has(f.name)) input::assign(s, f.member, r.number(f.name, 0.0));
+}
+
+template <class Struct>
 void read_fields(ObjectReader& r, Struct& s, std::span<const input::NumberField<Struct>> fields) {
-  for (const input::NumberField<Struct>& f : fields)
-    s.*f.member = f.presence == input::Presence::required ? r.required_number(f.name) : r.number(f.name, s.*f.member);
+  for (const input::NumberField<Struct>& f : fields) read_field(r, s, f);
 }
 
 template <class Struct>
 void write_fields(nlohmann::json& j, const Struct& s, std::span<const input::NumberField<Struct>> fields) {
-  for (const input::NumberField<Struct>& f : fields) j[f.name] = s.*f.member;
+  for (const input::NumberField<Struct>& f : fields)
+    if (input::echoed(s, f)) j[f.name] = *input::value_of(s, f.member);
 }
 
 // The choice named by `text`, or a 422 naming the field and the choices.
@@ -36,12 +42,12 @@ Enum choice_named(const std::string& text, std::span<const input::Choice<Enum>> 
 // Reads the choice field (its current value when absent).
 template <class Struct, class Enum>
 void read_choice(ObjectReader& r, Struct& s, const input::ChoiceField<Struct, Enum>& f) {
-  if (r.has(f.name)) s.*f.member = choice_named(r.string(f.name, "", 60), f.choices, r.pointer_of(f.name));
+  if (r.has(f.name)) input::assign(s, f.member, choice_named(r.string(f.name, "", 60), f.choices, r.pointer_of(f.name)));
 }
 
 template <class Struct, class Enum>
 void write_choice(nlohmann::json& j, const Struct& s, const input::ChoiceField<Struct, Enum>& f) {
-  j[f.name] = input::choice_name(f.choices, s.*f.member);
+  if (input::echoed(s, f)) j[f.name] = input::choice_name(f.choices, *input::value_of(s, f.member));
 }
 
 }  // namespace milstol::api

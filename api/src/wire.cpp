@@ -145,8 +145,8 @@ Conditions read_conditions(const json& j, const std::string& pointer, const std:
   Conditions c;
   if (!weight_rule.empty() && r.has("weight_lb")) throw invalid_field(r.pointer_of("weight_lb"), weight_rule);
   for (const input::NumberField<Conditions>& f : input::condition_fields()) {
-    if (!weight_rule.empty() && f.member == &Conditions::weight_lb) continue;  // the analysis finds it
-    c.*f.member = f.presence == input::Presence::required ? r.required_number(f.name) : r.number(f.name, c.*f.member);
+    if (!weight_rule.empty() && f.member == input::NumberMember<Conditions>(&Conditions::weight_lb)) continue;  // the analysis finds it
+    read_field(r, c, f);
   }
   if (r.has("atmosphere")) c.atmosphere = parse_atmosphere(r.raw("atmosphere"), r.pointer_of("atmosphere"));
   r.finish();

@@ -58,7 +58,6 @@ void validate(const AircraftDefinition& d) {
   validate_aero_tables(d.aero_tables);
   validate_propulsion(d.propulsion);
   if (d.surface_friction) detail::validate(*d.surface_friction);
-  if (d.max_crosswind_kt) check::within(*d.max_crosswind_kt, 1.0, 100.0, "max_crosswind_kt");
 }
 
 std::shared_ptr<const Aircraft> Aircraft::build(AircraftDefinition definition) {

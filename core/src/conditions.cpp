@@ -26,8 +26,7 @@ void validate_rule_set(RuleSet r) {
 // Under far-25 a factor may be more conservative than FAR 25.105(d)(1) and
 // 25.125(f), never less.
 void validate_wind_factors(const WindFactors& f, RuleSet r) {
-  check::within(f.headwind, 0.0, 1.0, "wind_factors/headwind");
-  check::within(f.tailwind, 1.0, 3.0, "wind_factors/tailwind");
+  input::check_fields(f, input::wind_factor_fields(), "wind_factors/");
   if (r != RuleSet::far_25) return;
   if (f.headwind > 0.5) throw InvalidInput("wind_factors/headwind", "must be <= 0.5 under far-25 (FAR 25.105(d)(1))");
   if (f.tailwind < 1.5) throw InvalidInput("wind_factors/tailwind", "must be >= 1.5 under far-25 (FAR 25.105(d)(1))");
@@ -82,13 +81,10 @@ Conditions normalized(const Conditions& c) {
 void validate(const TakeoffRules& r) {
   input::check_fields(r, input::takeoff_rule_fields());
   validate_rule_set(r.standard);
-  if (r.screen_height_ft) check::within(*r.screen_height_ft, 1.0, 1000.0, "screen_height_ft");
   if (r.wind_factors) validate_wind_factors(*r.wind_factors, r.standard);
-  if (r.climb_attitude_deg) check::within(*r.climb_attitude_deg, 0.5, 45.0, "climb_attitude_deg");
-  check::within(r.v2_stall_margin, 1.0, 2.0, "v2_stall_margin");
   const bool civil = r.standard == RuleSet::far_25;
   if (r.v1.choice != V1Choice::balanced && !civil) throw InvalidInput("v1/choice", "is chosen only under far-25");
-  if (r.v1.choice == V1Choice::given) check::within(r.v1.speed_kt, 1.0, 400.0, "v1/speed_kt");
+  if (r.v1.choice == V1Choice::given) input::check_fields(r.v1, input::v1_fields(), "v1/");
   if (r.rotation_speed) {
     if (!civil) throw InvalidInput("rotation_speed", "is given only under far-25 (milstol-1973 integrates back from VLOF)");
     if (r.rotation_speed->reference == RotationReference::speed)
@@ -104,18 +100,14 @@ void validate(const LandingRules& r) {
   input::check_fields(r, input::landing_rule_fields());
   validate_rule_set(r.standard);
   if (r.wind_factors) validate_wind_factors(*r.wind_factors, r.standard);
-  check::within(r.vref_stall_margin, 1.0, 2.0, "vref_stall_margin");
   if (r.flare) {
     if (r.standard != RuleSet::far_25) throw InvalidInput("flare", "is flown only under far-25 (milstol-1973 lands without one)");
     const Flare& f = *r.flare;
-    check::positive(f.initiation_height_ft, "flare/initiation_height_ft");
+    input::check_fields(f, input::flare_fields(), "flare/");
     if (f.initiation_height_ft > r.obstacle_height_ft)
       throw InvalidInput("flare/initiation_height_ft", "must be <= obstacle_height_ft");
     if (f.pitch_rate_dps.has_value() == f.load_factor_increment.has_value())
       throw InvalidInput("flare", "give one of pitch_rate_dps and load_factor_increment");
-    if (f.pitch_rate_dps) check::within(*f.pitch_rate_dps, 0.1, 20.0, "flare/pitch_rate_dps");
-    if (f.load_factor_increment) check::within(*f.load_factor_increment, 0.01, 1.0, "flare/load_factor_increment");
-    check::within(f.touchdown_sink_rate_fps, 0.0, 20.0, "flare/touchdown_sink_rate_fps");
   }
 }
 

@@ -35,6 +35,12 @@ constexpr NumberField<TakeoffRules> takeoff_rules[] = {
     {"reaction_time_s", &TakeoffRules::reaction_time_s, "s", "TIMR", from_to(0, 60), P::optional, "Reaction time"},
     {"braking_delay_s", &TakeoffRules::braking_delay_s, "s", "TIMB", from_to(0, 60), P::optional,
      "Braking delay after reaction"},
+    // Beyond the 1973 program (docs/method.md, "Rule sets", "Past liftoff").
+    {"screen_height_ft", &TakeoffRules::screen_height_ft, "ft", "", from_to(1, 1000), P::optional, "Screen height"},
+    {"climb_attitude_deg", &TakeoffRules::climb_attitude_deg, "deg", "", from_to(0.5, 45), P::optional,
+     "Climb attitude"},
+    {"v2_stall_margin", &TakeoffRules::v2_stall_margin, "", "", from_to(1, 2), P::optional, "V2 / VSR", "",
+     Echo::when_set},
 };
 
 constexpr NumberField<LandingRules> landing_rules[] = {
@@ -63,6 +69,97 @@ constexpr NumberField<LandingRules> landing_rules[] = {
      "Max. sink rate"},
     {"vmcg_kt", &LandingRules::vmcg_kt, "kt", "VMCGK", from_to(0, 400), P::optional, "VMCG"},
     {"vmca_kt", &LandingRules::vmca_kt, "kt", "VMCAK", from_to(0, 400), P::optional, "VMCA"},
+    {"vref_stall_margin", &LandingRules::vref_stall_margin, "", "", from_to(1, 2), P::optional, "VREF / VSR0", "",
+     Echo::when_set},
+};
+
+constexpr Choice<RuleSet> rule_sets[] = {{RuleSet::milstol_1973, "milstol-1973"}, {RuleSet::far_25, "far-25"}};
+constexpr ChoiceField<TakeoffRules, RuleSet> takeoff_standard = {"standard", &TakeoffRules::standard, "", rule_sets,
+                                                                 "Rule set", Echo::when_set};
+constexpr ChoiceField<LandingRules, RuleSet> landing_standard = {"standard", &LandingRules::standard, "", rule_sets,
+                                                                 "Rule set", Echo::when_set};
+
+constexpr NumberField<WindFactors> wind_factors[] = {
+    {"headwind", &WindFactors::headwind, "", "", from_to(0, 1), P::optional, "Headwind factor"},
+    {"tailwind", &WindFactors::tailwind, "", "", from_to(1, 3), P::optional, "Tailwind factor"},
+};
+
+constexpr Choice<V1Choice> v1_choices[] = {{V1Choice::balanced, "balanced"},
+                                           {V1Choice::lowest, "lowest"},
+                                           {V1Choice::highest, "highest"},
+                                           {V1Choice::given, "given"}};
+constexpr ChoiceField<V1Selection, V1Choice> v1_choice = {"choice", &V1Selection::choice, "", v1_choices, "V1"};
+constexpr NumberField<V1Selection> v1_numbers[] = {
+    {"speed_kt", &V1Selection::speed_kt, "kt", "", from_to(1, 400), P::required, "V1", "choice=given"},
+};
+
+constexpr Choice<RotationReference> rotation_references[] = {{RotationReference::speed, "speed"},
+                                                             {RotationReference::stall_speed, "stall_speed"},
+                                                             {RotationReference::vmca, "vmca"}};
+constexpr ChoiceField<RotationSpeed, RotationReference> rotation_reference = {
+    "reference", &RotationSpeed::reference, "", rotation_references, "VR set by"};
+// A speed in kt (1 to 400) or a ratio (0.5 to 3), by the reference: checked
+// with it (conditions.cpp).
+constexpr NumberField<RotationSpeed> rotation_numbers[] = {
+    {"value", &RotationSpeed::value, "", "", any(), P::required, "VR (kt, or a ratio)"},
+};
+
+constexpr NumberField<Flare> flare_numbers[] = {
+    {"initiation_height_ft", &Flare::initiation_height_ft, "ft", "", above_up_to(0, 2000), P::optional,
+     "Flare height"},
+    {"pitch_rate_dps", &Flare::pitch_rate_dps, "deg/s", "", from_to(0.1, 20), P::optional, "Flare pitch rate"},
+    {"load_factor_increment", &Flare::load_factor_increment, "g", "", from_to(0.01, 1), P::optional,
+     "Flare load factor incr."},
+    {"touchdown_sink_rate_fps", &Flare::touchdown_sink_rate_fps, "ft/s", "", from_to(0, 20), P::optional,
+     "Touchdown sink rate"},
+};
+
+constexpr NumberField<Runway> runway_numbers[] = {
+    {"heading_deg", &Runway::heading_deg, "deg", "", from_to(0, 360), P::optional, "Runway heading"},
+    {"slope_percent", &Runway::slope_percent, "%", "", from_to(-5, 5), P::optional, "Slope (uphill +)"},
+};
+
+constexpr NumberField<DeclaredDistances> distance_numbers[] = {
+    {"takeoff_run_available_ft", &DeclaredDistances::takeoff_run_available_ft, "ft", "", above_up_to(0, 50000),
+     P::optional, "TORA"},
+    {"clearway_ft", &DeclaredDistances::clearway_ft, "ft", "", from_to(0, 50000), P::optional, "Clearway"},
+    {"stopway_ft", &DeclaredDistances::stopway_ft, "ft", "", from_to(0, 50000), P::optional, "Stopway"},
+    {"landing_distance_available_ft", &DeclaredDistances::landing_distance_available_ft, "ft", "",
+     above_up_to(0, 50000), P::optional, "LDA"},
+};
+
+constexpr Choice<SurfaceCondition> surface_conditions[] = {{SurfaceCondition::dry, "dry"},
+                                                           {SurfaceCondition::wet, "wet"}};
+constexpr ChoiceField<Surface, SurfaceCondition> surface_condition = {"condition", &Surface::condition, "",
+                                                                      surface_conditions, "Surface"};
+// RCAM 0 (nil braking) is refused with its own message first (runway.cpp).
+constexpr NumberField<Surface> surface_numbers[] = {
+    {"rcr", &Surface::rcr, "", "", whole_from_to(1, 26), P::optional, "RCR"},
+    {"rcam", &Surface::rcam, "", "", whole_from_to(1, 6), P::optional, "RCAM code"},
+    {"braking_friction", &Surface::braking_friction, "", "", from_to(0, 1), P::optional, "Braking friction"},
+};
+
+constexpr NumberField<Wind> wind_numbers[] = {
+    {"from_deg", &Wind::from_deg, "deg", "", from_to(0, 360), P::required, "Wind from"},
+    {"speed_kt", &Wind::speed_kt, "kt", "", from_to(0, 100), P::required, "Wind speed"},
+    {"gust_kt", &Wind::gust_kt, "kt", "", from_to(0, 150), P::optional, "Gust"},
+};
+
+constexpr Choice<PressureUnit> pressure_units[] = {{PressureUnit::inHg, "inHg"}, {PressureUnit::hPa, "hPa"}};
+constexpr ChoiceField<FieldPressure, PressureUnit> pressure_unit = {"unit", &FieldPressure::unit, "", pressure_units,
+                                                                    "Altimeter unit"};
+// The altimeter setting's range is its unit's (runway.cpp).
+constexpr NumberField<FieldPressure> field_numbers[] = {
+    {"elevation_ft", &FieldPressure::elevation_ft, "ft", "", from_to(-1500, 40000), P::required, "Field elevation"},
+    {"altimeter_setting", &FieldPressure::altimeter_setting, "", "", any(), P::required, "Altimeter setting"},
+};
+
+constexpr Choice<TemperatureUnit> temperature_units[] = {{TemperatureUnit::F, "F"}, {TemperatureUnit::C, "C"}};
+constexpr ChoiceField<Temperature, TemperatureUnit> temperature_unit = {"unit", &Temperature::unit, "",
+                                                                        temperature_units, "Temperature unit"};
+// The value's range is its unit's (runway.cpp).
+constexpr NumberField<Temperature> temperature_numbers[] = {
+    {"value", &Temperature::value, "", "", any(), P::required, "Temperature"},
 };
 
 constexpr NumberField<AtmosphereSpec> atmosphere[] = {
@@ -85,6 +182,8 @@ constexpr ChoiceField<AccuracyOptions, Accuracy> accuracy_mode = {"mode", &Accur
                                                                   "Integration"};
 
 constexpr NumberField<AircraftDefinition> aircraft[] = {
+    {"max_crosswind_kt", &AircraftDefinition::max_crosswind_kt, "kt", "", from_to(1, 100), P::optional,
+     "Max. demonstrated crosswind"},
     {"wing_area_ft2", &AircraftDefinition::wing_area_ft2, "ft2", "S", above(0), P::required, "Wing area"},
     {"wing_span_ft", &AircraftDefinition::wing_span_ft, "ft", "BW", at_least(0), P::optional, "Wing span"},
     {"quarter_chord_height_ft", &AircraftDefinition::quarter_chord_height_ft, "ft", "C4HT", at_least(0),
@@ -130,6 +229,20 @@ constexpr Choice<ReverseMode> reverse_modes[] = {
 constexpr ChoiceField<PropulsionData, ReverseMode> reverse_mode = {"reverse_mode", &PropulsionData::reverse_mode,
                                                                    "NENG", reverse_modes, "Reverse thrust"};
 
+constexpr NumberField<SurfaceFrictionData> surface_friction_numbers[] = {
+    {"dry_braking_friction", &SurfaceFrictionData::dry_braking_friction, "", "", from_to(0.01, 1), P::optional,
+     "Dry braking friction"},
+    {"max_tire_pressure_psi", &SurfaceFrictionData::max_tire_pressure_psi, "psi", "", from_to(10, 300), P::optional,
+     "Max. tire pressure"},
+    {"antiskid_efficiency", &SurfaceFrictionData::antiskid_efficiency, "", "", from_to(0.05, 1), P::optional,
+     "Anti-skid efficiency"},
+};
+constexpr Choice<AntiskidSystem> antiskid_systems[] = {{AntiskidSystem::on_off, "on_off"},
+                                                       {AntiskidSystem::quasi_modulating, "quasi_modulating"},
+                                                       {AntiskidSystem::fully_modulating, "fully_modulating"}};
+constexpr ChoiceField<SurfaceFrictionData, AntiskidSystem> antiskid = {"antiskid", &SurfaceFrictionData::antiskid, "",
+                                                                       antiskid_systems, "Anti-skid system"};
+
 // A bound as the messages print it: 400, 0.1, 1e-12, 5000000.
 std::string number_text(double v) {
   char text[32];
@@ -152,6 +265,25 @@ std::span<const NumberField<AlphaLimits>> alpha_limit_fields() { return alpha_li
 std::span<const NumberField<CoefficientIncrement>> increment_fields() { return increments; }
 std::span<const NumberField<PropulsionData>> propulsion_fields() { return propulsion; }
 const ChoiceField<PropulsionData, ReverseMode>& reverse_mode_field() { return reverse_mode; }
+const ChoiceField<TakeoffRules, RuleSet>& takeoff_standard_field() { return takeoff_standard; }
+const ChoiceField<LandingRules, RuleSet>& landing_standard_field() { return landing_standard; }
+std::span<const NumberField<WindFactors>> wind_factor_fields() { return wind_factors; }
+const ChoiceField<V1Selection, V1Choice>& v1_choice_field() { return v1_choice; }
+std::span<const NumberField<V1Selection>> v1_fields() { return v1_numbers; }
+const ChoiceField<RotationSpeed, RotationReference>& rotation_reference_field() { return rotation_reference; }
+std::span<const NumberField<RotationSpeed>> rotation_speed_fields() { return rotation_numbers; }
+std::span<const NumberField<Flare>> flare_fields() { return flare_numbers; }
+std::span<const NumberField<Runway>> runway_fields() { return runway_numbers; }
+std::span<const NumberField<DeclaredDistances>> declared_distance_fields() { return distance_numbers; }
+const ChoiceField<Surface, SurfaceCondition>& surface_condition_field() { return surface_condition; }
+std::span<const NumberField<Surface>> surface_fields() { return surface_numbers; }
+std::span<const NumberField<Wind>> wind_fields() { return wind_numbers; }
+const ChoiceField<FieldPressure, PressureUnit>& pressure_unit_field() { return pressure_unit; }
+std::span<const NumberField<FieldPressure>> field_pressure_fields() { return field_numbers; }
+const ChoiceField<Temperature, TemperatureUnit>& temperature_unit_field() { return temperature_unit; }
+std::span<const NumberField<Temperature>> temperature_fields() { return temperature_numbers; }
+std::span<const NumberField<SurfaceFrictionData>> surface_friction_fields() { return surface_friction_numbers; }
+const ChoiceField<SurfaceFrictionData, AntiskidSystem>& antiskid_field() { return antiskid; }
 
 std::string rule_text(const Range& r) {
   const std::string lo = number_text(r.min), hi = number_text(r.max);
@@ -176,9 +308,10 @@ bool keeps(const Range& r, double v) {
 template <class Struct>
 void check_fields(const Struct& s, std::span<const NumberField<Struct>> fields, const std::string& prefix) {
   for (const NumberField<Struct>& f : fields) {
-    const double v = s.*f.member;
-    if (!std::isfinite(v)) throw InvalidInput(prefix + f.name, "must be a finite number");
-    if (!keeps(f.range, v)) throw InvalidInput(prefix + f.name, rule_text(f.range));
+    const std::optional<double> v = value_of(s, f.member);
+    if (!v) continue;  // an optional input not given
+    if (!std::isfinite(*v)) throw InvalidInput(prefix + f.name, "must be a finite number");
+    if (!keeps(f.range, *v)) throw InvalidInput(prefix + f.name, rule_text(f.range));
   }
 }
 
@@ -193,5 +326,18 @@ template void check_fields(const AlphaLimits&, std::span<const NumberField<Alpha
 template void check_fields(const CoefficientIncrement&, std::span<const NumberField<CoefficientIncrement>>,
                            const std::string&);
 template void check_fields(const PropulsionData&, std::span<const NumberField<PropulsionData>>, const std::string&);
+template void check_fields(const WindFactors&, std::span<const NumberField<WindFactors>>, const std::string&);
+template void check_fields(const V1Selection&, std::span<const NumberField<V1Selection>>, const std::string&);
+template void check_fields(const RotationSpeed&, std::span<const NumberField<RotationSpeed>>, const std::string&);
+template void check_fields(const Flare&, std::span<const NumberField<Flare>>, const std::string&);
+template void check_fields(const Runway&, std::span<const NumberField<Runway>>, const std::string&);
+template void check_fields(const DeclaredDistances&, std::span<const NumberField<DeclaredDistances>>,
+                           const std::string&);
+template void check_fields(const Surface&, std::span<const NumberField<Surface>>, const std::string&);
+template void check_fields(const Wind&, std::span<const NumberField<Wind>>, const std::string&);
+template void check_fields(const FieldPressure&, std::span<const NumberField<FieldPressure>>, const std::string&);
+template void check_fields(const Temperature&, std::span<const NumberField<Temperature>>, const std::string&);
+template void check_fields(const SurfaceFrictionData&, std::span<const NumberField<SurfaceFrictionData>>,
+                           const std::string&);
 
 }  // namespace milstol::input

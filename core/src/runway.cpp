@@ -5,6 +5,7 @@
 #include <string>
 
 #include "milstol/errors.hpp"
+#include "milstol/input_fields.hpp"
 #include "validation.hpp"
 
 namespace milstol {
@@ -17,19 +18,10 @@ constexpr double pressure_exponent = 0.190263;
 constexpr double standard_pressure_hPa = 1013.25;
 constexpr double hPa_per_inHg = 33.8638866667;
 
-constexpr double max_declared_distance_ft = 50000.0;
-
-void validate_distance(const std::optional<double>& d, const char* field) {
-  if (!d) return;
-  check::positive(*d, field);
-  if (*d > max_declared_distance_ft) throw InvalidInput(field, "must be <= 50000 ft");
-}
-
+// The ranges are the field lists' (milstol/input_fields.hpp); the rules
+// between fields are checked here after them.
 void validate(const DeclaredDistances& d) {
-  validate_distance(d.takeoff_run_available_ft, "distances/takeoff_run_available_ft");
-  validate_distance(d.landing_distance_available_ft, "distances/landing_distance_available_ft");
-  check::within(d.clearway_ft, 0.0, max_declared_distance_ft, "distances/clearway_ft");
-  check::within(d.stopway_ft, 0.0, max_declared_distance_ft, "distances/stopway_ft");
+  input::check_fields(d, input::declared_distance_fields(), "distances/");
   if ((d.clearway_ft > 0.0 || d.stopway_ft > 0.0) && !d.takeoff_run_available_ft)
     throw InvalidInput(d.clearway_ft > 0.0 ? "distances/clearway_ft" : "distances/stopway_ft",
                        "needs takeoff_run_available_ft (a clearway or stopway lies beyond the runway's end)");
@@ -39,13 +31,9 @@ void validate(const DeclaredDistances& d) {
 }
 
 void validate(const Surface& s) {
-  if (s.rcr && (*s.rcr < 1 || *s.rcr > 26))
-    throw InvalidInput("surface/rcr", "must be a runway condition reading from 1 to 26");
   if (s.rcam && *s.rcam == 0)
     throw InvalidInput("surface/rcam", "0 is nil braking action: no takeoff or landing is permitted");
-  if (s.rcam && (*s.rcam < 0 || *s.rcam > 6))
-    throw InvalidInput("surface/rcam", "must be a runway condition code from 1 to 6");
-  if (s.braking_friction) check::within(*s.braking_friction, 0.0, 1.0, "surface/braking_friction");
+  input::check_fields(s, input::surface_fields(), "surface/");
 }
 
 }  // namespace
@@ -95,23 +83,20 @@ double fahrenheit(const Temperature& t) {
 }
 
 void validate(const Runway& r) {
-  if (r.heading_deg) check::within(*r.heading_deg, 0.0, 360.0, "heading_deg");
-  check::within(r.slope_percent, -5.0, 5.0, "slope_percent");
+  input::check_fields(r, input::runway_fields());
   validate(r.distances);
   if (r.surface) validate(*r.surface);
 }
 
 void validate(const Wind& w) {
-  check::within(w.from_deg, 0.0, 360.0, "from_deg");
-  check::within(w.speed_kt, 0.0, 100.0, "speed_kt");
-  if (w.gust_kt) {
-    check::within(*w.gust_kt, 0.0, 150.0, "gust_kt");
-    if (*w.gust_kt < w.speed_kt) throw InvalidInput("gust_kt", "must be >= speed_kt (the gust is the peak speed)");
-  }
+  input::check_fields(w, input::wind_fields());
+  if (w.gust_kt && *w.gust_kt < w.speed_kt)
+    throw InvalidInput("gust_kt", "must be >= speed_kt (the gust is the peak speed)");
 }
 
+// The altimeter setting's and the temperature's ranges are their units'.
 void validate(const FieldPressure& f) {
-  check::within(f.elevation_ft, -1500.0, 40000.0, "elevation_ft");
+  input::check_fields(f, input::field_pressure_fields());
   if (f.unit == PressureUnit::inHg)
     check::within(f.altimeter_setting, 25.0, 32.5, "altimeter_setting");
   else

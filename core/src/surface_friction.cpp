@@ -6,6 +6,7 @@
 #include <string>
 
 #include "milstol/errors.hpp"
+#include "milstol/input_fields.hpp"
 #include "validation.hpp"
 
 namespace milstol::detail {
@@ -116,7 +117,7 @@ SurfaceBraking surface_braking(const AircraftDefinition& aircraft, const std::op
 }
 
 void validate(const SurfaceFrictionData& d) {
-  if (d.dry_braking_friction) check::within(*d.dry_braking_friction, 0.01, 1.0, "surface_friction/dry_braking_friction");
+  input::check_fields(d, input::surface_friction_fields(), "surface_friction/");
   if (!d.rcr.empty() || !d.rcr_braking_friction.empty()) {
     check_breakpoints(d.rcr, 1, "surface_friction/rcr");
     for (size_t i = 0; i < d.rcr.size(); ++i)
@@ -130,11 +131,8 @@ void validate(const SurfaceFrictionData& d) {
     for (size_t i = 0; i < 5; ++i)
       check::within(d.rcam_braking_friction[i], 0.0, 1.0, "surface_friction/rcam_braking_friction/" + std::to_string(i));
   }
-  check::within(d.max_tire_pressure_psi, 10.0, max_table_pressure_psi, "surface_friction/max_tire_pressure_psi");
-  if (d.antiskid != AntiskidSystem::on_off && d.antiskid != AntiskidSystem::quasi_modulating &&
-      d.antiskid != AntiskidSystem::fully_modulating)
+  if (!*input::choice_name(input::antiskid_field().choices, d.antiskid))
     throw InvalidInput("surface_friction/antiskid", "must be on_off, quasi_modulating or fully_modulating");
-  if (d.antiskid_efficiency) check::within(*d.antiskid_efficiency, 0.05, 1.0, "surface_friction/antiskid_efficiency");
 }
 
 }  // namespace milstol::detail

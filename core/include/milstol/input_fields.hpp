@@ -10,8 +10,11 @@
 // field schema the server serves to the page, and the test that holds
 // openapi.yaml against them. Adding an optional input is one line here (with
 // its member in the struct): docs/architecture.md.
+#include <optional>
 #include <span>
 #include <string>
+#include <type_traits>
+#include <variant>
 
 #include "milstol/aircraft.hpp"
 #include "milstol/atmosphere.hpp"
@@ -41,16 +44,28 @@ constexpr Range whole_from_to(double lo, double hi) { return {Bound::inclusive, 
 
 enum class Presence : unsigned char { optional, required };
 
+// Whether the echo of an object writes the field always (the 1973 inputs:
+// every default shown) or only when it is not at its default (the inputs
+// beyond the 1973 program, so that a 1973 request's echo stays what it
+// was). An optional member is written when it is set, either way.
+enum class Echo : unsigned char { always, when_set };
+
+// A number member, plain or optional (absent: the 1973 behaviour), or an
+// optional whole number.
+template <class Struct>
+using NumberMember = std::variant<double Struct::*, std::optional<double> Struct::*, std::optional<int> Struct::*>;
+
 template <class Struct>
 struct NumberField {
   const char* name;     // on the wire: "flap_deg"
-  double Struct::*member;
+  NumberMember<Struct> member;
   const char* unit;     // "deg", "kt", "lb", "ft", "s", "deg/s", "ft/s", "g"; "" for a ratio
   const char* listing;  // the 1973 listing's name ("DFLP"); "" where it has none
   Range range;
   Presence presence;
   const char* label;    // a short label for a form
   const char* only_with = "";  // "day=temperature": taken only with that choice
+  Echo echo = Echo::always;
 };
 
 template <class Enum>
@@ -60,13 +75,67 @@ struct Choice {
 };
 
 template <class Struct, class Enum>
+using ChoiceMember = std::variant<Enum Struct::*, std::optional<Enum> Struct::*>;
+
+template <class Struct, class Enum>
 struct ChoiceField {
   const char* name;
-  Enum Struct::*member;
+  ChoiceMember<Struct, Enum> member;
   const char* listing;
   std::span<const Choice<Enum>> choices;
   const char* label;
+  Echo echo = Echo::always;
 };
+
+// ---- reading and setting a member through its field ----------------------------
+
+// The value, or nothing for an optional member that is not set.
+template <class Struct>
+std::optional<double> value_of(const Struct& s, const NumberMember<Struct>& m) {
+  return std::visit(
+      [&](auto member) -> std::optional<double> {
+        const auto& v = s.*member;
+        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) return v;
+        else if (v) return static_cast<double>(*v);
+        else return std::nullopt;
+      },
+      m);
+}
+
+template <class Struct>
+void assign(Struct& s, const NumberMember<Struct>& m, double v) {
+  std::visit(
+      [&](auto member) {
+        auto& target = s.*member;
+        if constexpr (std::is_same_v<std::decay_t<decltype(target)>, std::optional<int>>) target = static_cast<int>(v);
+        else target = v;
+      },
+      m);
+}
+
+template <class Struct>
+bool is_optional(const NumberMember<Struct>& m) {
+  return !std::holds_alternative<double Struct::*>(m);
+}
+
+template <class Struct, class Enum>
+std::optional<Enum> value_of(const Struct& s, const ChoiceMember<Struct, Enum>& m) {
+  return std::visit([&](auto member) -> std::optional<Enum> { return s.*member; }, m);
+}
+
+template <class Struct, class Enum>
+void assign(Struct& s, const ChoiceMember<Struct, Enum>& m, Enum v) {
+  std::visit([&](auto member) { s.*member = v; }, m);
+}
+
+// Whether the echo writes the field of `s`: set, and for `when_set` not at
+// the default-made struct's value.
+template <class Struct, class Field>
+bool echoed(const Struct& s, const Field& f) {
+  const auto v = value_of(s, f.member);
+  if (!v) return false;
+  return f.echo == Echo::always || v != value_of(Struct{}, f.member);
+}
 
 // ---- the lists ---------------------------------------------------------------
 
@@ -86,6 +155,28 @@ std::span<const NumberField<AlphaLimits>> alpha_limit_fields();
 std::span<const NumberField<CoefficientIncrement>> increment_fields();
 std::span<const NumberField<PropulsionData>> propulsion_fields();
 const ChoiceField<PropulsionData, ReverseMode>& reverse_mode_field();
+std::span<const NumberField<SurfaceFrictionData>> surface_friction_fields();
+const ChoiceField<SurfaceFrictionData, AntiskidSystem>& antiskid_field();
+
+// Beyond the 1973 program: the rule set and its choices, the runway and its
+// environment (docs/method.md, "Rule sets", "Runway and environment").
+const ChoiceField<TakeoffRules, RuleSet>& takeoff_standard_field();
+const ChoiceField<LandingRules, RuleSet>& landing_standard_field();
+std::span<const NumberField<WindFactors>> wind_factor_fields();
+const ChoiceField<V1Selection, V1Choice>& v1_choice_field();
+std::span<const NumberField<V1Selection>> v1_fields();  // speed_kt: only with the choice "given"
+const ChoiceField<RotationSpeed, RotationReference>& rotation_reference_field();
+std::span<const NumberField<RotationSpeed>> rotation_speed_fields();
+std::span<const NumberField<Flare>> flare_fields();
+std::span<const NumberField<Runway>> runway_fields();
+std::span<const NumberField<DeclaredDistances>> declared_distance_fields();
+const ChoiceField<Surface, SurfaceCondition>& surface_condition_field();
+std::span<const NumberField<Surface>> surface_fields();
+std::span<const NumberField<Wind>> wind_fields();
+const ChoiceField<FieldPressure, PressureUnit>& pressure_unit_field();
+std::span<const NumberField<FieldPressure>> field_pressure_fields();
+const ChoiceField<Temperature, TemperatureUnit>& temperature_unit_field();
+std::span<const NumberField<Temperature>> temperature_fields();
 
 // ---- what the lists are used for -----------------------------------------------
 
