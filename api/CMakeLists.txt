@@ -11,6 +11,7 @@ add_library(milstol_api
   src/history_wire.cpp
   src/json_reader.cpp
   src/request_body.cpp
+  src/runway_wire.cpp
   src/service.cpp
   src/text.cpp
   src/wire.cpp

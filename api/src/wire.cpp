@@ -5,6 +5,7 @@
 
 #include "field_wire.hpp"
 #include "history_wire.hpp"
+#include "runway_wire.hpp"
 #include "json_reader.hpp"
 #include "milstol/errors.hpp"
 #include "milstol/input_fields.hpp"
@@ -113,6 +114,7 @@ AircraftDefinition parse_aircraft(const json& j, const std::string& pointer) {
   if (!r.has("configuration")) throw invalid_field(r.pointer_of("configuration"), "is required");
   read_choice(r, a, input::configuration_field());
   read_fields(r, a, input::aircraft_fields());
+  read_surface_friction(r, a);
   a.lift_dumpers = optional_increment(r, "lift_dumpers");
   a.engine_out_controls = optional_increment(r, "engine_out_controls");
   a.takeoff_limits = parse_limits(r, "takeoff_limits");
@@ -149,6 +151,7 @@ Conditions read_conditions(const json& j, const std::string& pointer, const std:
     read_field(r, c, f);
   }
   if (r.has("atmosphere")) c.atmosphere = parse_atmosphere(r.raw("atmosphere"), r.pointer_of("atmosphere"));
+  read_environment(r, c);
   r.finish();
   Conditions checked = c;
   if (!weight_rule.empty()) checked.weight_lb = 1.0;  // any valid weight: the rest is checked
@@ -168,6 +171,7 @@ TakeoffRules parse_takeoff_rules(const json& j, const std::string& pointer) {
   ObjectReader r(j, pointer);
   TakeoffRules t;
   read_fields(r, t, input::takeoff_rule_fields());
+  read_rule_set(r, t);
   r.finish();
   validated(pointer, [&] { validate(t); });
   return t;
@@ -177,6 +181,7 @@ LandingRules parse_landing_rules(const json& j, const std::string& pointer) {
   ObjectReader r(j, pointer);
   LandingRules l;
   read_fields(r, l, input::landing_rule_fields());
+  read_rule_set(r, l);
   r.finish();
   validated(pointer, [&] { validate(l); });
   return l;
@@ -287,6 +292,7 @@ json to_json(const AircraftDefinition& a) {
   };
   write_choice(j, a, input::configuration_field());
   write_fields(j, a, input::aircraft_fields());
+  write_surface_friction(j, a);
   return j;
 }
 
@@ -300,6 +306,7 @@ json to_json(const AtmosphereSpec& a) {
 json to_json(const Conditions& c) {
   json j{{"atmosphere", to_json(c.atmosphere)}};
   write_fields(j, c, input::condition_fields());
+  write_environment(j, c);
   return j;
 }
 
@@ -312,12 +319,14 @@ json to_json_without_weight(const Conditions& c) {
 json to_json(const TakeoffRules& t) {
   json j = json::object();
   write_fields(j, t, input::takeoff_rule_fields());
+  write_rule_set(j, t);
   return j;
 }
 
 json to_json(const LandingRules& l) {
   json j = json::object();
   write_fields(j, l, input::landing_rule_fields());
+  write_rule_set(j, l);
   return j;
 }
 
@@ -334,6 +343,17 @@ json warnings_json(const std::vector<Warning>& warnings) {
 }
 
 using detail::number;
+
+// The 1973 segments' names, and the names of the segments beyond the 1973
+// program that the history holds (so a 1973 run's history reads as it did).
+json with_segments_used(const json& names, const json& beyond_1973, const std::vector<HistoryRow>& rows) {
+  json out = names;
+  for (const HistoryRow& r : rows) {
+    const std::string key = std::to_string(r.segment);
+    if (!out.contains(key) && beyond_1973.contains(key)) out[key] = beyond_1973[key];
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -385,8 +405,14 @@ json to_json(const TakeoffResult& r, const HistoryOptions& history) {
                                {"9", "conditions after V1 to stop"},
                                {"10", "V=0 to V1 integration step"},
                                {"11", "conditions after the ground run to V1"}};
-    j["history"] = history_json(r.history, history, names);
+    static const json beyond_1973 = {{"20", "all engines from rest, integration step"},
+                                     {"21", "V1 to VR engine out, integration step"},
+                                     {"22", "VR to liftoff, integration step"},
+                                     {"23", "liftoff to the screen height, integration step"},
+                                     {"24", "V1 to rest, integration step"}};
+    j["history"] = history_json(r.history, history, with_segments_used(names, beyond_1973, r.history));
   }
+  write_runway_results(j, r);
   return j;
 }
 
@@ -430,8 +456,13 @@ json to_json(const LandingResult& r, const HistoryOptions& history) {
                                {"7", "conditions at nosedown"},
                                {"8", "nosedown to stop integration step"},
                                {"9", "conditions at stop"}};
-    j["history"] = history_json(r.history, history, names);
+    static const json beyond_1973 = {{"30", "far-25 glide from the screen, integration step"},
+                                     {"31", "far-25 flare, integration step"},
+                                     {"32", "far-25 nose lowering, integration step"},
+                                     {"33", "far-25 landing roll, integration step"}};
+    j["history"] = history_json(r.history, history, with_segments_used(names, beyond_1973, r.history));
   }
+  write_runway_results(j, r);
   return j;
 }
 
