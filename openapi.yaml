@@ -3042,7 +3042,7 @@ components:
       type: object
       description: The server's field lists, one array per input object.
       additionalProperties: false
-      required: [conditions, atmosphere, takeoff_rules, landing_rules, accuracy, aircraft, alpha_limits, coefficient_increment, propulsion]
+      required: [conditions, atmosphere, takeoff_rules, landing_rules, accuracy, aircraft, alpha_limits, coefficient_increment, propulsion, surface_friction, wind_factors, v1, rotation_speed, flare, runway, declared_distances, surface, wind, field, temperature]
       properties:
         conditions: {$ref: '#/components/schemas/FieldList'}
         atmosphere: {$ref: '#/components/schemas/FieldList'}
@@ -3053,6 +3053,17 @@ components:
         alpha_limits: {$ref: '#/components/schemas/FieldList'}
         coefficient_increment: {$ref: '#/components/schemas/FieldList'}
         propulsion: {$ref: '#/components/schemas/FieldList'}
+        surface_friction: {$ref: '#/components/schemas/FieldList'}
+        wind_factors: {$ref: '#/components/schemas/FieldList'}
+        v1: {$ref: '#/components/schemas/FieldList'}
+        rotation_speed: {$ref: '#/components/schemas/FieldList'}
+        flare: {$ref: '#/components/schemas/FieldList'}
+        runway: {$ref: '#/components/schemas/FieldList'}
+        declared_distances: {$ref: '#/components/schemas/FieldList'}
+        surface: {$ref: '#/components/schemas/FieldList'}
+        wind: {$ref: '#/components/schemas/FieldList'}
+        field: {$ref: '#/components/schemas/FieldList'}
+        temperature: {$ref: '#/components/schemas/FieldList'}
     FieldList:
       type: array
       items:
@@ -3062,13 +3073,25 @@ components:
       additionalProperties: false
       required: [name, label, unit, listing, type, required]
       properties:
-        name: {type: string, description: 'The field''s name on the wire.'}
-        label: {type: string, description: A short label for a form.}
-        unit: {type: string, description: 'Its unit (`lb`, `ft`, `kt`, `deg`, `s`, `deg/s`, `ft/s`, `g`, `ft2`, `°F`); empty for a ratio or a choice.'}
-        listing: {type: string, description: 'The 1973 listing''s name of the variable (`DFLP`, `VMCGK`); empty where it has none.'}
+        name:
+          type: string
+          description: 'The field''s name on the wire.'
+        label:
+          type: string
+          description: 'A short label for a form.'
+        unit:
+          type: string
+          description: 'Its unit (`lb`, `ft`, `kt`, `deg`, `s`, `deg/s`, `ft/s`, `g`, `ft2`, `°F`, `%`, `psi`); empty for a ratio, a count or a choice.'
+        listing:
+          type: string
+          description: 'The 1973 listing''s name of the variable (`DFLP`, `VMCGK`); empty where it has none.'
         type: {type: string, enum: [number, string]}
-        required: {type: boolean, description: Whether it must be given (then it has no default).}
-        default: {type: [number, string], description: The value taken when it is absent.}
+        required:
+          type: boolean
+          description: 'Whether it must be given (then it has no default).'
+        default:
+          type: [number, string]
+          description: 'The value taken when it is absent.'
         minimum: {type: number}
         exclusiveMinimum: {type: number}
         maximum: {type: number}
@@ -3216,6 +3239,16 @@ components:
           $ref: '#/components/schemas/AeroTables'
         propulsion:
           $ref: '#/components/schemas/Propulsion'
+        max_crosswind_kt:
+          type: [number, 'null']
+          description: The demonstrated crosswind (14 CFR 25.237), 1 to 100 kt. With a wind, the runs say whether its crosswind component (the gust's when larger) is within it. Absent, no crosswind status.
+          minimum: 1
+          maximum: 100
+        surface_friction:
+          oneOf:
+            - $ref: '#/components/schemas/SurfaceFriction'
+            - type: 'null'
+          description: This aircraft's braking on reported surfaces (RCR, RCAM, the FAR 25.109(c) wet curve's tire pressure and anti-skid). Absent, the defaults of docs/method.md, "Surface".
     CanonicalAircraftDefinition:
       description: 'The canonical definition, as stored and hashed: every field present, defaults filled in, empty optional tables as `[]`.'
       allOf:
@@ -3502,6 +3535,253 @@ components:
               enum: [standard, tropic, polar, hot, cold, null]
             temperature_F:
               type: 'null'
+    Runway:
+      type: object
+      description: The runway in the direction of the takeoff or landing (docs/method.md, "Runway and environment").
+      additionalProperties: false
+      properties:
+        heading_deg:
+          type: [number, 'null']
+          description: The runway's heading, 0 to 360 deg, in the wind's reference (true or magnetic alike). Needed with a wind.
+          minimum: 0
+          maximum: 360
+        slope_percent:
+          type: [number, 'null']
+          description: The slope along the direction of motion, uphill positive, -5 to 5 %. Default 0.
+          minimum: -5
+          maximum: 5
+          default: 0
+        distances:
+          oneOf:
+            - $ref: '#/components/schemas/DeclaredDistances'
+            - type: 'null'
+        surface:
+          oneOf:
+            - $ref: '#/components/schemas/Surface'
+            - type: 'null'
+    DeclaredDistances:
+      type: object
+      description: |
+        Declared distances (14 CFR 1.1, ICAO Annex 14): TODA = TORA + clearway,
+        ASDA = TORA + stopway. A clearway or stopway needs a TORA; a clearway is
+        at most half the TORA (ICAO Annex 14 3.5.1: a longer one is refused).
+      additionalProperties: false
+      properties:
+        takeoff_run_available_ft:
+          type: [number, 'null']
+          description: TORA (ft), > 0 and at most 50000.
+          exclusiveMinimum: 0
+          maximum: 50000
+        clearway_ft:
+          type: [number, 'null']
+          description: Clearway beyond the TORA (ft), 0 to 50000. Default 0.
+          minimum: 0
+          maximum: 50000
+          default: 0
+        stopway_ft:
+          type: [number, 'null']
+          description: Stopway beyond the TORA (ft), 0 to 50000. Default 0.
+          minimum: 0
+          maximum: 50000
+          default: 0
+        landing_distance_available_ft:
+          type: [number, 'null']
+          description: LDA (ft), > 0 and at most 50000.
+          exclusiveMinimum: 0
+          maximum: 50000
+    Surface:
+      type: object
+      description: |
+        What sets the braking coefficient, highest precedence first:
+        `braking_friction` > `rcam` > `rcr` > `condition`; with none, the
+        rules' `braking_friction`. `condition` wet takes the FAR 25.109(c) wet
+        curve (falls with ground speed). Whether the runway counts as wet for
+        the rules comes from `condition`, else the code or reading (RCAM below 6,
+        RCR below 23), else dry.
+      additionalProperties: false
+      properties:
+        condition:
+          type: [string, 'null']
+          enum: [dry, wet, null]
+        rcr:
+          type: [number, 'null']
+          description: USAF runway condition reading, a whole number 1 to 26 (23 is dry).
+          minimum: 1
+          maximum: 26
+          multipleOf: 1
+        rcam:
+          type: [number, 'null']
+          description: FAA runway condition code (AC 150/5200-30D), a whole number 1 to 6 (6 is dry; 0, nil braking, is refused).
+          minimum: 1
+          maximum: 6
+          multipleOf: 1
+        braking_friction:
+          type: [number, 'null']
+          description: An explicit airplane braking coefficient, 0 to 1.
+          minimum: 0
+          maximum: 1
+    Wind:
+      type: object
+      description: A reported wind in true knots (not the 1973 headwind's equivalent knots).
+      additionalProperties: false
+      required: [from_deg, speed_kt]
+      properties:
+        from_deg:
+          type: number
+          description: Where it blows from, 0 to 360 deg.
+          minimum: 0
+          maximum: 360
+        speed_kt:
+          type: number
+          description: The steady speed, 0 to 100 kt.
+          minimum: 0
+          maximum: 100
+        gust_kt:
+          type: [number, 'null']
+          description: The peak gust, 0 to 150 kt and at least `speed_kt`.
+          minimum: 0
+          maximum: 150
+    FieldPressure:
+      type: object
+      description: The field elevation and its altimeter setting (QNH); the runway's pressure altitude is computed from them.
+      additionalProperties: false
+      required: [elevation_ft, altimeter_setting]
+      properties:
+        elevation_ft:
+          type: number
+          description: Field elevation (ft), -1500 to 40000.
+          minimum: -1500
+          maximum: 40000
+        altimeter_setting:
+          type: number
+          description: QNH, 25 to 32.5 inHg or 846 to 1100 hPa by `unit`.
+        unit:
+          type: [string, 'null']
+          enum: [inHg, hPa, null]
+          default: inHg
+    Temperature:
+      type: object
+      description: The outside air temperature.
+      additionalProperties: false
+      required: [value]
+      properties:
+        value:
+          type: number
+          description: -100 to 160 deg F, or -73 to 71 deg C, by `unit`.
+        unit:
+          type: [string, 'null']
+          enum: [F, C, null]
+          default: F
+    WindFactors:
+      type: object
+      description: Factors on the wind component along the runway. Under far-25 at most 0.5 of a headwind and at least 1.5 of a tailwind (FAR 25.105(d)(1), 25.125(f)).
+      additionalProperties: false
+      properties:
+        headwind:
+          type: [number, 'null']
+          minimum: 0
+          maximum: 1
+          default: 1
+        tailwind:
+          type: [number, 'null']
+          minimum: 1
+          maximum: 3
+          default: 1
+    V1Selection:
+      type: object
+      description: The far-25 V1.
+      additionalProperties: false
+      properties:
+        choice:
+          type: [string, 'null']
+          description: '`balanced` (ASD = TOD), `lowest` or `highest` of the V1 range of the declared distances, or `given`.'
+          enum: [balanced, lowest, highest, given, null]
+          default: balanced
+        speed_kt:
+          type: [number, 'null']
+          description: With `choice` given (and only then), 1 to 400 kt.
+          minimum: 1
+          maximum: 400
+    RotationSpeed:
+      type: object
+      description: The far-25 VR, raised to V1 and to 1.05 VMCA when below them (FAR 25.107(e)).
+      additionalProperties: false
+      required: [value]
+      properties:
+        reference:
+          type: [string, 'null']
+          enum: [speed, stall_speed, vmca, null]
+          default: speed
+        value:
+          type: number
+          description: kt (1 to 400) with `speed`; a ratio (0.5 to 3) to the engine-out power-on stall speed or to VMCA.
+    Flare:
+      type: object
+      description: The far-25 flare from the steady approach; give one of `pitch_rate_dps` and `load_factor_increment`.
+      additionalProperties: false
+      properties:
+        initiation_height_ft:
+          type: [number, 'null']
+          description: The height the flare begins at, > 0 and at most the obstacle height. Default 20.
+          exclusiveMinimum: 0
+          maximum: 2000
+          default: 20
+        pitch_rate_dps:
+          type: [number, 'null']
+          minimum: 0.1
+          maximum: 20
+        load_factor_increment:
+          type: [number, 'null']
+          minimum: 0.01
+          maximum: 1
+        touchdown_sink_rate_fps:
+          type: [number, 'null']
+          description: The sink rate the flare ends at, 0 to 20 ft/s. Default 3.
+          minimum: 0
+          maximum: 20
+          default: 3
+    SurfaceFriction:
+      type: object
+      description: An aircraft's braking on reported surfaces; every coefficient is capped at the dry one.
+      additionalProperties: false
+      properties:
+        dry_braking_friction:
+          type: [number, 'null']
+          description: Default the rules' braking_friction.
+          minimum: 0.01
+          maximum: 1
+        rcr:
+          type: [array, 'null']
+          description: Runway condition readings, increasing, 1 to 26.
+          items: {type: number, minimum: 1, maximum: 26}
+          maxItems: 64
+        rcr_braking_friction:
+          type: [array, 'null']
+          description: The coefficient at each reading (linear between, held beyond).
+          items: {type: number, minimum: 0, maximum: 1}
+          maxItems: 64
+        rcam_braking_friction:
+          type: [array, 'null']
+          description: Five coefficients, runway condition codes 1 to 5.
+          items: {type: number, minimum: 0, maximum: 1}
+          maxItems: 64
+        max_tire_pressure_psi:
+          type: [number, 'null']
+          description: FAR 25.109(c)(1)'s tire pressure, 10 to 300 psi. Default 200.
+          minimum: 10
+          maximum: 300
+          default: 200
+        antiskid:
+          type: [string, 'null']
+          description: FAR 25.109(c)(2)'s anti-skid system.
+          enum: [on_off, quasi_modulating, fully_modulating, null]
+          default: fully_modulating
+        antiskid_efficiency:
+          type: [number, 'null']
+          description: A demonstrated anti-skid efficiency instead, 0.05 to 1.
+          minimum: 0.05
+          maximum: 1
+
     Conditions:
       type: object
       description: Namelist MAIN, one case.
@@ -3530,6 +3810,26 @@ components:
             - $ref: '#/components/schemas/Atmosphere'
             - type: 'null'
           description: 'IATM, TEMF. Default `{"day":"standard"}`.'
+        runway:
+          oneOf:
+            - $ref: '#/components/schemas/Runway'
+            - type: 'null'
+          description: The runway (heading, slope, declared distances, surface). Absent, the 1973 runway (level, unlimited, the rules' friction pair).
+        wind:
+          oneOf:
+            - $ref: '#/components/schemas/Wind'
+            - type: 'null'
+          description: A reported wind, resolved on the runway's heading (needs `runway.heading_deg`, and `headwind_kt` left 0).
+        field:
+          oneOf:
+            - $ref: '#/components/schemas/FieldPressure'
+            - type: 'null'
+          description: Field elevation and altimeter setting (QNH), giving the runway's pressure altitude instead of `runway_altitude_ft` (left 0).
+        temperature:
+          oneOf:
+            - $ref: '#/components/schemas/Temperature'
+            - type: 'null'
+          description: The outside air temperature in deg F or deg C, instead of an `atmosphere` day (left standard).
     TakeoffRules:
       type: object
       description: Namelist TAKEOF1, the takeoff ground rules (report figure 1-1). Only `vmcg_kt` must be given.
@@ -3594,6 +3894,47 @@ components:
           minimum: 0
           maximum: 60
           default: 2
+        standard:
+          type: [string, 'null']
+          description: |
+            The rule set (docs/method.md, "Rule sets"): `milstol-1973` (the
+            default) is the 1973 program's balanced field to liftoff; `far-25` is
+            14 CFR 25.105-25.121: accelerate-stop both ways with 2 s at V1, the
+            takeoff distance and run to the screen with the 1.15 all-engines
+            factor, the V1 range of the declared distances, the second segment.
+          enum: [milstol-1973, far-25, null]
+          default: milstol-1973
+        screen_height_ft:
+          type: [number, 'null']
+          description: The height the continued takeoff is carried to past liftoff, 1 to 1000 ft. Absent, milstol-1973 ends at liftoff; far-25 takes 35 ft, 15 ft on a wet runway (FAR 25.113).
+          minimum: 1
+          maximum: 1000
+        climb_attitude_deg:
+          type: [number, 'null']
+          description: The attitude the pitch law holds after liftoff, 0.5 to 45 deg. Absent, the steady climb attitude at the liftoff speed (docs/method.md, "Past liftoff").
+          minimum: 0.5
+          maximum: 45
+        v2_stall_margin:
+          type: [number, 'null']
+          description: V2 against the reference stall speed VSR, 1 to 2 (FAR 25.107(b)(1) 1.13; 1.08 for powered lift). Default 1.13.
+          minimum: 1
+          maximum: 2
+          default: 1.13
+        wind_factors:
+          oneOf:
+            - $ref: '#/components/schemas/WindFactors'
+            - type: 'null'
+          description: Factors on the wind along the runway. Absent, 1 and 1 under milstol-1973, 0.5 and 1.5 under far-25 (FAR 25.105(d)(1)).
+        v1:
+          oneOf:
+            - $ref: '#/components/schemas/V1Selection'
+            - type: 'null'
+          description: far-25 only. Which V1 the takeoff is computed at. Absent, the balanced one.
+        rotation_speed:
+          oneOf:
+            - $ref: '#/components/schemas/RotationSpeed'
+            - type: 'null'
+          description: far-25 only. VR as a speed or a ratio to the stall speed or VMCA (FAR 25.107(e)). Absent, the 1973 method's VR for the same case.
     LandingRules:
       type: object
       description: Namelist LAND1, the landing ground rules (report figure 1-2). Every field has a default.
@@ -3689,6 +4030,31 @@ components:
           minimum: 0
           maximum: 400
           default: 0
+        standard:
+          type: [string, 'null']
+          description: |
+            The rule set: `milstol-1973` (the default) is the 1973 no-flare
+            landing with the devices after nosedown; `far-25` is 14 CFR 25.125
+            from the screen height with an optional flare, the devices armed from
+            touchdown, and the operating factors of 14 CFR 121.195 against LDA.
+          enum: [milstol-1973, far-25, null]
+          default: milstol-1973
+        vref_stall_margin:
+          type: [number, 'null']
+          description: VREF against the landing reference stall speed, 1 to 2 (FAR 25.125(b)(2)(i) 1.23). Default 1.23.
+          minimum: 1
+          maximum: 2
+          default: 1.23
+        wind_factors:
+          oneOf:
+            - $ref: '#/components/schemas/WindFactors'
+            - type: 'null'
+          description: As the takeoff's (FAR 25.125(f)).
+        flare:
+          oneOf:
+            - $ref: '#/components/schemas/Flare'
+            - type: 'null'
+          description: far-25 only. The flare from the steady approach. Absent, the glide is held to touchdown.
     HistoryOptions:
       type: object
       description: What the response carries besides the summary. The options are part of the result cache key.
@@ -4392,6 +4758,215 @@ components:
         type: number
       minItems: 24
       maxItems: 24
+    RunwayReport:
+      type: object
+      description: What the runway and environment inputs came to; present when any was given, or under a rule set other than milstol-1973.
+      properties:
+        pressure_altitude_ft:
+          type: [number, 'null']
+          description: 'The runway''s pressure altitude as the run used it (ft).'
+        temperature_F:
+          type: [number, 'null']
+          description: 'At the runway (deg F).'
+        slope_percent: {type: [number, 'null']}
+        wind:
+          type: object
+          description: The reported wind's components on the runway, unfactored (true kt; tailwind and crosswind from the left negative).
+          properties:
+            headwind_kt: {type: [number, 'null']}
+            crosswind_kt: {type: [number, 'null']}
+            gust_headwind_kt: {type: [number, 'null']}
+            gust_crosswind_kt: {type: [number, 'null']}
+        headwind_used_kt:
+          type: [number, 'null']
+          description: 'Along the runway after the rule set''s wind factors.'
+        headwind_is_true:
+          type: boolean
+          description: 'True knots (from a wind), or the equivalent knots of headwind_kt.'
+        crosswind_limit_kt:
+          type: [number, 'null']
+          description: 'The aircraft''s max_crosswind_kt.'
+        crosswind_within_limit:
+          type: boolean
+          description: 'The larger of the steady and gust crosswinds against it.'
+        braking_source:
+          type: string
+          description: 'What set the braking coefficient: rules, explicit, rcam N, rcr N, dry, wet (FAR 25.109(c)).'
+        braking_friction:
+          type: [number, 'null']
+          description: 'The coefficient; with the wet curve, its dry cap.'
+        wet_braking_curve:
+          type: boolean
+          description: 'FAR 25.109(c): the coefficient falls with ground speed.'
+        tire_pressure_psi: {type: [number, 'null']}
+        antiskid_efficiency: {type: [number, 'null']}
+        wet:
+          type: boolean
+          description: 'Not dry, for the rules.'
+        declared_distances:
+          type: object
+          properties:
+            takeoff_run_available_ft: {type: [number, 'null']}
+            takeoff_distance_available_ft: {type: [number, 'null']}
+            accelerate_stop_distance_available_ft: {type: [number, 'null']}
+            landing_distance_available_ft: {type: [number, 'null']}
+    ScreenPoint:
+      type: object
+      properties:
+        height_ft:
+          type: [number, 'null']
+          description: 'Above the runway surface.'
+        distance_ft:
+          type: [number, 'null']
+          description: 'From brake release, along the runway.'
+        time_s:
+          type: [number, 'null']
+          description: 'From brake release.'
+        airspeed_kt:
+          type: [number, 'null']
+          description: 'True airspeed (at the screen, V2 achieved).'
+        climb_gradient_percent:
+          type: [number, 'null']
+          description: 'The flight path''s, in the air mass.'
+    TakeoffPath:
+      type: object
+      description: One takeoff from brake release past liftoff to the screen height (docs/method.md, "Past liftoff").
+      properties:
+        engine_out: {type: boolean}
+        reached_screen:
+          type: boolean
+          description: 'False when the climb did not reach the screen (a warning says why).'
+        v1_kt:
+          type: [number, 'null']
+          description: 'The engine failure speed (engine out only).'
+        vr_kt: {type: [number, 'null']}
+        liftoff_speed_kt: {type: [number, 'null']}
+        liftoff_distance_ft: {type: [number, 'null']}
+        liftoff_time_s: {type: [number, 'null']}
+        climb_attitude_deg:
+          type: [number, 'null']
+          description: 'The attitude the pitch law holds, above the horizon.'
+        screen: {$ref: '#/components/schemas/ScreenPoint'}
+        at_35_ft:
+          $ref: '#/components/schemas/ScreenPoint'
+          description: 'With a screen below 35 ft: the 35 ft point, where FAR 25.107 reads V2.'
+    DistanceCheck:
+      type: object
+      properties:
+        required_ft: {type: [number, 'null']}
+        available_ft: {type: [number, 'null']}
+        fits: {type: boolean}
+    SpeedMarginCheck:
+      type: object
+      description: A speed against its stall and control margins (FAR 25.107(b)-(c), 25.125(b)).
+      properties:
+        speed_kt: {type: [number, 'null']}
+        reference_stall_speed_kt:
+          type: [number, 'null']
+          description: 'VSR, the power-off 1 g stall speed (FAR 25.103).'
+        stall_margin: {type: [number, 'null']}
+        vmc_kt: {type: [number, 'null']}
+        vmc_margin: {type: [number, 'null']}
+        minimum_kt: {type: [number, 'null']}
+        meets_stall_margin: {type: boolean}
+        meets_vmc_margin: {type: boolean}
+    Far25Takeoff:
+      type: object
+      description: The far-25 takeoff at the chosen V1 (14 CFR 25.109, 25.111, 25.113, 25.121; docs/method.md, "far-25").
+      properties:
+        v1_choice: {type: string, enum: [balanced, lowest, highest, given]}
+        v1_kt: {type: [number, 'null']}
+        v1_bound:
+          type: string
+          enum: [none, vmcg, vr]
+          description: 'Where V1 came to rest.'
+        balanced_v1_kt: {type: [number, 'null']}
+        balanced_field_length_ft: {type: [number, 'null']}
+        balanced_v1_bound: {type: string, enum: [none, vmcg, vr]}
+        screen_height_ft: {type: [number, 'null']}
+        reverse_thrust_credited:
+          type: boolean
+          description: 'Not on a dry runway (FAR 25.109(f)).'
+        v1_credit_ft:
+          type: [number, 'null']
+          description: '2 s at V1, in each accelerate-stop distance (FAR 25.109(a)).'
+        accelerate_stop:
+          type: object
+          properties:
+            engine_out_ft: {type: [number, 'null']}
+            all_engines_ft: {type: [number, 'null']}
+            distance_ft:
+              type: [number, 'null']
+              description: 'The larger governs.'
+            stop_engine_out_ft: {type: [number, 'null']}
+            stop_all_engines_ft: {type: [number, 'null']}
+        takeoff_distance:
+          type: object
+          properties:
+            engine_out_ft: {type: [number, 'null']}
+            all_engines_factored_ft:
+              type: [number, 'null']
+              description: '1.15 x the all-engines distance to the screen (FAR 25.113(a)(2)).'
+            distance_ft: {type: [number, 'null']}
+        takeoff_run:
+          type: object
+          properties:
+            engine_out_ft: {type: [number, 'null']}
+            all_engines_factored_ft: {type: [number, 'null']}
+            distance_ft:
+              type: [number, 'null']
+              description: 'With a clearway, to the midpoint between liftoff and the screen (FAR 25.113(b)); without one, the takeoff distance.'
+        dry_runway_takeoff_distance_ft:
+          type: [number, 'null']
+          description: 'On a wet runway, the dry runway''s (a floor, FAR 25.113(b)(1)).'
+        v1_range:
+          type: object
+          description: The V1s at which ASD <= ASDA, TOD <= TODA and TOR <= TORA all hold.
+          properties:
+            exists: {type: boolean}
+            lowest_kt: {type: [number, 'null']}
+            highest_kt: {type: [number, 'null']}
+            lowest_set_by: {type: string}
+            highest_set_by: {type: string}
+        declared_distance_checks:
+          type: object
+          properties:
+            takeoff_run_available: {$ref: '#/components/schemas/DistanceCheck'}
+            takeoff_distance_available: {$ref: '#/components/schemas/DistanceCheck'}
+            accelerate_stop_distance_available: {$ref: '#/components/schemas/DistanceCheck'}
+        fits_declared_distances: {type: boolean}
+        second_segment:
+          type: object
+          description: The engine-out climb gradient at V2 against 2.4 / 2.7 / 3.0 % for 2 / 3 / 4 engines (FAR 25.121(b)).
+          properties:
+            speed_kt: {type: [number, 'null']}
+            gradient_percent: {type: [number, 'null']}
+            required_percent: {type: [number, 'null']}
+            meets: {type: boolean}
+        v2: {$ref: '#/components/schemas/SpeedMarginCheck'}
+    Far25Landing:
+      type: object
+      description: The far-25 landing from the screen height (14 CFR 25.125) with the operating factors of 14 CFR 121.195.
+      properties:
+        screen_height_ft: {type: [number, 'null']}
+        flare: {type: boolean}
+        glide_distance_ft: {type: [number, 'null']}
+        flare_distance_ft: {type: [number, 'null']}
+        flare_time_s: {type: [number, 'null']}
+        touchdown_airspeed_kt: {type: [number, 'null']}
+        touchdown_sink_rate_fps: {type: [number, 'null']}
+        landing_distance_ft:
+          type: [number, 'null']
+          description: 'Screen to rest, on the reported surface.'
+        dry_landing_distance_ft: {type: [number, 'null']}
+        operating_factor:
+          type: [number, 'null']
+          description: '1 / 0.6, and 1.15 more when wet (14 CFR 121.195(b), (d)).'
+        required_landing_distance_ft: {type: [number, 'null']}
+        reverse_thrust_credited: {type: boolean}
+        landing_distance_available: {$ref: '#/components/schemas/DistanceCheck'}
+        vref: {$ref: '#/components/schemas/SpeedMarginCheck'}
+
     TakeoffResult:
       type: object
       description: The balanced-field takeoff (report Table 4-8 summary).
@@ -4423,8 +4998,10 @@ components:
             `balanced_at_vmcg` (V1 = VMCG and the abort is the shorter: balanced by
             definition), `not_balanced` (20 balancing iterations without closing),
             `liftoff_attitude_negative`, `liftoff_speed_not_found`, `trim_failed`,
-            `integration_limit`, `deadline_exceeded`. Other than the first two, the
-            figures are those reached when the run stopped; see `warnings`.
+            `integration_limit`, `deadline_exceeded`, `screen_not_reached` (far-25 or
+            a screen height: the engine-out climb does not reach it). Other than the
+            first two, the figures are those reached when the run stopped; see
+            `warnings`.
           enum:
             - balanced
             - balanced_at_vmcg
@@ -4434,6 +5011,7 @@ components:
             - trim_failed
             - integration_limit
             - deadline_exceeded
+            - screen_not_reached
         balanced:
           type: boolean
           description: True for `balanced` and `balanced_at_vmcg`.
@@ -4548,6 +5126,16 @@ components:
             - $ref: '#/components/schemas/History'
             - $ref: '#/components/schemas/HistoryColumns'
           description: 'Only with `"options":{"history":"conditions"}` or `"all"`. Segments: 1 liftoff alpha, 2 VLO increased to avoid ground contact, 3 R/C available at liftoff one engine out, 4 VLO to VR integration step, 5 conditions after VLO to VR, 6 VR to V1 integration step, 7 conditions after VR to V1, 8 V1 to stop integration step, 9 conditions after V1 to stop, 10 V=0 to V1 integration step, 11 conditions after the ground run to V1.'
+        runway:
+          $ref: '#/components/schemas/RunwayReport'
+        engine_out_path:
+          $ref: '#/components/schemas/TakeoffPath'
+          description: 'With a screen height (far-25, or screen_height_ft given): from brake release, engine out at V1, past liftoff to the screen.'
+        all_engines_path:
+          $ref: '#/components/schemas/TakeoffPath'
+          description: The same with all engines (the 1.15 factor's distance before the factor).
+        far25:
+          $ref: '#/components/schemas/Far25Takeoff'
     LandingResult:
       type: object
       description: The no-flare landing (report Table 4-9 summary).
@@ -4686,6 +5274,10 @@ components:
             - $ref: '#/components/schemas/History'
             - $ref: '#/components/schemas/HistoryColumns'
           description: 'Only with `"options":{"history":"conditions"}` or `"all"`. Segments: 1 touchdown alpha, 2 R/C available at touchdown one engine out, 3 obstacle alpha, 4 R/C available at the obstacle one engine out, 5 obstacle to touchdown, 6 touchdown to nosedown integration step, 7 conditions at nosedown, 8 nosedown to stop integration step, 9 conditions at stop.'
+        runway:
+          $ref: '#/components/schemas/RunwayReport'
+        far25:
+          $ref: '#/components/schemas/Far25Landing'
     TakeoffResponse:
       type: object
       additionalProperties: false

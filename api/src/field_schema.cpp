@@ -63,6 +63,26 @@ json field_schema() {
   add_numbers(s["coefficient_increment"], input::increment_fields());
   add_numbers(s["propulsion"], input::propulsion_fields());
   add_choice(s["propulsion"], input::reverse_mode_field(), false);
+  add_numbers(s["surface_friction"], input::surface_friction_fields());
+  add_choice(s["surface_friction"], input::antiskid_field(), false);
+  // Beyond the 1973 program.
+  add_choice(s["takeoff_rules"], input::takeoff_standard_field(), false);
+  add_choice(s["landing_rules"], input::landing_standard_field(), false);
+  add_numbers(s["wind_factors"], input::wind_factor_fields());
+  add_choice(s["v1"], input::v1_choice_field(), false);
+  add_numbers(s["v1"], input::v1_fields());
+  add_choice(s["rotation_speed"], input::rotation_reference_field(), false);
+  add_numbers(s["rotation_speed"], input::rotation_speed_fields());
+  add_numbers(s["flare"], input::flare_fields());
+  add_numbers(s["runway"], input::runway_fields());
+  add_numbers(s["declared_distances"], input::declared_distance_fields());
+  add_choice(s["surface"], input::surface_condition_field(), false);
+  add_numbers(s["surface"], input::surface_fields());
+  add_numbers(s["wind"], input::wind_fields());
+  add_choice(s["field"], input::pressure_unit_field(), false);
+  add_numbers(s["field"], input::field_pressure_fields());
+  add_choice(s["temperature"], input::temperature_unit_field(), false);
+  add_numbers(s["temperature"], input::temperature_fields());
   return s;
 }
 

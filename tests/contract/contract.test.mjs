@@ -802,6 +802,17 @@ const fieldListSchemas = {
   alpha_limits: '#/components/schemas/AlphaLimits',
   coefficient_increment: '#/components/schemas/CoefficientIncrement',
   propulsion: '#/components/schemas/Propulsion',
+  surface_friction: '#/components/schemas/SurfaceFriction',
+  wind_factors: '#/components/schemas/WindFactors',
+  v1: '#/components/schemas/V1Selection',
+  rotation_speed: '#/components/schemas/RotationSpeed',
+  flare: '#/components/schemas/Flare',
+  runway: '#/components/schemas/Runway',
+  declared_distances: '#/components/schemas/DeclaredDistances',
+  surface: '#/components/schemas/Surface',
+  wind: '#/components/schemas/Wind',
+  field: '#/components/schemas/FieldPressure',
+  temperature: '#/components/schemas/Temperature',
 };
 const RULE_KEYWORDS = ['default', 'minimum', 'exclusiveMinimum', 'maximum', 'exclusiveMaximum', 'multipleOf'];
 const baseTypes = (t) => (Array.isArray(t) ? t : [t]).filter((x) => x !== 'null');
