@@ -2,6 +2,7 @@
 // The field lists (milstol/input_fields.hpp) on the JSON wire: each listed
 // number read (its default when absent, "is required" when it must be given)
 // and written back, each choice read by its name.
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <span>
 #include <string>
@@ -11,10 +12,15 @@
 
 namespace milstol::api {
 
+// A whole number is checked before it is stored: an integer member would
+// truncate 2.5 to 2.
 template <class Struct>
 void read_field(ObjectReader& r, Struct& s, const input::NumberField<Struct>& f) {
-  if (f.presence == input::Presence::required) input::assign(s, f.member, r.required_number(f.name));
-  else if (r.has(f.name)) input::assign(s, f.member, r.number(f.name, 0.0));
+  const bool required = f.presence == input::Presence::required;
+  if (!required && !r.has(f.name)) return;
+  const double v = required ? r.required_number(f.name) : r.number(f.name, 0.0);
+  if (f.range.whole && v != std::floor(v)) throw invalid_field(r.pointer_of(f.name), input::rule_text(f.range));
+  input::assign(s, f.member, v);
 }
 
 template <class Struct>

@@ -845,6 +845,67 @@ describe('field lists', () => {
   }
 });
 
+// ------------------------------------------------------------------ rule sets
+
+describe('rule sets', () => {
+  const runway = { heading_deg: 270, slope_percent: 0.5, distances: { takeoff_run_available_ft: 3500, stopway_ft: 200, clearway_ft: 300, landing_distance_available_ft: 3000 }, surface: { condition: 'dry' } };
+  const conditions = (weight_lb, extra = {}) => ({ weight_lb, runway_altitude_ft: 2500, atmosphere: { day: 'hot' }, runway, wind: { from_deg: 300, speed_kt: 12, gust_kt: 18 }, ...extra });
+
+  test('milstol-1973 on a runway: the 1973 balance with the slope, the wind components and the declared distances reported', async () => {
+    const body = { aircraft_id: SAMPLE, conditions: conditions(135000), rules: { vmcg_kt: 65, vmca_kt: 85 } };
+    assertRequestSchema('/v1/takeoff', 'post', body, true);
+    const r = await main.request('POST', '/v1/takeoff', { json: body });
+    assert.equal(r.status, 200, r.text);
+    const res = r.body.result;
+    assert.equal(res.status, 'balanced');
+    assert.equal(res.runway.slope_percent, 0.5);
+    assertClose(res.runway.wind.headwind_kt, 12 * Math.cos(Math.PI / 6), 'headwind');
+    assertClose(res.runway.wind.crosswind_kt, 12 * Math.sin(Math.PI / 6), 'crosswind');
+    assert.equal(res.runway.headwind_used_kt, res.runway.wind.headwind_kt, 'milstol-1973 takes the reported wind');
+    assert.equal(res.far25, undefined);
+    assert.equal(r.body.rules.standard, undefined, 'the default rule set is not echoed');
+  });
+
+  test('far-25 takeoff: the accelerate-stop and takeoff distances by their rules, the wind factored, V1 within its range', async () => {
+    const body = { aircraft_id: SAMPLE, conditions: conditions(110000), rules: { vmcg_kt: 65, vmca_kt: 85, standard: 'far-25' } };
+    assertRequestSchema('/v1/takeoff', 'post', body, true);
+    const r = await main.request('POST', '/v1/takeoff', { json: body });
+    assert.equal(r.status, 200, r.text);
+    const { far25, runway: rw, engine_out_path, all_engines_path } = r.body.result;
+    assert.equal(r.body.rules.standard, 'far-25');
+    assertClose(rw.headwind_used_kt, 0.5 * rw.wind.headwind_kt, 'FAR 25.105(d)(1): half the headwind');
+    const td = far25.takeoff_distance;
+    assert.ok(td.distance_ft >= td.engine_out_ft - 1e-9 && td.distance_ft >= td.all_engines_factored_ft - 1e-9);
+    assertClose(td.all_engines_factored_ft, 1.15 * all_engines_path.screen.distance_ft, 'the 1.15 factor');
+    assertClose(td.engine_out_ft, engine_out_path.screen.distance_ft, 'the engine-out distance to the screen');
+    const asd = far25.accelerate_stop;
+    assert.ok(asd.distance_ft >= asd.engine_out_ft - 1e-9 && asd.distance_ft >= asd.all_engines_ft - 1e-9);
+    assert.equal(far25.screen_height_ft, 35);
+    assert.equal(far25.reverse_thrust_credited, false, 'no reverse thrust credit on a dry runway');
+    assert.ok(far25.v1_range.exists && far25.v1_kt >= far25.v1_range.lowest_kt - 1e-9 && far25.v1_kt <= far25.v1_range.highest_kt + 1e-9);
+    assert.equal(far25.fits_declared_distances, true);
+  });
+
+  test('far-25 landing: from the screen with a flare, the operating factors against LDA', async () => {
+    const body = { aircraft_id: SAMPLE, conditions: conditions(135000), rules: { flap_deg: 50, max_sink_rate_fps: 12, standard: 'far-25', flare: { pitch_rate_dps: 2 } } };
+    assertRequestSchema('/v1/landing', 'post', body, true);
+    const r = await main.request('POST', '/v1/landing', { json: body });
+    assert.equal(r.status, 200, r.text);
+    const f = r.body.result.far25;
+    assert.equal(f.flare, true);
+    assertClose(f.operating_factor, 1 / 0.6, 'dry: 1 / 0.6');
+    assertClose(f.required_landing_distance_ft, f.dry_landing_distance_ft / 0.6, 'required distance');
+    assert.equal(f.landing_distance_available.available_ft, 3000);
+    assert.equal(f.landing_distance_available.fits, f.required_landing_distance_ft <= 3000);
+    // Wet: 1.15 more.
+    const wet = structuredClone(body);
+    wet.conditions.runway = { ...runway, surface: { condition: 'wet' } };
+    const w = await main.request('POST', '/v1/landing', { json: wet });
+    assert.equal(w.status, 200, w.text);
+    assertClose(w.body.result.far25.operating_factor, 1.15 / 0.6, 'wet: 1.15 / 0.6');
+  });
+});
+
 // ------------------------------------------------------------------ hardening
 
 // Sends raw bytes on a connection of its own and reads until the server
