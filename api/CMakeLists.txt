@@ -1,5 +1,6 @@
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenSSL REQUIRED)
+find_package(Threads REQUIRED)
 
 add_library(milstol_api
   src/analyses.cpp
@@ -18,4 +19,3 @@ target_include_directories(milstol_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(milstol_api PUBLIC milstol::core nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto Threads::Threads)
 target_compile_definitions(milstol_api PUBLIC JSON_DIAGNOSTICS=1)
-find_package(Threads REQUIRED)

@@ -33,6 +33,7 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 if(MILSTOL_BUILD_SERVER)
   # Slow clients against a running server (tests/scaling/slow_clients.sh, docs/reliability.md).
+  find_package(Threads REQUIRED)
   add_executable(milstol-slow-clients load/slow_clients.cpp)
   target_link_libraries(milstol-slow-clients PRIVATE Threads::Threads)
   add_subdirectory(api)
@@ -55,6 +56,9 @@ if(MILSTOL_BUILD_SERVER)
            ${CMAKE_CURRENT_SOURCE_DIR}/data/sample-takeoff.json --accuracy converged)
   set_tests_properties(cli_sample_takeoff_converged PROPERTIES
     PASS_REGULAR_EXPRESSION "ENGINE FAILURE SPEED =   82\\.48 KTS.*BALANCED FIELD LENGTH =  2405\\.3")
-  add_test(NAME cli_bad_input COMMAND milstol-cli takeoff ${CMAKE_CURRENT_SOURCE_DIR}/data/sample-deck.txt)
-  set_tests_properties(cli_bad_input PROPERTIES WILL_FAIL TRUE)
+  # A deck where a JSON case belongs: the message says why, and the exit status is 1.
+  add_test(NAME cli_bad_input COMMAND sh -c "\"$0\" takeoff \"$1\" 2>&1; echo \"exit status $?\""
+           $<TARGET_FILE:milstol-cli> ${CMAKE_CURRENT_SOURCE_DIR}/data/sample-deck.txt)
+  set_tests_properties(cli_bad_input PROPERTIES
+    PASS_REGULAR_EXPRESSION "^milstol: The body is not valid JSON: byte 1: syntax error[^\n]*\nexit status 1\n")
 endif()

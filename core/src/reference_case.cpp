@@ -1,6 +1,7 @@
 // The report's sample deck (Table 4-7) with the two values its own output
 // corrects: DCLSP = -2.0 (printed -2.8) and CL(alpha 8, CT 3, flap 60) = 5.647
-// (printed 5.66). See ../shared/reference/sample-case.md and docs/method.md.
+// (printed 5.66), from AFFDL-TR-73-21 Vol III Book 2; docs/method.md ("Deck
+// values the output corrects") gives the proof from Tables 4-8 and 4-9.
 #include "milstol/reference_case.hpp"
 
 namespace milstol::reference {

@@ -1,6 +1,8 @@
 // The report's sample case (Tables 4-8 and 4-9) through the public core API.
 // Tolerances: 0.1% on distances and times, 0.05 kt on speeds, as the figures
-// are printed; the figures come from ../shared/reference/sample-case.md.
+// are printed; the figures are the report's (AFFDL-TR-73-21 Vol III Book 2,
+// Tables 4-8 and 4-9), restored where the scan is plainly wrong as docs/method.md
+// ("Report against computed") says.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,5 +1,6 @@
 # Integration tests: the real server binary, started on a free port, over HTTP.
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_library(milstol_server_process STATIC server_process.cpp raw_connection.cpp)
