@@ -26,6 +26,7 @@ if(MILSTOL_WARNINGS_AS_ERRORS)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(deck)
 if(MILSTOL_BUILD_SERVER)
   add_subdirectory(api)
   add_subdirectory(cli)

@@ -6,7 +6,6 @@ add_library(milstol_api
   src/analyses.cpp
   src/analyses_wire.cpp
   src/chart_csv.cpp
-  src/deck.cpp
   src/hashing.cpp
   src/json_reader.cpp
   src/request_body.cpp
@@ -17,5 +16,5 @@ add_library(milstol_api
 add_library(milstol::api ALIAS milstol_api)
 target_include_directories(milstol_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(milstol_api PUBLIC milstol::core nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto Threads::Threads)
+target_link_libraries(milstol_api PUBLIC milstol::core nlohmann_json::nlohmann_json PRIVATE milstol::deck OpenSSL::Crypto Threads::Threads)
 target_compile_definitions(milstol_api PUBLIC JSON_DIAGNOSTICS=1)

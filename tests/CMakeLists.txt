@@ -31,6 +31,12 @@ add_executable(milstol_print_summary_figures tools/print_summary_figures.cpp)
 target_link_libraries(milstol_print_summary_figures PRIVATE milstol_test_support)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
+# The deck reader on its own: it links the core and nothing else.
+add_executable(deck_tests deck/deck_reader_test.cpp)
+target_link_libraries(deck_tests PRIVATE milstol::deck GTest::gtest_main)
+target_compile_definitions(deck_tests PRIVATE MILSTOL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+gtest_discover_tests(deck_tests DISCOVERY_TIMEOUT 60)
+
 if(MILSTOL_BUILD_SERVER)
   # Slow clients against a running server (tests/scaling/slow_clients.sh, docs/reliability.md).
   find_package(Threads REQUIRED)

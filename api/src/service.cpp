@@ -6,10 +6,10 @@
 #include <unordered_map>
 
 #include "json_reader.hpp"
-#include "milstol/api/deck.hpp"
 #include "milstol/api/hashing.hpp"
 #include "milstol/api/wire.hpp"
 #include "milstol/api/text.hpp"
+#include "milstol/deck/deck_reader.hpp"
 #include "milstol/errors.hpp"
 #include "milstol/reference_case.hpp"
 #include "milstol/solver.hpp"
@@ -395,23 +395,23 @@ Response Service::deck(std::string_view body) {
   require_utf8_deck(body);
   // One deadline for the whole deck, as for every other route.
   const auto deadline = impl_->deadline();
-  Deck d;
+  deck::Deck d;
   try {
-    d = read_deck(body);
-  } catch (const DeckError& e) {
+    d = deck::read_deck(body);
+  } catch (const deck::DeckError& e) {
     Problem p(422, "deck-syntax", "The input deck could not be read", e.what());
     p.line = e.line();
     throw p;
   }
   size_t total = 0;
-  for (const DeckRun& run : d.runs) total += run.weights_lb.size() * run.runway_altitudes_ft.size();
+  for (const deck::DeckRun& run : d.runs) total += run.weights_lb.size() * run.runway_altitudes_ft.size();
   if (total > config_.max_grid_cases)
     throw Problem(422, "grid-too-large", "The deck asks for more cases than this service solves in one request",
                   "the deck has " + std::to_string(total) + " cases; at most " + std::to_string(config_.max_grid_cases));
   json runs = json::array();
   size_t hits = 0;
   for (size_t i = 0; i < d.runs.size(); ++i) {
-    const DeckRun& run = d.runs[i];
+    const deck::DeckRun& run = d.runs[i];
     const std::string where = "/runs/" + std::to_string(i);
     std::shared_ptr<const StoredAircraft> stored;
     try {
@@ -426,7 +426,7 @@ Response Service::deck(std::string_view body) {
     g.altitudes_ft = run.runway_altitudes_ft;
     g.headwinds_kt = {run.headwind_kt};
     g.atmospheres = {run.atmosphere};
-    const bool is_takeoff = run.kind == DeckRun::Kind::takeoff;
+    const bool is_takeoff = run.kind == deck::DeckRun::Kind::takeoff;
     if (is_takeoff) g.takeoff = run.takeoff_rules;
     else g.landing = run.landing_rules;
     try {

@@ -1,6 +1,6 @@
 // The reader of original MILSTOL decks: the report's sample deck, the dialects
 // and sequencing rules, and the syntax and structure errors (docs/deck-format.md).
-#include "milstol/api/deck.hpp"
+#include "milstol/deck/deck_reader.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,10 +15,10 @@ namespace {
 
 using milstol::AircraftDefinition;
 using milstol::DayType;
-using milstol::api::Deck;
-using milstol::api::DeckError;
-using milstol::api::DeckRun;
-using milstol::api::read_deck;
+using milstol::deck::Deck;
+using milstol::deck::DeckError;
+using milstol::deck::DeckRun;
+using milstol::deck::read_deck;
 
 std::string read_file(const std::string& relative_path) {
   std::ifstream in(std::string(MILSTOL_TEST_DATA_DIR) + "/" + relative_path, std::ios::binary);
@@ -114,7 +114,7 @@ TEST(DeckSample, RulesAreTheReferenceRules) {
 }
 
 TEST(DeckSample, MergedAircraftIsTheReferenceAircraft) {
-  AircraftDefinition merged = milstol::api::merged_aircraft(sample_deck());
+  AircraftDefinition merged = milstol::deck::merged_aircraft(sample_deck());
   const AircraftDefinition reference = milstol::reference::sample_aircraft();
   merged.name = reference.name;
   EXPECT_EQ(merged, reference);
@@ -377,12 +377,12 @@ TEST(DeckMerge, LimitsComeFromTheLastRunOfEachKind) {
       "$AERT1 ACLMD=4., ALPMX=5., GALMX=6. $\n"
       "$MAIN INSEQ=3,7, EXSEQ=6 $\n"
       "$AERT1 ACLMD=7., S=20. $\n");
-  const AircraftDefinition merged = milstol::api::merged_aircraft(deck);
+  const AircraftDefinition merged = milstol::deck::merged_aircraft(deck);
   EXPECT_EQ(merged.takeoff_limits, (milstol::AlphaLimits{1.0, 2.0, 3.0}));
   EXPECT_EQ(merged.landing_limits, (milstol::AlphaLimits{7.0, 5.0, 6.0}));
   EXPECT_EQ(merged.wing_area_ft2, 20.0);
   try {
-    milstol::api::merged_aircraft(Deck{});
+    milstol::deck::merged_aircraft(Deck{});
     ADD_FAILURE() << "no error";
   } catch (const DeckError& e) {
     EXPECT_EQ(e.line(), 1);
@@ -528,7 +528,7 @@ TEST(DeckErrors, LowerCaseNamesInMessagesAreUpperCase) {
 
 TEST(DeckErrors, DeckAndRunCaps) {
   const std::string long_deck = "$MAIN NWT=1, WTL=1., NHF=1, HFL=0., INSEQ=7, EXSEQ=5 $\n" +
-                                std::string(milstol::api::max_deck_characters, '\n');
+                                std::string(milstol::deck::max_deck_characters, '\n');
   EXPECT_THROW(read_deck(long_deck), DeckError);
   try {
     read_deck(long_deck);

@@ -1,9 +1,10 @@
 #pragma once
 // Reader of original MILSTOL input decks: the CDC Fortran namelist cards of
-// the 1973 report (Tables 4-1 to 4-7), read the way PROGRAM MILSTOL read them
-// (namelist MAIN, then INSEQ, then EXSEQ), into the core's types. It reports
-// syntax and structure errors with a line number; the physics is checked later
-// by the core's validate(). See docs/deck-format.md.
+// the 1973 report (AFFDL-TR-73-21 Vol III Book 2, Tables 4-1 to 4-7), read the
+// way PROGRAM MILSTOL read them (namelist MAIN, then INSEQ, then EXSEQ), into
+// the core's types. It reports syntax and structure errors with a line
+// number; the physics is checked later by the core's validate(). See
+// docs/deck-format.md. It depends on the core only (no JSON, no HTTP).
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -14,7 +15,7 @@
 #include "milstol/atmosphere.hpp"
 #include "milstol/conditions.hpp"
 
-namespace milstol::api {
+namespace milstol::deck {
 
 // Caps on what a deck may ask for; past them read_deck throws DeckError.
 inline constexpr std::size_t max_deck_characters = 1'000'000;
@@ -65,4 +66,4 @@ Deck read_deck(std::string_view text);
 // Throws DeckError (line 1) when the deck has no runs.
 AircraftDefinition merged_aircraft(const Deck& deck);
 
-}  // namespace milstol::api
+}  // namespace milstol::deck
