@@ -3,8 +3,8 @@ find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(milstol_api
-  src/analyses.cpp
-  src/analyses_wire.cpp
+  src/analysis_json.cpp
+  src/analysis_routes.cpp
   src/chart_csv.cpp
   src/hashing.cpp
   src/json_reader.cpp

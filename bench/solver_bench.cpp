@@ -3,7 +3,7 @@
 // Public API only.
 #include <benchmark/benchmark.h>
 
-#include "milstol/analyses.hpp"
+#include "milstol/planner.hpp"
 #include "milstol/atmosphere.hpp"
 #include "milstol/reference_case.hpp"
 #include "milstol/solver.hpp"

@@ -4,10 +4,10 @@ add_library(milstol_core
   src/adaptive.cpp
   src/aerodynamics.cpp
   src/aircraft.cpp
-  src/analyses/chart.cpp
-  src/analyses/names.cpp
-  src/analyses/sensitivities.cpp
-  src/analyses/weight_limit.cpp
+  src/planner/chart.cpp
+  src/planner/names.cpp
+  src/planner/sensitivities.cpp
+  src/planner/weight_limit.cpp
   src/atmosphere.cpp
   src/conditions.cpp
   src/equations_of_motion.cpp

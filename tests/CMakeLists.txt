@@ -18,7 +18,7 @@ add_executable(core_tests
   core/invalid_input_test.cpp
   core/property_test.cpp
   core/converged_test.cpp
-  core/analyses_test.cpp
+  core/planner_test.cpp
   core/summary_figures_test.cpp
   core/evaluation_count_test.cpp
 )

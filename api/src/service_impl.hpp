@@ -1,6 +1,6 @@
 #pragma once
 // What the service's routes share (service.cpp: the aircraft, single runs,
-// the matrix and decks; analyses.cpp: the planner analyses): the aircraft
+// the matrix and decks; analysis_routes.cpp: the planner analyses): the aircraft
 // store, the result cache, the request's deadline and the solver counters.
 #include <atomic>
 #include <chrono>

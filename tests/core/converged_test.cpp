@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "milstol/analyses.hpp"
+#include "milstol/planner.hpp"
 #include "milstol/errors.hpp"
 #include "milstol/reference_case.hpp"
 #include "milstol/solver.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "milstol/aircraft.hpp"
-#include "milstol/analyses.hpp"
+#include "milstol/planner.hpp"
 #include "milstol/conditions.hpp"
 #include "milstol/results.hpp"
 #include "milstol/solver.hpp"

@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "analyses/phase.hpp"
-#include "milstol/analyses.hpp"
+#include "planner/phase.hpp"
+#include "milstol/planner.hpp"
 #include "milstol/errors.hpp"
 #include "validation.hpp"
 

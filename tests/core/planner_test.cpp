@@ -8,7 +8,7 @@
 #include <random>
 #include <string>
 
-#include "milstol/analyses.hpp"
+#include "milstol/planner.hpp"
 #include "milstol/errors.hpp"
 #include "milstol/reference_case.hpp"
 #include "random_cases.hpp"

@@ -1,4 +1,4 @@
-#include "analyses/weight_search.hpp"
+#include "planner/weight_search.hpp"
 
 namespace milstol {
 

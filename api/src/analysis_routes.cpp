@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "milstol/api/text.hpp"
-#include "milstol/analyses.hpp"
+#include "milstol/planner.hpp"
 #include "milstol/errors.hpp"
 #include "request_body.hpp"
 #include "service_impl.hpp"

@@ -1,4 +1,4 @@
-#include "milstol/analyses.hpp"
+#include "milstol/planner.hpp"
 
 namespace milstol {
 

@@ -1,6 +1,6 @@
 #include <string>
 
-#include "milstol/analyses.hpp"
+#include "milstol/planner.hpp"
 #include "milstol/errors.hpp"
 #include "validation.hpp"
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "analyses/phase.hpp"
-#include "milstol/analyses.hpp"
+#include "planner/phase.hpp"
+#include "milstol/planner.hpp"
 #include "validation.hpp"
 
 namespace milstol {
