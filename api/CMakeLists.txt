@@ -3,13 +3,31 @@ find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(milstol_api
-  src/analysis_json.cpp
+  # the service, a file per resource
+  src/service.cpp
+  src/aircraft_routes.cpp
+  src/solve_routes.cpp
+  src/grid_routes.cpp
+  src/deck_routes.cpp
   src/analysis_routes.cpp
+  src/chart_routes.cpp
+  # what the routes share
+  src/aircraft_store.cpp
+  src/analysis_fields.cpp
+  src/case_results.cpp
+  src/grid_axes.cpp
+  src/grid_cases.cpp
+  src/parallel_for.cpp
+  src/responses.cpp
+  src/result_cache.cpp
+  src/solver_counters.cpp
+  src/spliced_json.cpp
+  # the wire format
+  src/analysis_json.cpp
   src/chart_csv.cpp
   src/hashing.cpp
   src/json_reader.cpp
   src/request_body.cpp
-  src/service.cpp
   src/text.cpp
   src/wire.cpp
 )

@@ -54,6 +54,13 @@ struct ServiceStats {
 // search takes about 20 runs, each about as long as a case).
 inline constexpr size_t chart_weight_limit_cases = 30;
 
+// What the routes share (the configuration, the stores, the counters):
+// api/src/service_state.hpp.
+struct ServiceState;
+
+// One method per route; each resource's in a file of its own under api/src
+// (aircraft_routes.cpp, solve_routes.cpp, grid_routes.cpp, deck_routes.cpp,
+// analysis_routes.cpp, chart_routes.cpp).
 class Service {
  public:
   explicit Service(ServiceConfig config = {});
@@ -75,14 +82,12 @@ class Service {
                   ChartFormat format = ChartFormat::json);
 
   ServiceStats stats() const;
-  const ServiceConfig& config() const { return config_; }
+  const ServiceConfig& config() const;
 
   static constexpr const char* sample_aircraft_id = "milstol-1973-sample";
-  struct Impl;
 
  private:
-  ServiceConfig config_;
-  std::shared_ptr<Impl> impl_;
+  std::shared_ptr<ServiceState> state_;
 };
 
 Response problem_response(const Problem& p);

@@ -1,0 +1,69 @@
+// One takeoff or one landing: POST /v1/takeoff, /v1/landing (and by aircraft id).
+#include "milstol/api/service.hpp"
+
+#include <memory>
+#include <string>
+
+#include "case_results.hpp"
+#include "milstol/api/text.hpp"
+#include "milstol/api/wire.hpp"
+#include "service_state.hpp"
+#include "spliced_json.hpp"
+
+namespace milstol::api {
+namespace {
+
+struct PhaseRequest {
+  std::shared_ptr<const StoredAircraft> aircraft;
+  Conditions conditions;
+  HistoryOptions history;
+  AccuracyOptions accuracy;
+};
+
+PhaseRequest read_common(ServiceState& state, ObjectReader& r, const std::string& path_id) {
+  PhaseRequest p;
+  p.aircraft = state.aircraft.resolve(r, path_id);
+  if (!r.has("conditions")) throw invalid_field("/conditions", "is required");
+  p.conditions = parse_conditions(r.raw("conditions"), "/conditions");
+  if (r.has("options")) p.history = parse_history_options(r.raw("options"), "/options");
+  p.accuracy = read_accuracy(r);
+  return p;
+}
+
+Response phase_response(const PhaseRequest& p, const json& rules, const std::string& result, bool hit) {
+  const json head{{"aircraft_id", p.aircraft->id},
+                  {"accuracy", to_json(p.accuracy)},
+                  {"conditions", to_json(p.conditions)},
+                  {"rules", rules}};
+  Response r;
+  r.body = SplicedObject(head).add("result", result).finish();
+  r.headers.emplace_back("X-Cache", hit ? "hit" : "miss");
+  return r;
+}
+
+template <typename Rules>
+Response solve_route(ServiceState& state, std::string_view body, const std::string& path_id,
+                     Rules (*read_rules)(ObjectReader&)) {
+  const json j = parse_request_body(body, state.body_limits());
+  ObjectReader r(j, "");
+  PhaseRequest p = read_common(state, r, path_id);
+  const Rules rules = read_rules(r);
+  r.finish();
+  bool hit = false;
+  const json rules_json = to_json(rules);
+  const RunContext q{*p.aircraft, p.history, state.deadline(), p.accuracy};
+  const auto result = case_result(state, q, p.conditions, rules, dump_text(rules_json), &hit);
+  return phase_response(p, rules_json, *result, hit);
+}
+
+}  // namespace
+
+Response Service::takeoff(std::string_view body, const std::string& path_id) {
+  return solve_route(*state_, body, path_id, read_takeoff_rules);
+}
+
+Response Service::landing(std::string_view body, const std::string& path_id) {
+  return solve_route(*state_, body, path_id, read_landing_rules);
+}
+
+}  // namespace milstol::api

@@ -1,0 +1,58 @@
+// SplicedObject: a head object and members that are already JSON text, as the
+// service answers with cached results.
+#include "spliced_json.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "milstol/api/text.hpp"
+
+using milstol::api::dump_text;
+using milstol::api::SplicedObject;
+using nlohmann::json;
+
+namespace {
+
+TEST(SplicedObject, HeadMembersThenTheRawValuesAsTheyAre) {
+  const json head{{"aircraft_id", "x"}, {"rules", {{"vmcg_kt", 65.0}}}};
+  const std::string raw = "{\"status\":\"balanced\",\"v1_kt\":82.49301}";
+  const std::string text = SplicedObject(head).add("result", raw).add("count", "2").finish();
+  EXPECT_EQ(text, "{\"aircraft_id\":\"x\",\"rules\":{\"vmcg_kt\":65.0},"
+                  "\"result\":{\"status\":\"balanced\",\"v1_kt\":82.49301},\"count\":2}");
+  // The same bytes as the head's own text with the members written after it.
+  std::string by_hand = dump_text(head);
+  by_hand.pop_back();
+  EXPECT_EQ(text, by_hand + ",\"result\":" + raw + ",\"count\":2}");
+  const json back = json::parse(text);
+  EXPECT_EQ(back["result"]["v1_kt"], 82.49301);
+  EXPECT_EQ(back["rules"], head["rules"]);
+}
+
+TEST(SplicedObject, AnEmptyHeadTakesNoLeadingComma) {
+  EXPECT_EQ(SplicedObject(json::object()).add("cases", "[1,2]").finish(), "{\"cases\":[1,2]}");
+  EXPECT_EQ(SplicedObject(json::object()).finish(), "{}");
+}
+
+TEST(SplicedObject, TheMembersOfAnotherObject) {
+  const json head{{"aircraft_id", "x"}};
+  EXPECT_EQ(SplicedObject(head).add_members_of("{\"base\":{\"valid\":true},\"solver_runs\":9}").finish(),
+            "{\"aircraft_id\":\"x\",\"base\":{\"valid\":true},\"solver_runs\":9}");
+  EXPECT_EQ(SplicedObject(head).add_members_of("{}").finish(), "{\"aircraft_id\":\"x\"}");
+  EXPECT_EQ(SplicedObject(json::object()).add_members_of("{\"a\":1}").add("b", "2").finish(), "{\"a\":1,\"b\":2}");
+}
+
+TEST(SplicedObject, KeysAreWrittenAsJsonStrings) {
+  const std::string text = SplicedObject(json::object()).add("say \"hi\"", "true").finish();
+  EXPECT_EQ(text, "{\"say \\\"hi\\\"\":true}");
+  EXPECT_EQ(json::parse(text).at("say \"hi\""), true);
+}
+
+TEST(SplicedObject, RefusesWhatIsNotAnObject) {
+  EXPECT_THROW((void)SplicedObject(json::array()), std::logic_error);
+  EXPECT_THROW(SplicedObject(json{{"a", 1}}).add_members_of("[1]"), std::logic_error);
+  EXPECT_THROW(SplicedObject(json{{"a", 1}}).add_members_of(""), std::logic_error);
+}
+
+}  // namespace
