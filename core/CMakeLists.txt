@@ -15,7 +15,6 @@ add_library(milstol_core
   src/flight_state.cpp
   src/integration.cpp
   src/landing.cpp
-  src/matrix.cpp
   src/propulsion.cpp
   src/reference_case.cpp
   src/results.cpp

@@ -4,9 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "milstol/api/wire.hpp"
 #include "milstol/reference_case.hpp"
+#include "milstol/solver.hpp"
 
 using namespace milstol;
 using namespace milstol::api;
@@ -112,6 +116,48 @@ TEST(Service, EvictedAircraftIsA404ThatSaysWhatToDo) {
   }
   // The built-in sample is never evicted.
   EXPECT_EQ(s.get_aircraft(Service::sample_aircraft_id, "").status, 200);
+}
+
+// The grid's one home (the core has no grid call): weight fastest, then
+// runway altitude (the 1973 executive's order), then headwind, then
+// atmosphere; every case is the single run of its conditions.
+TEST(Service, MatrixRunsWeightFastestThenAltitudeHeadwindAtmosphere) {
+  Service s;
+  const std::vector<double> weights_lb{125000, 135000}, altitudes_ft{0, 2500}, headwinds_kt{0, 10};
+  const std::vector<std::string> days{"hot", "standard"};
+  const json request = {{"aircraft_id", Service::sample_aircraft_id},
+                        {"weights_lb", weights_lb},
+                        {"runway_altitudes_ft", altitudes_ft},
+                        {"headwinds_kt", headwinds_kt},
+                        {"atmospheres", {{{"day", days[0]}}, {{"day", days[1]}}}},
+                        {"takeoff_rules", to_json(reference::sample_takeoff_rules())},
+                        {"landing_rules", to_json(reference::sample_landing_rules())}};
+  const Response first = s.matrix(request.dump());
+  const json answer = json::parse(first.body);
+  ASSERT_EQ(answer["count"], 16);
+  const json& cases = answer["cases"];
+  ASSERT_EQ(cases.size(), 16u);
+  for (size_t i = 0; i < cases.size(); ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_EQ(cases[i]["weight_lb"], weights_lb[i % 2]);
+    EXPECT_EQ(cases[i]["runway_altitude_ft"], altitudes_ft[i / 2 % 2]);
+    EXPECT_EQ(cases[i]["headwind_kt"], headwinds_kt[i / 4 % 2]);
+    EXPECT_EQ(cases[i]["atmosphere"]["day"], days[i / 8]);
+    EXPECT_TRUE(cases[i].contains("takeoff") && cases[i].contains("landing"));
+  }
+  // Case 3 is the report's sample case: the core's own run, and the single route's result.
+  const auto aircraft = Aircraft::build(reference::sample_aircraft());
+  const TakeoffResult takeoff =
+      solve_takeoff(*aircraft, reference::sample_conditions(), reference::sample_takeoff_rules());
+  EXPECT_EQ(cases[3]["takeoff"]["balanced_field_length_ft"], takeoff.balanced_field_length_ft);
+  const json single{{"aircraft_id", Service::sample_aircraft_id},
+                    {"conditions", to_json(reference::sample_conditions())},
+                    {"rules", to_json(reference::sample_takeoff_rules())}};
+  EXPECT_EQ(cases[3]["takeoff"], json::parse(s.takeoff(single.dump()).body)["result"]);
+  // Asked again, every case's two results come from the cache.
+  const Response again = s.matrix(request.dump());
+  EXPECT_EQ(again.body, first.body);
+  EXPECT_EQ(again.headers.back(), std::make_pair(std::string("X-Cache-Hits"), std::string("32")));
 }
 
 TEST(Service, MatrixIsTheSameWithOneThreadOrTwo) {

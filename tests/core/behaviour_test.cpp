@@ -115,18 +115,4 @@ TEST_F(Behaviour, SpeedsAreOrdered) {
   EXPECT_GE(r.v1_kt, takeoff_rules.vmcg_kt);
 }
 
-TEST_F(Behaviour, MatrixRunsEveryAltitudeAndWeight) {
-  MatrixRequest m;
-  m.weights_lb = {125000, 135000};
-  m.runway_altitudes_ft = {0, 2500};
-  m.atmosphere.day = DayType::hot;
-  const auto cases = solve_matrix(*aircraft, m, &takeoff_rules, &landing_rules);
-  ASSERT_EQ(cases.size(), 4u);
-  EXPECT_EQ(cases[0].conditions.runway_altitude_ft, 0);  // altitude outer, as the listing
-  EXPECT_EQ(cases[1].conditions.weight_lb, 135000);
-  const TakeoffResult single = solve_takeoff(*aircraft, reference::sample_conditions(), takeoff_rules);
-  EXPECT_EQ(cases[3].takeoff->balanced_field_length_ft, single.balanced_field_length_ft);
-  EXPECT_TRUE(cases[3].landing.has_value());
-}
-
 }  // namespace

@@ -5,8 +5,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "milstol/planner.hpp"
 #include "milstol/errors.hpp"
@@ -430,18 +432,28 @@ TEST_F(AnalysesSensitivities, ClearOfTheRaisesTheDifferenceIsCentral) {
   EXPECT_EQ(w.value, (weight(136000) - weight(135000)) / 1000 * 1000);
 }
 
-// The central differences are the solver's own figures: a matrix over the
-// same two points gives the same number, and one at twice the step nearly so.
-TEST_F(AnalysesSensitivities, AgreeWithDifferencesOfTheMatrix) {
+// The central differences are the solver's own figures: runs at the same two
+// points give the same number, and runs at twice the step nearly so.
+TEST_F(AnalysesSensitivities, AgreeWithDifferencesOfSingleRuns) {
   const Conditions c = reference::sample_conditions();
   const SensitivitySteps steps;
   const SensitivityReport takeoff = takeoff_sensitivities(*aircraft, c, stall_rules);
   const SensitivityReport landing = landing_sensitivities(*aircraft, c, landing_rules);
-  auto matrix = [&](std::vector<double> weights_lb, std::vector<double> altitudes_ft) {
-    return solve_matrix(*aircraft, {weights_lb, altitudes_ft, c.headwind_kt, c.atmosphere}, &stall_rules,
-                        &landing_rules);
+  struct Runs {
+    std::optional<TakeoffResult> takeoff;
+    std::optional<LandingResult> landing;
   };
-  auto same_branch = [](const MatrixCase& a, const MatrixCase& b) {
+  // A takeoff and a landing at every runway altitude x weight, altitude outer.
+  auto matrix = [&](std::vector<double> weights_lb, std::vector<double> altitudes_ft) {
+    std::vector<Runs> runs;
+    for (double h : altitudes_ft)
+      for (double w : weights_lb) {
+        const Conditions at{w, h, c.headwind_kt, c.atmosphere};
+        runs.push_back({solve_takeoff(*aircraft, at, stall_rules), solve_landing(*aircraft, at, landing_rules)});
+      }
+    return runs;
+  };
+  auto same_branch = [](const Runs& a, const Runs& b) {
     return std::abs(a.takeoff->liftoff_speed_factor - b.takeoff->liftoff_speed_factor) < 0.005 &&
            a.takeoff->liftoff_speed_set_by_stall == b.takeoff->liftoff_speed_set_by_stall &&
            std::abs(a.landing->approach_speed_factor - b.landing->approach_speed_factor) < 0.005;

@@ -4,7 +4,6 @@
 // never depends on what ran before.
 #include <chrono>
 #include <optional>
-#include <vector>
 
 #include "milstol/aircraft.hpp"
 #include "milstol/conditions.hpp"
@@ -54,24 +53,9 @@ TakeoffResult solve_takeoff(const Aircraft& aircraft, const Conditions& conditio
 LandingResult solve_landing(const Aircraft& aircraft, const Conditions& conditions,
                             const LandingRules& rules, const SolveOptions& options = {});
 
-// The executive's matrix: every runway altitude x every weight (altitude
-// outer, as the listing's DO loops), each case an independent run.
-struct MatrixRequest {
-  std::vector<double> weights_lb;
-  std::vector<double> runway_altitudes_ft;
-  double headwind_kt = 0.0;
-  AtmosphereSpec atmosphere;
-};
-
-struct MatrixCase {
-  Conditions conditions;
-  std::optional<TakeoffResult> takeoff;
-  std::optional<LandingResult> landing;
-};
-
-std::vector<MatrixCase> solve_matrix(const Aircraft& aircraft, const MatrixRequest& request,
-                                     const TakeoffRules* takeoff_rules,
-                                     const LandingRules* landing_rules,
-                                     const SolveOptions& options = {});
+// No grid call: a grid of cases (the 1973 executive's matrix of weights by
+// runway altitudes) is a loop over these two, and its one home is the
+// service's (api/src/grid_cases.cpp), which adds the result cache, the
+// request's deadline and the threads.
 
 }  // namespace milstol
