@@ -120,6 +120,10 @@ tags:
     description: Health, readiness, metrics, this document and the web page.
 
 paths:
+  # A /v1/... route and its /v1/aircraft/{id}/... twin answer alike: the twin's
+  # responses map carries a YAML anchor (&name) and the route refers to it
+  # (*name). Response examples share the parts that are the same output (the
+  # sample takeoff and landing, the rules echoed) the same way.
   /:
     parameters:
       - $ref: '#/components/parameters/RequestId'
@@ -143,20 +147,8 @@ paths:
         '400':
           $ref: '#/components/responses/BadHttpRequest'
         '404':
+          $ref: '#/components/responses/NoSuchRoute'
           description: The binary was built without a web page.
-          headers:
-            X-Request-Id:
-              $ref: '#/components/headers/X-Request-Id'
-          content:
-            application/problem+json:
-              schema:
-                allOf:
-                  - $ref: '#/components/schemas/Problem'
-                  - properties:
-                      type:
-                        const: urn:milstol:problem:not-found
-                      status:
-                        const: 404
         '414':
           $ref: '#/components/responses/UriTooLong'
         '500':
@@ -326,7 +318,7 @@ paths:
                 type: string
               examples:
                 excerpt:
-                  summary: The first lines
+                  summary: The first lines, from a server that has answered one GET /healthz
                   value: |
                     # HELP milstol_http_requests_total HTTP requests by route, method and status.
                     # TYPE milstol_http_requests_total counter
@@ -362,6 +354,46 @@ paths:
             application/yaml:
               schema:
                 type: string
+        '400':
+          $ref: '#/components/responses/BadHttpRequest'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/schema/fields:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    get:
+      tags: [operations]
+      operationId: getFieldSchema
+      summary: The input fields, with their units, defaults and rules
+      description: |
+        Every number and choice a client sets in the conditions, the takeoff
+        and landing rules, the accuracy and the aircraft's scalars, from the
+        server's own field lists: its name, a label, its unit, the 1973
+        listing's name, whether it must be given, its default, and its rule in
+        the JSON Schema keywords this document uses for the same field
+        (`minimum`, `exclusiveMinimum`, `maximum`, `exclusiveMaximum`,
+        `multipleOf`, `enum`). The web page builds its form from it and checks
+        what is typed with the same rules; the contract test holds this
+        document's schemas against it.
+      responses:
+        '200':
+          description: The field lists.
+          headers:
+            X-Request-Id:
+              $ref: '#/components/headers/X-Request-Id'
+            Cache-Control:
+              $ref: '#/components/headers/Cache-Control-No-Cache'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/FieldSchema'
         '400':
           $ref: '#/components/responses/BadHttpRequest'
         '414':
@@ -427,7 +459,8 @@ paths:
               $ref: '#/components/schemas/AircraftDefinition'
             examples:
               sample:
-                summary: The report's sample aircraft (docs/examples/sample-aircraft.json)
+                summary: The report's sample aircraft
+                x-source: docs/examples/sample-aircraft.json
                 value:
                   name: GE 13-F28 engine sample case, externally blown flap
                   configuration: externally_blown_flap
@@ -451,10 +484,10 @@ paths:
                     max_alpha_deg: 18.0
                     ground_contact_alpha_deg: 20.0
                   aero_tables:
-                    alpha_deg: [-4.0, 0.0, 4.0, 8.0, 12.0, 16.0, 20.0, 24.0, 28.0, 32.0]
-                    thrust_coefficient: [0.0, 1.0, 3.0, 5.0]
-                    flap_deg: [0.0, 30.0, 60.0, 80.0]
-                    lift_coefficient: [-0.25, 0.03, 0.35, 0.67, 0.99, 1.3, 1.62, 1.94, 2.25, 2.5, -0.35, 0.01, 0.34, 0.74,
+                    alpha_deg: &sample-alpha-deg [-4.0, 0.0, 4.0, 8.0, 12.0, 16.0, 20.0, 24.0, 28.0, 32.0]
+                    thrust_coefficient: &sample-thrust-coefficient [0.0, 1.0, 3.0, 5.0]
+                    flap_deg: &sample-flap-deg [0.0, 30.0, 60.0, 80.0]
+                    lift_coefficient: &sample-lift-coefficient [-0.25, 0.03, 0.35, 0.67, 0.99, 1.3, 1.62, 1.94, 2.25, 2.5, -0.35, 0.01, 0.34, 0.74,
                       1.14, 1.51, 1.91, 2.3, 2.7, 3.1, -0.75, -0.25, 0.33, 0.84, 1.39, 1.93, 2.47, 2.99, 3.52, 4.0, -1.0,
                       -0.35, 0.31, 0.96, 1.63, 2.31, 2.98, 3.64, 4.31, 4.9, 0.65, 1.19, 1.51, 1.83, 2.19, 2.52, 2.82, 3.09,
                       3.18, 3.0, 0.95, 1.44, 1.96, 2.49, 3.01, 3.53, 4.05, 4.48, 4.65, 4.5, 1.3, 1.98, 2.66, 3.38, 4.02,
@@ -464,7 +497,7 @@ paths:
                       9.11, 9.42, 9.5, 1.35, 1.65, 1.96, 2.28, 2.59, 2.9, 3.21, 3.5, 3.33, 3.0, 2.5, 2.91, 3.37, 3.81, 4.29,
                       4.76, 5.18, 5.45, 5.26, 5.0, 3.8, 4.43, 5.03, 5.66, 6.28, 6.83, 7.3, 7.65, 7.9, 8.0, 4.8, 5.45, 6.12,
                       6.8, 7.48, 8.13, 8.87, 9.11, 9.42, 9.5]
-                    drag_coefficient: [0.15, 0.15, 0.15, 0.16, 0.19, 0.2, 0.22, 0.26, 0.33, 0.45, -0.9, -0.9, -0.88, -0.85,
+                    drag_coefficient: &sample-drag-coefficient [0.15, 0.15, 0.15, 0.16, 0.19, 0.2, 0.22, 0.26, 0.33, 0.45, -0.9, -0.9, -0.88, -0.85,
                       -0.82, -0.78, -0.73, -0.67, -0.58, -0.4, -2.9, -2.9, -2.85, -2.83, -2.79, -2.73, -2.66, -2.55, -2.41,
                       -2.1, -4.9, -4.9, -4.85, -4.83, -4.77, -4.68, -4.56, -4.43, -4.23, -3.9, 0.21, 0.21, 0.24, 0.3, 0.38,
                       0.47, 0.58, 0.71, 0.91, 0.65, -0.42, -0.42, -0.36, -0.26, -0.12, 0.08, 0.32, 0.54, 0.83, 0.55, -2.02,
@@ -479,12 +512,12 @@ paths:
                     scale: 1.0
                     thrust_incidence_deg: 0.0
                     reverse_mode: all_engines
-                    airspeed_kt: [0.0, 20.0, 40.0, 60.0, 80.0, 100.0, 120.0, 140.0, 160.0, 180.0, 200.0]
-                    max_gross_thrust_lb: [16480.0, 16600.0, 16735.0, 16893.0, 17098.0, 17400.0, 17707.0, 18029.0, 18378.0,
+                    airspeed_kt: &sample-airspeed-kt [0.0, 20.0, 40.0, 60.0, 80.0, 100.0, 120.0, 140.0, 160.0, 180.0, 200.0]
+                    max_gross_thrust_lb: &sample-max-gross-thrust-lb [16480.0, 16600.0, 16735.0, 16893.0, 17098.0, 17400.0, 17707.0, 18029.0, 18378.0,
                       18773.0, 19269.0]
-                    ram_drag_lb: [0.0, 693.0, 1386.0, 2080.0, 2773.0, 3466.0, 4160.0, 4901.0, 5649.0, 6412.0, 7210.0]
-                    idle_gross_thrust_lb: [490.0, 370.0, 260.0, 155.0, 65.0, -30.0, -125.0, -210.0, -295.0, -370.0, -450.0]
-                    reverse_thrust_lb: [0.0, -3000.0, -6000.0, -7410.0, -7190.0, -6970.0, -6780.0, -6580.0, -6400.0, -6210.0,
+                    ram_drag_lb: &sample-ram-drag-lb [0.0, 693.0, 1386.0, 2080.0, 2773.0, 3466.0, 4160.0, 4901.0, 5649.0, 6412.0, 7210.0]
+                    idle_gross_thrust_lb: &sample-idle-gross-thrust-lb [490.0, 370.0, 260.0, 155.0, 65.0, -30.0, -125.0, -210.0, -295.0, -370.0, -450.0]
+                    reverse_thrust_lb: &sample-reverse-thrust-lb [0.0, -3000.0, -6000.0, -7410.0, -7190.0, -6970.0, -6780.0, -6580.0, -6400.0, -6210.0,
                       -6050.0]
       responses:
         '200':
@@ -521,10 +554,11 @@ paths:
                 $ref: '#/components/schemas/AircraftCreated'
               examples:
                 created:
+                  summary: A copy of the sample definition named "a client copy of the sample"
                   value:
                     created: true
-                    href: /v1/aircraft/82ebbfddf460dba646da9aeb0743de5f
-                    id: 82ebbfddf460dba646da9aeb0743de5f
+                    href: /v1/aircraft/1844e25379082f26e9fc96de4968c1f2
+                    id: 1844e25379082f26e9fc96de4968c1f2
         '400':
           $ref: '#/components/responses/BadRequestJson'
         '413':
@@ -532,7 +566,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -578,29 +612,11 @@ paths:
                   summary: GET /v1/aircraft/milstol-1973-sample
                   value:
                     aero_tables:
-                      alpha_deg: [-4.0, 0.0, 4.0, 8.0, 12.0, 16.0, 20.0, 24.0, 28.0, 32.0]
-                      drag_coefficient: [0.15, 0.15, 0.15, 0.16, 0.19, 0.2, 0.22, 0.26, 0.33, 0.45, -0.9, -0.9, -0.88, -0.85,
-                        -0.82, -0.78, -0.73, -0.67, -0.58, -0.4, -2.9, -2.9, -2.85, -2.83, -2.79, -2.73, -2.66, -2.55, -2.41,
-                        -2.1, -4.9, -4.9, -4.85, -4.83, -4.77, -4.68, -4.56, -4.43, -4.23, -3.9, 0.21, 0.21, 0.24, 0.3, 0.38,
-                        0.47, 0.58, 0.71, 0.91, 0.65, -0.42, -0.42, -0.36, -0.26, -0.12, 0.08, 0.32, 0.54, 0.83, 0.55, -2.02,
-                        -2.02, -1.95, -1.8, -1.57, -1.28, -0.93, -0.51, 0.01, 0.4, -3.02, -3.02, -2.96, -2.81, -2.57, -2.22,
-                        -1.89, -1.24, -0.56, 0.1, 0.35, 0.35, 0.39, 0.45, 0.53, 0.63, 0.76, 0.94, 1.15, 0.65, 0.34, 0.34,
-                        0.46, 0.62, 0.83, 1.08, 1.37, 1.66, 1.85, 1.25, -0.4, -0.3, -0.05, 0.26, 0.63, 1.04, 1.47, 1.8, 2.13,
-                        2.25, -0.8, -0.7, -0.38, 0.02, 0.49, 1.01, 1.48, 1.88, 2.2, 2.3, 0.35, 0.35, 0.39, 0.45, 0.53, 0.63,
-                        0.76, 0.94, 1.15, 0.65, 0.34, 0.34, 0.46, 0.62, 0.83, 1.08, 1.37, 1.66, 1.85, 1.25, -0.4, -0.3, -0.05,
-                        0.26, 0.63, 1.04, 1.47, 1.8, 2.13, 2.25, -0.8, -0.7, -0.38, 0.02, 0.49, 1.01, 1.48, 1.88, 2.2, 2.3]
-                      flap_deg: [0.0, 30.0, 60.0, 80.0]
-                      lift_coefficient: [-0.25, 0.03, 0.35, 0.67, 0.99, 1.3, 1.62, 1.94, 2.25, 2.5, -0.35, 0.01, 0.34, 0.74,
-                        1.14, 1.51, 1.91, 2.3, 2.7, 3.1, -0.75, -0.25, 0.33, 0.84, 1.39, 1.93, 2.47, 2.99, 3.52, 4.0, -1.0,
-                        -0.35, 0.31, 0.96, 1.63, 2.31, 2.98, 3.64, 4.31, 4.9, 0.65, 1.19, 1.51, 1.83, 2.19, 2.52, 2.82, 3.09,
-                        3.18, 3.0, 0.95, 1.44, 1.96, 2.49, 3.01, 3.53, 4.05, 4.48, 4.65, 4.5, 1.3, 1.98, 2.66, 3.38, 4.02,
-                        4.72, 5.39, 6.07, 6.71, 7.1, 1.5, 2.33, 3.14, 3.93, 4.73, 5.53, 6.28, 7.11, 7.87, 8.5, 1.35, 1.65,
-                        1.96, 2.28, 2.59, 2.9, 3.21, 3.5, 3.33, 3.0, 2.5, 2.91, 3.37, 3.81, 4.29, 4.76, 5.18, 5.45, 5.26,
-                        5.0, 3.8, 4.43, 5.03, 5.647, 6.28, 6.83, 7.3, 7.65, 7.9, 8.0, 4.8, 5.45, 6.12, 6.8, 7.48, 8.13, 8.87,
-                        9.11, 9.42, 9.5, 1.35, 1.65, 1.96, 2.28, 2.59, 2.9, 3.21, 3.5, 3.33, 3.0, 2.5, 2.91, 3.37, 3.81, 4.29,
-                        4.76, 5.18, 5.45, 5.26, 5.0, 3.8, 4.43, 5.03, 5.66, 6.28, 6.83, 7.3, 7.65, 7.9, 8.0, 4.8, 5.45, 6.12,
-                        6.8, 7.48, 8.13, 8.87, 9.11, 9.42, 9.5]
-                      thrust_coefficient: [0.0, 1.0, 3.0, 5.0]
+                      alpha_deg: *sample-alpha-deg
+                      drag_coefficient: *sample-drag-coefficient
+                      flap_deg: *sample-flap-deg
+                      lift_coefficient: *sample-lift-coefficient
+                      thrust_coefficient: *sample-thrust-coefficient
                     configuration: externally_blown_flap
                     engine_out_controls:
                       delta_cd: 0.06
@@ -615,15 +631,13 @@ paths:
                       delta_cl: -2.0
                     name: GE 13-F28 engine sample case, externally blown flap
                     propulsion:
-                      airspeed_kt: [0.0, 20.0, 40.0, 60.0, 80.0, 100.0, 120.0, 140.0, 160.0, 180.0, 200.0]
+                      airspeed_kt: *sample-airspeed-kt
                       engine_count: 4.0
-                      idle_gross_thrust_lb: [490.0, 370.0, 260.0, 155.0, 65.0, -30.0, -125.0, -210.0, -295.0, -370.0, -450.0]
-                      max_gross_thrust_lb: [16480.0, 16600.0, 16735.0, 16893.0, 17098.0, 17400.0, 17707.0, 18029.0, 18378.0,
-                        18773.0, 19269.0]
-                      ram_drag_lb: [0.0, 693.0, 1386.0, 2080.0, 2773.0, 3466.0, 4160.0, 4901.0, 5649.0, 6412.0, 7210.0]
+                      idle_gross_thrust_lb: *sample-idle-gross-thrust-lb
+                      max_gross_thrust_lb: *sample-max-gross-thrust-lb
+                      ram_drag_lb: *sample-ram-drag-lb
                       reverse_mode: all_engines
-                      reverse_thrust_lb: [0.0, -3000.0, -6000.0, -7410.0, -7190.0, -6970.0, -6780.0, -6580.0, -6400.0, -6210.0,
-                        -6050.0]
+                      reverse_thrust_lb: *sample-reverse-thrust-lb
                       scale: 1.0
                       slot_thrust_lb: []
                       thrust_incidence_deg: 0.0
@@ -666,7 +680,7 @@ paths:
       tags: [performance]
       operationId: takeoffById
       summary: Balanced-field takeoff of a stored aircraft
-      description: As `POST /v1/takeoff`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      description: As `POST /v1/takeoff`, with the aircraft named by the path.
       requestBody:
         required: true
         content:
@@ -675,17 +689,8 @@ paths:
               $ref: '#/components/schemas/TakeoffByIdRequest'
             examples:
               sample:
-                summary: POST /v1/aircraft/82ebbfddf460dba646da9aeb0743de5f/takeoff (docs/examples/sample-conditions.json)
-                value:
-                  conditions:
-                    weight_lb: 135000
-                    runway_altitude_ft: 2500
-                    atmosphere:
-                      day: hot
-                  rules:
-                    vmcg_kt: 65
-                    vmca_kt: 85
-      responses:
+                $ref: '#/components/examples/TakeoffById'
+      responses: &takeoff-responses
         '200':
           $ref: '#/components/responses/TakeoffOk'
         '400':
@@ -697,7 +702,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -715,7 +720,7 @@ paths:
       tags: [performance]
       operationId: landingById
       summary: No-flare landing of a stored aircraft
-      description: As `POST /v1/landing`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      description: As `POST /v1/landing`, with the aircraft named by the path.
       requestBody:
         required: true
         content:
@@ -724,16 +729,8 @@ paths:
               $ref: '#/components/schemas/LandingByIdRequest'
             examples:
               sample:
-                value:
-                  conditions:
-                    weight_lb: 135000
-                    runway_altitude_ft: 2500
-                    atmosphere:
-                      day: hot
-                  rules:
-                    flap_deg: 50
-                    max_sink_rate_fps: 12
-      responses:
+                $ref: '#/components/examples/LandingById'
+      responses: &landing-responses
         '200':
           $ref: '#/components/responses/LandingOk'
         '400':
@@ -745,7 +742,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -763,7 +760,7 @@ paths:
       tags: [performance]
       operationId: matrixById
       summary: A grid of takeoffs and landings of a stored aircraft
-      description: As `POST /v1/performance/matrix`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      description: As `POST /v1/performance/matrix`, with the aircraft named by the path.
       requestBody:
         required: true
         content:
@@ -772,6 +769,8 @@ paths:
               $ref: '#/components/schemas/MatrixByIdRequest'
             examples:
               sample:
+                summary: POST /v1/aircraft/milstol-1973-sample/matrix
+                x-source: docs/examples/sample-matrix.json
                 value:
                   weights_lb: [125000, 135000]
                   runway_altitudes_ft: [2500]
@@ -780,7 +779,10 @@ paths:
                   takeoff_rules:
                     vmcg_kt: 65
                     vmca_kt: 85
-      responses:
+                  landing_rules:
+                    flap_deg: 50
+                    max_sink_rate_fps: 12
+      responses: &matrix-responses
         '200':
           $ref: '#/components/responses/MatrixOk'
         '400':
@@ -792,9 +794,9 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
-          $ref: '#/components/responses/UnprocessableMatrix'
+          $ref: '#/components/responses/UnprocessableGrid'
         '500':
           $ref: '#/components/responses/InternalError'
         default:
@@ -810,7 +812,7 @@ paths:
       tags: [analyses]
       operationId: takeoffWeightLimitById
       summary: The heaviest takeoff weight a runway takes, for a stored aircraft
-      description: As `POST /v1/takeoff/weight-limit`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      description: As `POST /v1/takeoff/weight-limit`, with the aircraft named by the path.
       requestBody:
         required: true
         content:
@@ -820,18 +822,19 @@ paths:
             examples:
               sample:
                 summary: POST /v1/aircraft/milstol-1973-sample/takeoff/weight-limit
+                x-source: docs/examples/sample-takeoff-weight-limit.json
                 value:
                   conditions:
+                    runway_altitude_ft: 2500
                     atmosphere:
                       day: hot
-                    runway_altitude_ft: 2500
-                  max_weight_lb: 200000
-                  min_weight_lb: 100000
                   rules:
-                    vmca_kt: 85
                     vmcg_kt: 65
+                    vmca_kt: 85
                   runway_length_available_ft: 2500
-      responses:
+                  min_weight_lb: 100000
+                  max_weight_lb: 200000
+      responses: &takeoff-weight-limit-responses
         '200':
           $ref: '#/components/responses/TakeoffWeightLimitOk'
         '400':
@@ -843,7 +846,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -861,7 +864,7 @@ paths:
       tags: [analyses]
       operationId: landingWeightLimitById
       summary: The heaviest landing weight a landing distance takes, for a stored aircraft
-      description: As `POST /v1/landing/weight-limit`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      description: As `POST /v1/landing/weight-limit`, with the aircraft named by the path.
       requestBody:
         required: true
         content:
@@ -871,18 +874,19 @@ paths:
             examples:
               sample:
                 summary: POST /v1/aircraft/milstol-1973-sample/landing/weight-limit
+                x-source: docs/examples/sample-landing-weight-limit.json
                 value:
                   conditions:
+                    runway_altitude_ft: 2500
                     atmosphere:
                       day: hot
-                    runway_altitude_ft: 2500
-                  landing_distance_available_ft: 1400
-                  max_weight_lb: 200000
-                  min_weight_lb: 100000
                   rules:
                     flap_deg: 50
                     max_sink_rate_fps: 12
-      responses:
+                  landing_distance_available_ft: 1400
+                  min_weight_lb: 100000
+                  max_weight_lb: 200000
+      responses: &landing-weight-limit-responses
         '200':
           $ref: '#/components/responses/LandingWeightLimitOk'
         '400':
@@ -894,7 +898,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -912,7 +916,7 @@ paths:
       tags: [analyses]
       operationId: takeoffSensitivitiesById
       summary: How the balanced field length moves with weight, altitude, temperature and wind, for a stored aircraft
-      description: As `POST /v1/takeoff/sensitivities`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      description: As `POST /v1/takeoff/sensitivities`, with the aircraft named by the path.
       requestBody:
         required: true
         content:
@@ -921,17 +925,8 @@ paths:
               $ref: '#/components/schemas/TakeoffSensitivitiesByIdRequest'
             examples:
               sample:
-                summary: POST /v1/aircraft/milstol-1973-sample/takeoff/sensitivities
-                value:
-                  conditions:
-                    atmosphere:
-                      day: hot
-                    runway_altitude_ft: 2500
-                    weight_lb: 135000
-                  rules:
-                    vmca_kt: 85
-                    vmcg_kt: 65
-      responses:
+                $ref: '#/components/examples/TakeoffById'
+      responses: &takeoff-sensitivities-responses
         '200':
           $ref: '#/components/responses/TakeoffSensitivitiesOk'
         '400':
@@ -943,7 +938,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -961,7 +956,7 @@ paths:
       tags: [analyses]
       operationId: landingSensitivitiesById
       summary: How the landing distance moves with weight, altitude, temperature and wind, for a stored aircraft
-      description: As `POST /v1/landing/sensitivities`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      description: As `POST /v1/landing/sensitivities`, with the aircraft named by the path.
       requestBody:
         required: true
         content:
@@ -970,17 +965,8 @@ paths:
               $ref: '#/components/schemas/LandingSensitivitiesByIdRequest'
             examples:
               sample:
-                summary: POST /v1/aircraft/milstol-1973-sample/landing/sensitivities
-                value:
-                  conditions:
-                    atmosphere:
-                      day: hot
-                    runway_altitude_ft: 2500
-                    weight_lb: 135000
-                  rules:
-                    flap_deg: 50
-                    max_sink_rate_fps: 12
-      responses:
+                $ref: '#/components/examples/LandingById'
+      responses: &landing-sensitivities-responses
         '200':
           $ref: '#/components/responses/LandingSensitivitiesOk'
         '400':
@@ -992,7 +978,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableJson'
         '500':
@@ -1013,7 +999,7 @@ paths:
       tags: [analyses]
       operationId: chartsById
       summary: Chart curves, as JSON or CSV, for a stored aircraft
-      description: As `POST /v1/charts`, with the aircraft named by the path (the body must not carry `aircraft`; an `aircraft_id` in it must equal the path's).
+      description: As `POST /v1/charts`, with the aircraft named by the path.
       requestBody:
         required: true
         content:
@@ -1023,26 +1009,23 @@ paths:
             examples:
               sample:
                 summary: POST /v1/aircraft/milstol-1973-sample/charts
+                x-source: docs/examples/sample-charts.json
                 value:
+                  weights_lb: [125000, 135000]
+                  runway_altitudes_ft: [0, 2500]
                   atmospheres:
-                  - day: hot
-                  landing_distance_available_ft: 1400
+                    - day: hot
+                  takeoff_rules:
+                    vmcg_kt: 65
+                    vmca_kt: 85
                   landing_rules:
                     flap_deg: 50
                     max_sink_rate_fps: 12
-                  max_weight_lb: 200000
-                  min_weight_lb: 100000
-                  runway_altitudes_ft:
-                  - 0
-                  - 2500
                   runway_length_available_ft: 2500
-                  takeoff_rules:
-                    vmca_kt: 85
-                    vmcg_kt: 65
-                  weights_lb:
-                  - 125000
-                  - 135000
-      responses:
+                  landing_distance_available_ft: 1400
+                  min_weight_lb: 100000
+                  max_weight_lb: 200000
+      responses: &charts-responses
         '200':
           $ref: '#/components/responses/ChartsOk'
         '400':
@@ -1054,9 +1037,9 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedJson'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
-          $ref: '#/components/responses/UnprocessableCharts'
+          $ref: '#/components/responses/UnprocessableGrid'
         '500':
           $ref: '#/components/responses/InternalError'
         default:
@@ -1085,19 +1068,10 @@ paths:
               $ref: '#/components/schemas/TakeoffRequest'
             examples:
               sample:
-                summary: The report's sample case (docs/examples/sample-takeoff.json)
-                value:
-                  aircraft_id: milstol-1973-sample
-                  conditions:
-                    weight_lb: 135000
-                    runway_altitude_ft: 2500
-                    atmosphere:
-                      day: hot
-                  rules:
-                    vmcg_kt: 65
-                    vmca_kt: 85
+                $ref: '#/components/examples/Takeoff'
               sample-with-history:
-                summary: The same, with every printed condition (docs/examples/sample-takeoff-history.json)
+                summary: The same, with every printed condition
+                x-source: docs/examples/sample-takeoff-history.json
                 value:
                   aircraft_id: milstol-1973-sample
                   conditions:
@@ -1110,27 +1084,7 @@ paths:
                     vmca_kt: 85
                   options:
                     history: conditions
-      responses:
-        '200':
-          $ref: '#/components/responses/TakeoffOk'
-        '400':
-          $ref: '#/components/responses/BadRequestJson'
-        '404':
-          $ref: '#/components/responses/UnknownAircraft'
-        '413':
-          $ref: '#/components/responses/PayloadTooLarge'
-        '414':
-          $ref: '#/components/responses/UriTooLong'
-        '415':
-          $ref: '#/components/responses/UnsupportedJson'
-        '422':
-          $ref: '#/components/responses/UnprocessableJson'
-        '500':
-          $ref: '#/components/responses/InternalError'
-        default:
-          $ref: '#/components/responses/Refused'
-        '503':
-          $ref: '#/components/responses/Overloaded'
+      responses: *takeoff-responses
 
   /v1/landing:
     parameters:
@@ -1153,38 +1107,8 @@ paths:
               $ref: '#/components/schemas/LandingRequest'
             examples:
               sample:
-                summary: The report's sample case (docs/examples/sample-landing.json)
-                value:
-                  aircraft_id: milstol-1973-sample
-                  conditions:
-                    weight_lb: 135000
-                    runway_altitude_ft: 2500
-                    atmosphere:
-                      day: hot
-                  rules:
-                    flap_deg: 50
-                    max_sink_rate_fps: 12
-      responses:
-        '200':
-          $ref: '#/components/responses/LandingOk'
-        '400':
-          $ref: '#/components/responses/BadRequestJson'
-        '404':
-          $ref: '#/components/responses/UnknownAircraft'
-        '413':
-          $ref: '#/components/responses/PayloadTooLarge'
-        '414':
-          $ref: '#/components/responses/UriTooLong'
-        '415':
-          $ref: '#/components/responses/UnsupportedJson'
-        '422':
-          $ref: '#/components/responses/UnprocessableJson'
-        '500':
-          $ref: '#/components/responses/InternalError'
-        default:
-          $ref: '#/components/responses/Refused'
-        '503':
-          $ref: '#/components/responses/Overloaded'
+                $ref: '#/components/examples/Landing'
+      responses: *landing-responses
 
   /v1/performance/matrix:
     parameters:
@@ -1208,40 +1132,21 @@ paths:
               $ref: '#/components/schemas/MatrixRequest'
             examples:
               sample:
-                summary: Two weights of the sample case, takeoff and landing (docs/examples/sample-matrix.json)
+                summary: Two weights of the sample case, takeoff and landing
+                x-source: docs/examples/sample-matrix.json
                 value:
                   aircraft_id: milstol-1973-sample
                   weights_lb: [125000, 135000]
                   runway_altitudes_ft: [2500]
                   atmospheres:
-                  - day: hot
+                    - day: hot
                   takeoff_rules:
                     vmcg_kt: 65
                     vmca_kt: 85
                   landing_rules:
                     flap_deg: 50
                     max_sink_rate_fps: 12
-      responses:
-        '200':
-          $ref: '#/components/responses/MatrixOk'
-        '400':
-          $ref: '#/components/responses/BadRequestJson'
-        '404':
-          $ref: '#/components/responses/UnknownAircraft'
-        '413':
-          $ref: '#/components/responses/PayloadTooLarge'
-        '414':
-          $ref: '#/components/responses/UriTooLong'
-        '415':
-          $ref: '#/components/responses/UnsupportedJson'
-        '422':
-          $ref: '#/components/responses/UnprocessableMatrix'
-        '500':
-          $ref: '#/components/responses/InternalError'
-        default:
-          $ref: '#/components/responses/Refused'
-        '503':
-          $ref: '#/components/responses/Overloaded'
+      responses: *matrix-responses
 
   /v1/takeoff/weight-limit:
     parameters:
@@ -1271,40 +1176,21 @@ paths:
               $ref: '#/components/schemas/TakeoffWeightLimitRequest'
             examples:
               sample:
-                summary: The sample aircraft on a 2500 ft runway (docs/examples/sample-takeoff-weight-limit.json)
+                summary: The sample aircraft on a 2500 ft runway
+                x-source: docs/examples/sample-takeoff-weight-limit.json
                 value:
                   aircraft_id: milstol-1973-sample
                   conditions:
+                    runway_altitude_ft: 2500
                     atmosphere:
                       day: hot
-                    runway_altitude_ft: 2500
-                  max_weight_lb: 200000
-                  min_weight_lb: 100000
                   rules:
-                    vmca_kt: 85
                     vmcg_kt: 65
+                    vmca_kt: 85
                   runway_length_available_ft: 2500
-      responses:
-        '200':
-          $ref: '#/components/responses/TakeoffWeightLimitOk'
-        '400':
-          $ref: '#/components/responses/BadRequestJson'
-        '404':
-          $ref: '#/components/responses/UnknownAircraft'
-        '413':
-          $ref: '#/components/responses/PayloadTooLarge'
-        '414':
-          $ref: '#/components/responses/UriTooLong'
-        '415':
-          $ref: '#/components/responses/UnsupportedJson'
-        '422':
-          $ref: '#/components/responses/UnprocessableJson'
-        '500':
-          $ref: '#/components/responses/InternalError'
-        default:
-          $ref: '#/components/responses/Refused'
-        '503':
-          $ref: '#/components/responses/Overloaded'
+                  min_weight_lb: 100000
+                  max_weight_lb: 200000
+      responses: *takeoff-weight-limit-responses
 
   /v1/landing/weight-limit:
     parameters:
@@ -1325,40 +1211,21 @@ paths:
               $ref: '#/components/schemas/LandingWeightLimitRequest'
             examples:
               sample:
-                summary: The sample aircraft with 1400 ft to land in (docs/examples/sample-landing-weight-limit.json)
+                summary: The sample aircraft with 1400 ft to land in
+                x-source: docs/examples/sample-landing-weight-limit.json
                 value:
                   aircraft_id: milstol-1973-sample
                   conditions:
+                    runway_altitude_ft: 2500
                     atmosphere:
                       day: hot
-                    runway_altitude_ft: 2500
-                  landing_distance_available_ft: 1400
-                  max_weight_lb: 200000
-                  min_weight_lb: 100000
                   rules:
                     flap_deg: 50
                     max_sink_rate_fps: 12
-      responses:
-        '200':
-          $ref: '#/components/responses/LandingWeightLimitOk'
-        '400':
-          $ref: '#/components/responses/BadRequestJson'
-        '404':
-          $ref: '#/components/responses/UnknownAircraft'
-        '413':
-          $ref: '#/components/responses/PayloadTooLarge'
-        '414':
-          $ref: '#/components/responses/UriTooLong'
-        '415':
-          $ref: '#/components/responses/UnsupportedJson'
-        '422':
-          $ref: '#/components/responses/UnprocessableJson'
-        '500':
-          $ref: '#/components/responses/InternalError'
-        default:
-          $ref: '#/components/responses/Refused'
-        '503':
-          $ref: '#/components/responses/Overloaded'
+                  landing_distance_available_ft: 1400
+                  min_weight_lb: 100000
+                  max_weight_lb: 200000
+      responses: *landing-weight-limit-responses
 
   /v1/takeoff/sensitivities:
     parameters:
@@ -1389,38 +1256,8 @@ paths:
               $ref: '#/components/schemas/TakeoffSensitivitiesRequest'
             examples:
               sample:
-                summary: The report's sample case (docs/examples/sample-takeoff.json, as for /v1/takeoff)
-                value:
-                  aircraft_id: milstol-1973-sample
-                  conditions:
-                    atmosphere:
-                      day: hot
-                    runway_altitude_ft: 2500
-                    weight_lb: 135000
-                  rules:
-                    vmca_kt: 85
-                    vmcg_kt: 65
-      responses:
-        '200':
-          $ref: '#/components/responses/TakeoffSensitivitiesOk'
-        '400':
-          $ref: '#/components/responses/BadRequestJson'
-        '404':
-          $ref: '#/components/responses/UnknownAircraft'
-        '413':
-          $ref: '#/components/responses/PayloadTooLarge'
-        '414':
-          $ref: '#/components/responses/UriTooLong'
-        '415':
-          $ref: '#/components/responses/UnsupportedJson'
-        '422':
-          $ref: '#/components/responses/UnprocessableJson'
-        '500':
-          $ref: '#/components/responses/InternalError'
-        default:
-          $ref: '#/components/responses/Refused'
-        '503':
-          $ref: '#/components/responses/Overloaded'
+                $ref: '#/components/examples/Takeoff'
+      responses: *takeoff-sensitivities-responses
 
   /v1/landing/sensitivities:
     parameters:
@@ -1438,38 +1275,8 @@ paths:
               $ref: '#/components/schemas/LandingSensitivitiesRequest'
             examples:
               sample:
-                summary: The report's sample case (docs/examples/sample-landing.json, as for /v1/landing)
-                value:
-                  aircraft_id: milstol-1973-sample
-                  conditions:
-                    atmosphere:
-                      day: hot
-                    runway_altitude_ft: 2500
-                    weight_lb: 135000
-                  rules:
-                    flap_deg: 50
-                    max_sink_rate_fps: 12
-      responses:
-        '200':
-          $ref: '#/components/responses/LandingSensitivitiesOk'
-        '400':
-          $ref: '#/components/responses/BadRequestJson'
-        '404':
-          $ref: '#/components/responses/UnknownAircraft'
-        '413':
-          $ref: '#/components/responses/PayloadTooLarge'
-        '414':
-          $ref: '#/components/responses/UriTooLong'
-        '415':
-          $ref: '#/components/responses/UnsupportedJson'
-        '422':
-          $ref: '#/components/responses/UnprocessableJson'
-        '500':
-          $ref: '#/components/responses/InternalError'
-        default:
-          $ref: '#/components/responses/Refused'
-        '503':
-          $ref: '#/components/responses/Overloaded'
+                $ref: '#/components/examples/Landing'
+      responses: *landing-sensitivities-responses
 
   /v1/charts:
     parameters:
@@ -1509,48 +1316,25 @@ paths:
               $ref: '#/components/schemas/ChartsRequest'
             examples:
               sample:
-                summary: Two weights at two altitudes on a hot day, with both weight limits (docs/examples/sample-charts.json)
+                summary: Two weights at two altitudes on a hot day, with both weight limits
+                x-source: docs/examples/sample-charts.json
                 value:
                   aircraft_id: milstol-1973-sample
+                  weights_lb: [125000, 135000]
+                  runway_altitudes_ft: [0, 2500]
                   atmospheres:
-                  - day: hot
-                  landing_distance_available_ft: 1400
+                    - day: hot
+                  takeoff_rules:
+                    vmcg_kt: 65
+                    vmca_kt: 85
                   landing_rules:
                     flap_deg: 50
                     max_sink_rate_fps: 12
-                  max_weight_lb: 200000
-                  min_weight_lb: 100000
-                  runway_altitudes_ft:
-                  - 0
-                  - 2500
                   runway_length_available_ft: 2500
-                  takeoff_rules:
-                    vmca_kt: 85
-                    vmcg_kt: 65
-                  weights_lb:
-                  - 125000
-                  - 135000
-      responses:
-        '200':
-          $ref: '#/components/responses/ChartsOk'
-        '400':
-          $ref: '#/components/responses/BadRequestCharts'
-        '404':
-          $ref: '#/components/responses/UnknownAircraft'
-        '413':
-          $ref: '#/components/responses/PayloadTooLarge'
-        '414':
-          $ref: '#/components/responses/UriTooLong'
-        '415':
-          $ref: '#/components/responses/UnsupportedJson'
-        '422':
-          $ref: '#/components/responses/UnprocessableCharts'
-        '500':
-          $ref: '#/components/responses/InternalError'
-        default:
-          $ref: '#/components/responses/Refused'
-        '503':
-          $ref: '#/components/responses/Overloaded'
+                  landing_distance_available_ft: 1400
+                  min_weight_lb: 100000
+                  max_weight_lb: 200000
+      responses: *charts-responses
 
   /v1/decks:
     parameters:
@@ -1579,7 +1363,8 @@ paths:
               maxLength: 1000000
             examples:
               sample:
-                summary: The report's sample deck (tests/data/sample-deck.txt)
+                summary: The report's sample deck
+                x-source: tests/data/sample-deck.txt
                 value: |
                     $MAIN NWT=1, WTL=135000., NHF=1, HFL=2500., IATM=3, VWK=0.,
                      INSEQ=2,5,3,4,7, EXSEQ=5,7 $
@@ -1643,163 +1428,7 @@ paths:
                     $AERT1 ALPMX=18., GALMX=20., ACLMD=24. $
       responses:
         '200':
-          description: Every run of the deck, in deck order.
-          headers:
-            X-Request-Id:
-              $ref: '#/components/headers/X-Request-Id'
-          content:
-            application/json:
-              schema:
-                $ref: '#/components/schemas/DeckResponse'
-              examples:
-                sample:
-                  value:
-                    engine_id: GE 13-F28 ENGINE
-                    runs:
-                    - aircraft_id: 220d603c76ae41ba4577d0bd208d9b2d
-                      cases:
-                      - atmosphere:
-                          day: hot
-                        headwind_kt: 0.0
-                        runway_altitude_ft: 2500.0
-                        takeoff:
-                          aborted_distance_ft: 2405.3691511150882
-                          aborted_time_s: 34.26565417608607
-                          balance_iterations: 4
-                          balanced: true
-                          balanced_field_length_ft: 2405.411716563509
-                          continued_distance_ft: 2405.411716563509
-                          continued_time_s: 28.21822757947501
-                          liftoff:
-                            alpha_deg: 19.75814418303905
-                            cd: 1.2057085616743315
-                            cl: 3.10163013396189
-                            climb_rate_available_fpm: -439.84633927369043
-                            speed_factor: 1.08
-                            speed_reference: vmca
-                          segments:
-                            ground_run_to_v1_ft: 1431.2955376721643
-                            ground_run_to_v1_s: 21.667797072636333
-                            rotation_ft: 380.39210894468056
-                            rotation_s: 2.469768022879882
-                            stop_from_v1_ft: 974.0736134429238
-                            stop_from_v1_s: 12.597857103449742
-                            v1_to_vr_ft: 593.7240699466639
-                            v1_to_vr_s: 4.080662483958794
-                          stall_iterations: 3
-                          status: balanced
-                          v1_kt: 82.49332030621737
-                          vlof_kt: 91.80000000000001
-                          vmca_kt: 85.0
-                          vmcg_kt: 65.0
-                          vr_kt: 89.6621996033228
-                          vstall_kt: 79.03852111696854
-                          warnings:
-                          - code: VLO_INCREASED
-                            message: AIRPLANE LIFTS OFF AT ALPHA = 20.830 DEG  VLO INCREASED TO 1.060 TIMES VMCAIR
-                            severity: info
-                          - code: VLO_INCREASED
-                            message: AIRPLANE LIFTS OFF AT ALPHA = 20.462 DEG  VLO INCREASED TO 1.070 TIMES VMCAIR
-                            severity: info
-                          - code: VLO_INCREASED
-                            message: AIRPLANE LIFTS OFF AT ALPHA = 20.106 DEG  VLO INCREASED TO 1.080 TIMES VMCAIR
-                            severity: info
-                          - code: FIELD_NOT_BALANCED
-                            message: FIELD NOT BALANCED     NEW V1 SPEED = 79.55 KTS
-                            severity: info
-                          - code: FIELD_NOT_BALANCED
-                            message: FIELD NOT BALANCED     NEW V1 SPEED = 83.25 KTS
-                            severity: info
-                          - code: FIELD_NOT_BALANCED
-                            message: FIELD NOT BALANCED     NEW V1 SPEED = 82.45 KTS
-                            severity: info
-                          - code: FIELD_NOT_BALANCED
-                            message: FIELD NOT BALANCED     NEW V1 SPEED = 82.49 KTS
-                            severity: info
-                          - code: FIELD_BALANCED
-                            message: FIELD BALANCED IN 4 ITERATIONS
-                            severity: info
-                        weight_lb: 135000.0
-                      kind: takeoff
-                      line: 1
-                      takeoff_rules:
-                        braking_delay_s: 2.0
-                        braking_friction: 0.3
-                        flap_deg: 25.0
-                        liftoff_load_factor_increment: 0.1
-                        liftoff_speed_ratio: 1.05
-                        reaction_time_s: 1.0
-                        rolling_friction: 0.1
-                        rotation_rate_dps: 8.0
-                        vmca_kt: 85.0
-                        vmcg_kt: 65.0
-                    - aircraft_id: 743f557852f7d0b91183f2163a125d58
-                      cases:
-                      - atmosphere:
-                          day: hot
-                        headwind_kt: 0.0
-                        landing:
-                          air_distance_ft: 546.6477330452831
-                          air_time_s: 4.166666666666667
-                          approach_speed_factor: 1.140175425099138
-                          approach_speed_kt: 78.04686751771374
-                          glide_slope_deg: -5.226107410072868
-                          ground_distance_ft: 746.9708775534718
-                          ground_time_s: 11.071013207747773
-                          obstacle:
-                            alpha_deg: 9.60308632494194
-                            climb_rate_available_fpm: -1563.918137932239
-                          segments:
-                            braking_distance_ft: 676.1938228097647
-                            braking_time_s: 10.526856345594743
-                            nosedown_distance_ft: 70.77705474370715
-                            nosedown_speed_kt: 76.08565876123315
-                            nosedown_time_s: 0.5441568621530305
-                          stall_iterations: 4
-                          stall_speed_kt: 68.45163103820413
-                          status: ok
-                          total_distance_ft: 1293.618610598755
-                          total_time_s: 15.23767987441444
-                          touchdown:
-                            alpha_deg: 9.57940008596209
-                            climb_rate_available_fpm: -1562.3964717866647
-                            sink_rate_fpm: -720.0
-                            theta_deg: 4.3532926758892225
-                            throttle: 0.9336924197436063
-                          warnings:
-                          - code: GAMMA_RESET
-                            message: MAXIMUM RATE-OF-SINK EXCEEDED. GAMMA RESET TO -5.226 DEG
-                            severity: info
-                          - code: LIFT_DUMPERS_DEPLOYED
-                            message: LIFT DUMPERS DEPLOYED
-                            severity: info
-                          - code: BRAKES_ON
-                            message: BRAKES ON
-                            severity: info
-                          - code: REVERSE_THRUST_ON
-                            message: REVERSE THRUST ON
-                            severity: info
-                        runway_altitude_ft: 2500.0
-                        weight_lb: 135000.0
-                      kind: landing
-                      landing_rules:
-                        approach_speed_ratio: 1.1
-                        brake_delay_s: 2.0
-                        braking_friction: 0.3
-                        dumper_delay_s: 2.0
-                        flap_deg: 50.0
-                        glide_slope_deg: -7.5
-                        max_sink_rate_fps: 12.0
-                        obstacle_height_ft: 50.0
-                        obstacle_load_factor_increment: 0.3
-                        reverse_delay_s: 2.0
-                        rolling_friction: 0.1
-                        rotation_rate_dps: 8.0
-                        touchdown_load_factor_increment: 0.15
-                        vmca_kt: 0.0
-                        vmcg_kt: 0.0
-                      line: 56
-                    titles: [SAMPLE CASE, FOR AN EXTERNALLY BLOWN FLAP CONFIGURATION]
+          $ref: '#/components/responses/DeckOk'
         '400':
           $ref: '#/components/responses/BadRequestDeck'
         '413':
@@ -1807,7 +1436,7 @@ paths:
         '414':
           $ref: '#/components/responses/UriTooLong'
         '415':
-          $ref: '#/components/responses/UnsupportedDeck'
+          $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/UnprocessableDeck'
         '500':
@@ -1876,6 +1505,60 @@ components:
       schema:
         type: string
       example: text/csv
+  examples:
+    # Request examples that more than one operation shows. Every request
+    # example names the file it is (x-source; on a /v1/aircraft/{id}/... route
+    # the file without its aircraft_id), and the contract test holds it to it.
+    Takeoff:
+      summary: The report's sample case
+      x-source: docs/examples/sample-takeoff.json
+      value:
+        aircraft_id: milstol-1973-sample
+        conditions:
+          weight_lb: 135000
+          runway_altitude_ft: 2500
+          atmosphere:
+            day: hot
+        rules:
+          vmcg_kt: 65
+          vmca_kt: 85
+    TakeoffById:
+      summary: The report's sample case, POST /v1/aircraft/milstol-1973-sample/...
+      x-source: docs/examples/sample-conditions.json
+      value:
+        conditions:
+          weight_lb: 135000
+          runway_altitude_ft: 2500
+          atmosphere:
+            day: hot
+        rules:
+          vmcg_kt: 65
+          vmca_kt: 85
+    Landing:
+      summary: The report's sample case
+      x-source: docs/examples/sample-landing.json
+      value:
+        aircraft_id: milstol-1973-sample
+        conditions:
+          weight_lb: 135000
+          runway_altitude_ft: 2500
+          atmosphere:
+            day: hot
+        rules:
+          flap_deg: 50
+          max_sink_rate_fps: 12
+    LandingById:
+      summary: The report's sample case, POST /v1/aircraft/milstol-1973-sample/...
+      x-source: docs/examples/sample-landing.json
+      value:
+        conditions:
+          weight_lb: 135000
+          runway_altitude_ft: 2500
+          atmosphere:
+            day: hot
+        rules:
+          flap_deg: 50
+          max_sink_rate_fps: 12
   headers:
     X-Request-Id:
       description: The request's id, the caller's when valid, else 16 hex digits made by the server. The same id is in the server's log line for the request.
@@ -1887,8 +1570,7 @@ components:
       description: The request's id as for every response; absent when the HTTP layer refused the request before any route ran (`http-400`).
       required: false
       schema:
-        type: string
-        pattern: '^[A-Za-z0-9._-]{1,128}$'
+        $ref: '#/components/headers/X-Request-Id/schema'
     ETag:
       description: '`"<id>"`: the aircraft id in quotes. A definition never changes under its id.'
       required: true
@@ -1974,13 +1656,13 @@ components:
                 accuracy:
                   mode: faithful
                 aircraft_id: milstol-1973-sample
-                conditions:
+                conditions: &sample-conditions-echo
                   atmosphere:
                     day: hot
                   headwind_kt: 0.0
                   runway_altitude_ft: 2500.0
                   weight_lb: 135000.0
-                rules:
+                rules: &takeoff-rules-echo
                   braking_delay_s: 2.0
                   braking_friction: 0.3
                   flap_deg: 25.0
@@ -1991,7 +1673,7 @@ components:
                   rotation_rate_dps: 8.0
                   vmca_kt: 85.0
                   vmcg_kt: 65.0
-                result:
+                result: &sample-takeoff-result
                   aborted_distance_ft: 2405.3691511150882
                   aborted_time_s: 34.26565417608607
                   balance_iterations: 4
@@ -1999,14 +1681,14 @@ components:
                   balanced_field_length_ft: 2405.411716563509
                   continued_distance_ft: 2405.411716563509
                   continued_time_s: 28.21822757947501
-                  liftoff:
+                  liftoff: &sample-liftoff
                     alpha_deg: 19.75814418303905
                     cd: 1.2057085616743315
                     cl: 3.10163013396189
                     climb_rate_available_fpm: -439.84633927369043
                     speed_factor: 1.08
                     speed_reference: vmca
-                  segments:
+                  segments: &sample-takeoff-segments
                     ground_run_to_v1_ft: 1431.2955376721643
                     ground_run_to_v1_s: 21.667797072636333
                     rotation_ft: 380.39210894468056
@@ -2023,7 +1705,7 @@ components:
                   vmcg_kt: 65.0
                   vr_kt: 89.6621996033228
                   vstall_kt: 79.03852111696854
-                  warnings:
+                  warnings: &sample-takeoff-warnings
                   - code: VLO_INCREASED
                     message: AIRPLANE LIFTS OFF AT ALPHA = 20.830 DEG  VLO INCREASED TO 1.060 TIMES VMCAIR
                     severity: info
@@ -2054,23 +1736,8 @@ components:
                 accuracy:
                   mode: faithful
                 aircraft_id: milstol-1973-sample
-                conditions:
-                  atmosphere:
-                    day: hot
-                  headwind_kt: 0.0
-                  runway_altitude_ft: 2500.0
-                  weight_lb: 135000.0
-                rules:
-                  braking_delay_s: 2.0
-                  braking_friction: 0.3
-                  flap_deg: 25.0
-                  liftoff_load_factor_increment: 0.1
-                  liftoff_speed_ratio: 1.05
-                  reaction_time_s: 1.0
-                  rolling_friction: 0.1
-                  rotation_rate_dps: 8.0
-                  vmca_kt: 85.0
-                  vmcg_kt: 65.0
+                conditions: *sample-conditions-echo
+                rules: *takeoff-rules-echo
                 result:
                   aborted_distance_ft: 2405.3691511150882
                   aborted_time_s: 34.26565417608607
@@ -2183,22 +1850,8 @@ components:
                       '7': conditions after VR to V1
                       '8': V1 to stop integration step
                       '9': conditions after V1 to stop
-                  liftoff:
-                    alpha_deg: 19.75814418303905
-                    cd: 1.2057085616743315
-                    cl: 3.10163013396189
-                    climb_rate_available_fpm: -439.84633927369043
-                    speed_factor: 1.08
-                    speed_reference: vmca
-                  segments:
-                    ground_run_to_v1_ft: 1431.2955376721643
-                    ground_run_to_v1_s: 21.667797072636333
-                    rotation_ft: 380.39210894468056
-                    rotation_s: 2.469768022879882
-                    stop_from_v1_ft: 974.0736134429238
-                    stop_from_v1_s: 12.597857103449742
-                    v1_to_vr_ft: 593.7240699466639
-                    v1_to_vr_s: 4.080662483958794
+                  liftoff: *sample-liftoff
+                  segments: *sample-takeoff-segments
                   stall_iterations: 3
                   status: balanced
                   v1_kt: 82.49332030621737
@@ -2207,31 +1860,7 @@ components:
                   vmcg_kt: 65.0
                   vr_kt: 89.6621996033228
                   vstall_kt: 79.03852111696854
-                  warnings:
-                  - code: VLO_INCREASED
-                    message: AIRPLANE LIFTS OFF AT ALPHA = 20.830 DEG  VLO INCREASED TO 1.060 TIMES VMCAIR
-                    severity: info
-                  - code: VLO_INCREASED
-                    message: AIRPLANE LIFTS OFF AT ALPHA = 20.462 DEG  VLO INCREASED TO 1.070 TIMES VMCAIR
-                    severity: info
-                  - code: VLO_INCREASED
-                    message: AIRPLANE LIFTS OFF AT ALPHA = 20.106 DEG  VLO INCREASED TO 1.080 TIMES VMCAIR
-                    severity: info
-                  - code: FIELD_NOT_BALANCED
-                    message: FIELD NOT BALANCED     NEW V1 SPEED = 79.55 KTS
-                    severity: info
-                  - code: FIELD_NOT_BALANCED
-                    message: FIELD NOT BALANCED     NEW V1 SPEED = 83.25 KTS
-                    severity: info
-                  - code: FIELD_NOT_BALANCED
-                    message: FIELD NOT BALANCED     NEW V1 SPEED = 82.45 KTS
-                    severity: info
-                  - code: FIELD_NOT_BALANCED
-                    message: FIELD NOT BALANCED     NEW V1 SPEED = 82.49 KTS
-                    severity: info
-                  - code: FIELD_BALANCED
-                    message: FIELD BALANCED IN 4 ITERATIONS
-                    severity: info
+                  warnings: *sample-takeoff-warnings
     LandingOk:
       description: The landing, with the inputs echoed (defaults filled in). A run that could not be completed is still a 200; its `result.status` and `result.warnings` say why.
       headers:
@@ -2250,13 +1879,8 @@ components:
                 accuracy:
                   mode: faithful
                 aircraft_id: milstol-1973-sample
-                conditions:
-                  atmosphere:
-                    day: hot
-                  headwind_kt: 0.0
-                  runway_altitude_ft: 2500.0
-                  weight_lb: 135000.0
-                rules:
+                conditions: *sample-conditions-echo
+                rules: &landing-rules-echo
                   approach_speed_ratio: 1.1
                   brake_delay_s: 2.0
                   braking_friction: 0.3
@@ -2272,7 +1896,7 @@ components:
                   touchdown_load_factor_increment: 0.15
                   vmca_kt: 0.0
                   vmcg_kt: 0.0
-                result:
+                result: &sample-landing-result
                   air_distance_ft: 546.6477330452831
                   air_time_s: 4.166666666666667
                   approach_speed_factor: 1.140175425099138
@@ -2332,33 +1956,8 @@ components:
                   mode: faithful
                 aircraft_id: milstol-1973-sample
                 count: 2
-                landing_rules:
-                  approach_speed_ratio: 1.1
-                  brake_delay_s: 2.0
-                  braking_friction: 0.3
-                  dumper_delay_s: 2.0
-                  flap_deg: 50.0
-                  glide_slope_deg: -7.5
-                  max_sink_rate_fps: 12.0
-                  obstacle_height_ft: 50.0
-                  obstacle_load_factor_increment: 0.3
-                  reverse_delay_s: 2.0
-                  rolling_friction: 0.1
-                  rotation_rate_dps: 8.0
-                  touchdown_load_factor_increment: 0.15
-                  vmca_kt: 0.0
-                  vmcg_kt: 0.0
-                takeoff_rules:
-                  braking_delay_s: 2.0
-                  braking_friction: 0.3
-                  flap_deg: 25.0
-                  liftoff_load_factor_increment: 0.1
-                  liftoff_speed_ratio: 1.05
-                  reaction_time_s: 1.0
-                  rolling_friction: 0.1
-                  rotation_rate_dps: 8.0
-                  vmca_kt: 85.0
-                  vmcg_kt: 65.0
+                landing_rules: *landing-rules-echo
+                takeoff_rules: *takeoff-rules-echo
                 cases:
                 - atmosphere:
                     day: hot
@@ -2456,104 +2055,8 @@ components:
                   headwind_kt: 0.0
                   runway_altitude_ft: 2500.0
                   weight_lb: 135000.0
-                  takeoff:
-                    aborted_distance_ft: 2405.3691511150882
-                    aborted_time_s: 34.26565417608607
-                    balance_iterations: 4
-                    balanced: true
-                    balanced_field_length_ft: 2405.411716563509
-                    continued_distance_ft: 2405.411716563509
-                    continued_time_s: 28.21822757947501
-                    liftoff:
-                      alpha_deg: 19.75814418303905
-                      cd: 1.2057085616743315
-                      cl: 3.10163013396189
-                      climb_rate_available_fpm: -439.84633927369043
-                      speed_factor: 1.08
-                      speed_reference: vmca
-                    segments:
-                      ground_run_to_v1_ft: 1431.2955376721643
-                      ground_run_to_v1_s: 21.667797072636333
-                      rotation_ft: 380.39210894468056
-                      rotation_s: 2.469768022879882
-                      stop_from_v1_ft: 974.0736134429238
-                      stop_from_v1_s: 12.597857103449742
-                      v1_to_vr_ft: 593.7240699466639
-                      v1_to_vr_s: 4.080662483958794
-                    stall_iterations: 3
-                    status: balanced
-                    v1_kt: 82.49332030621737
-                    vlof_kt: 91.80000000000001
-                    vmca_kt: 85.0
-                    vmcg_kt: 65.0
-                    vr_kt: 89.6621996033228
-                    vstall_kt: 79.03852111696854
-                    warnings:
-                    - code: VLO_INCREASED
-                      message: AIRPLANE LIFTS OFF AT ALPHA = 20.830 DEG  VLO INCREASED TO 1.060 TIMES VMCAIR
-                      severity: info
-                    - code: VLO_INCREASED
-                      message: AIRPLANE LIFTS OFF AT ALPHA = 20.462 DEG  VLO INCREASED TO 1.070 TIMES VMCAIR
-                      severity: info
-                    - code: VLO_INCREASED
-                      message: AIRPLANE LIFTS OFF AT ALPHA = 20.106 DEG  VLO INCREASED TO 1.080 TIMES VMCAIR
-                      severity: info
-                    - code: FIELD_NOT_BALANCED
-                      message: FIELD NOT BALANCED     NEW V1 SPEED = 79.55 KTS
-                      severity: info
-                    - code: FIELD_NOT_BALANCED
-                      message: FIELD NOT BALANCED     NEW V1 SPEED = 83.25 KTS
-                      severity: info
-                    - code: FIELD_NOT_BALANCED
-                      message: FIELD NOT BALANCED     NEW V1 SPEED = 82.45 KTS
-                      severity: info
-                    - code: FIELD_NOT_BALANCED
-                      message: FIELD NOT BALANCED     NEW V1 SPEED = 82.49 KTS
-                      severity: info
-                    - code: FIELD_BALANCED
-                      message: FIELD BALANCED IN 4 ITERATIONS
-                      severity: info
-                  landing:
-                    air_distance_ft: 546.6477330452831
-                    air_time_s: 4.166666666666667
-                    approach_speed_factor: 1.140175425099138
-                    approach_speed_kt: 78.04686751771374
-                    glide_slope_deg: -5.226107410072868
-                    ground_distance_ft: 746.9708775534718
-                    ground_time_s: 11.071013207747773
-                    obstacle:
-                      alpha_deg: 9.60308632494194
-                      climb_rate_available_fpm: -1563.918137932239
-                    segments:
-                      braking_distance_ft: 676.1938228097647
-                      braking_time_s: 10.526856345594743
-                      nosedown_distance_ft: 70.77705474370715
-                      nosedown_speed_kt: 76.08565876123315
-                      nosedown_time_s: 0.5441568621530305
-                    stall_iterations: 4
-                    stall_speed_kt: 68.45163103820413
-                    status: ok
-                    total_distance_ft: 1293.618610598755
-                    total_time_s: 15.23767987441444
-                    touchdown:
-                      alpha_deg: 9.57940008596209
-                      climb_rate_available_fpm: -1562.3964717866647
-                      sink_rate_fpm: -720.0
-                      theta_deg: 4.3532926758892225
-                      throttle: 0.9336924197436063
-                    warnings:
-                    - code: GAMMA_RESET
-                      message: MAXIMUM RATE-OF-SINK EXCEEDED. GAMMA RESET TO -5.226 DEG
-                      severity: info
-                    - code: LIFT_DUMPERS_DEPLOYED
-                      message: LIFT DUMPERS DEPLOYED
-                      severity: info
-                    - code: BRAKES_ON
-                      message: BRAKES ON
-                      severity: info
-                    - code: REVERSE_THRUST_ON
-                      message: REVERSE THRUST ON
-                      severity: info
+                  takeoff: *sample-takeoff-result
+                  landing: *sample-landing-result
 
     TakeoffWeightLimitOk:
       description: The field-limited takeoff weight, with the inputs echoed (defaults filled in) and the takeoff at the weight found. A search that ends without a weight (`none_fits`, or the deadline before any weight fitted) is still a 200, without `result`.
@@ -2573,7 +2076,7 @@ components:
                 accuracy:
                   mode: faithful
                 aircraft_id: milstol-1973-sample
-                conditions:
+                conditions: &sample-site-echo
                   atmosphere:
                     day: hot
                   headwind_kt: 0.0
@@ -2640,19 +2143,9 @@ components:
                   - code: FIELD_BALANCED
                     message: FIELD BALANCED IN 4 ITERATIONS
                     severity: info
-                rules:
-                  braking_delay_s: 2.0
-                  braking_friction: 0.3
-                  flap_deg: 25.0
-                  liftoff_load_factor_increment: 0.1
-                  liftoff_speed_ratio: 1.05
-                  reaction_time_s: 1.0
-                  rolling_friction: 0.1
-                  rotation_rate_dps: 8.0
-                  vmca_kt: 85.0
-                  vmcg_kt: 65.0
+                rules: *takeoff-rules-echo
                 runway_length_available_ft: 2500.0
-                weight_limit:
+                weight_limit: &takeoff-weight-limit
                   balanced_field_length_ft: 2499.99973404027
                   binding_constraint: field_length
                   distance_jumps: false
@@ -2682,11 +2175,7 @@ components:
                 accuracy:
                   mode: faithful
                 aircraft_id: milstol-1973-sample
-                conditions:
-                  atmosphere:
-                    day: hot
-                  headwind_kt: 0.0
-                  runway_altitude_ft: 2500.0
+                conditions: *sample-site-echo
                 landing_distance_available_ft: 1400.0
                 max_weight_lb: 200000.0
                 min_weight_lb: 100000.0
@@ -2740,23 +2229,8 @@ components:
                   - code: REVERSE_THRUST_ON
                     message: REVERSE THRUST ON
                     severity: info
-                rules:
-                  approach_speed_ratio: 1.1
-                  brake_delay_s: 2.0
-                  braking_friction: 0.3
-                  dumper_delay_s: 2.0
-                  flap_deg: 50.0
-                  glide_slope_deg: -7.5
-                  max_sink_rate_fps: 12.0
-                  obstacle_height_ft: 50.0
-                  obstacle_load_factor_increment: 0.3
-                  reverse_delay_s: 2.0
-                  rolling_friction: 0.1
-                  rotation_rate_dps: 8.0
-                  touchdown_load_factor_increment: 0.15
-                  vmca_kt: 0.0
-                  vmcg_kt: 0.0
-                weight_limit:
+                rules: *landing-rules-echo
+                weight_limit: &landing-weight-limit
                   binding_constraint: field_length
                   distance_jumps: false
                   landing_distance_available_ft: 1400.0
@@ -2790,23 +2264,8 @@ components:
                   balanced_field_length_ft: 2405.411716563509
                   status: balanced
                   valid: true
-                conditions:
-                  atmosphere:
-                    day: hot
-                  headwind_kt: 0.0
-                  runway_altitude_ft: 2500.0
-                  weight_lb: 135000.0
-                rules:
-                  braking_delay_s: 2.0
-                  braking_friction: 0.3
-                  flap_deg: 25.0
-                  liftoff_load_factor_increment: 0.1
-                  liftoff_speed_ratio: 1.05
-                  reaction_time_s: 1.0
-                  rolling_friction: 0.1
-                  rotation_rate_dps: 8.0
-                  vmca_kt: 85.0
-                  vmcg_kt: 65.0
+                conditions: *sample-conditions-echo
+                rules: *takeoff-rules-echo
                 sensitivities:
                   headwind:
                     ft_per_kt: -56.58358505722299
@@ -2868,28 +2327,8 @@ components:
                   status: ok
                   total_distance_ft: 1293.618610598755
                   valid: true
-                conditions:
-                  atmosphere:
-                    day: hot
-                  headwind_kt: 0.0
-                  runway_altitude_ft: 2500.0
-                  weight_lb: 135000.0
-                rules:
-                  approach_speed_ratio: 1.1
-                  brake_delay_s: 2.0
-                  braking_friction: 0.3
-                  dumper_delay_s: 2.0
-                  flap_deg: 50.0
-                  glide_slope_deg: -7.5
-                  max_sink_rate_fps: 12.0
-                  obstacle_height_ft: 50.0
-                  obstacle_load_factor_increment: 0.3
-                  reverse_delay_s: 2.0
-                  rolling_friction: 0.1
-                  rotation_rate_dps: 8.0
-                  touchdown_load_factor_increment: 0.15
-                  vmca_kt: 0.0
-                  vmcg_kt: 0.0
+                conditions: *sample-conditions-echo
+                rules: *landing-rules-echo
                 sensitivities:
                   headwind:
                     ft_per_kt: -20.179348673389086
@@ -3008,17 +2447,7 @@ components:
                     weight_lb: 139970.00647260994
                 - atmosphere:
                     day: hot
-                  landing_weight_limit:
-                    binding_constraint: field_length
-                    distance_jumps: false
-                    landing_distance_available_ft: 1400.0
-                    margin_ft: 0.07112803264408285
-                    next_total_distance_ft: 1683.6468200688923
-                    next_weight_lb: 173179.36800404915
-                    solver_runs: 7
-                    status: found
-                    total_distance_ft: 1399.928871967356
-                    weight_lb: 146737.6209536789
+                  landing_weight_limit: *landing-weight-limit
                   points:
                   - landing:
                       air_distance_ft: 516.6977276547653
@@ -3051,49 +2480,14 @@ components:
                       vr_kt: 89.6621996033228
                     weight_lb: 135000.0
                   runway_altitude_ft: 2500.0
-                  takeoff_weight_limit:
-                    balanced_field_length_ft: 2499.99973404027
-                    binding_constraint: field_length
-                    distance_jumps: false
-                    margin_ft: 0.00026595972985887784
-                    next_balanced_field_length_ft: 2500.737507963835
-                    next_weight_lb: 136661.80044929252
-                    runway_length_available_ft: 2500.0
-                    solver_runs: 13
-                    status: found
-                    weight_lb: 136635.95475782844
+                  takeoff_weight_limit: *takeoff-weight-limit
                 headwind_kt: 0.0
                 landing_distance_available_ft: 1400.0
-                landing_rules:
-                  approach_speed_ratio: 1.1
-                  brake_delay_s: 2.0
-                  braking_friction: 0.3
-                  dumper_delay_s: 2.0
-                  flap_deg: 50.0
-                  glide_slope_deg: -7.5
-                  max_sink_rate_fps: 12.0
-                  obstacle_height_ft: 50.0
-                  obstacle_load_factor_increment: 0.3
-                  reverse_delay_s: 2.0
-                  rolling_friction: 0.1
-                  rotation_rate_dps: 8.0
-                  touchdown_load_factor_increment: 0.15
-                  vmca_kt: 0.0
-                  vmcg_kt: 0.0
+                landing_rules: *landing-rules-echo
                 max_weight_lb: 200000.0
                 min_weight_lb: 100000.0
                 runway_length_available_ft: 2500.0
-                takeoff_rules:
-                  braking_delay_s: 2.0
-                  braking_friction: 0.3
-                  flap_deg: 25.0
-                  liftoff_load_factor_increment: 0.1
-                  liftoff_speed_ratio: 1.05
-                  reaction_time_s: 1.0
-                  rolling_friction: 0.1
-                  rotation_rate_dps: 8.0
-                  vmca_kt: 85.0
-                  vmcg_kt: 65.0
+                takeoff_rules: *takeoff-rules-echo
         text/csv:
           schema:
             type: string
@@ -3129,6 +2523,43 @@ components:
                 runway_altitude_ft,day,temperature_F,takeoff_limit_status,takeoff_weight_lb,takeoff_binding_constraint,landing_limit_status,landing_weight_lb,landing_binding_constraint
                 0.0,hot,,found,139970.00647260994,field_length,found,154610.76924181182,field_length
                 2500.0,hot,,found,136635.95475782844,field_length,found,146737.6209536789,field_length
+    DeckOk:
+      description: Every run of the deck, in deck order.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/DeckResponse'
+          examples:
+            sample:
+              value:
+                engine_id: GE 13-F28 ENGINE
+                runs:
+                - aircraft_id: 220d603c76ae41ba4577d0bd208d9b2d
+                  cases:
+                  - atmosphere:
+                      day: hot
+                    headwind_kt: 0.0
+                    runway_altitude_ft: 2500.0
+                    takeoff: *sample-takeoff-result
+                    weight_lb: 135000.0
+                  kind: takeoff
+                  line: 1
+                  takeoff_rules: *takeoff-rules-echo
+                - aircraft_id: 743f557852f7d0b91183f2163a125d58
+                  cases:
+                  - atmosphere:
+                      day: hot
+                    headwind_kt: 0.0
+                    landing: *sample-landing-result
+                    runway_altitude_ft: 2500.0
+                    weight_lb: 135000.0
+                  kind: landing
+                  landing_rules: *landing-rules-echo
+                  line: 56
+                titles: [SAMPLE CASE, FOR AN EXTERNALLY BLOWN FLAP CONFIGURATION]
     BadRequestCharts:
       description: As for the other JSON routes (`malformed-json`, `too-deep`, `incomplete-body`, `http-400`), or a query parameter with a value the route does not take (`invalid-query`, `?format` other than `json`/`csv`, `?table` other than `points`/`weight-limits`, or `?table=weight-limits` without CSV).
       headers:
@@ -3137,19 +2568,14 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:malformed-json
-                      - urn:milstol:problem:too-deep
-                      - urn:milstol:problem:incomplete-body
-                      - urn:milstol:problem:invalid-utf8
-                      - urn:milstol:problem:http-400
-                      - urn:milstol:problem:invalid-query
-                  status:
-                    const: 400
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                anyOf:
+                  - $ref: '#/components/schemas/BodyProblemType'
+                  - const: urn:milstol:problem:invalid-query
+              status:
+                const: 400
           examples:
             invalid-query:
               value:
@@ -3157,55 +2583,20 @@ components:
                 status: 400
                 title: A query parameter has a value this route does not take
                 type: urn:milstol:problem:invalid-query
-    UnprocessableCharts:
-      description: As for a single run (`wrong-type`, `invalid-field`, `unknown-field`, with the `pointer`), or more cases than `--max-grid-cases`, each weight limit counting as 30 (`grid-too-large`, pointer `/weights_lb`).
-      headers:
-        X-Request-Id:
-          $ref: '#/components/headers/X-Request-Id'
-      content:
-        application/problem+json:
-          schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:wrong-type
-                      - urn:milstol:problem:invalid-field
-                      - urn:milstol:problem:unknown-field
-                      - urn:milstol:problem:grid-too-large
-                  status:
-                    const: 422
-          examples:
-            grid-too-large:
-              value:
-                detail: '/weights_lb: the grid has 3660 cases (each weight limit counts as 30); at most 2000 (split it into several requests)'
-                pointer: /weights_lb
-                status: 422
-                title: The grid has more cases than this service solves in one request
-                type: urn:milstol:problem:grid-too-large
-            needs-rules:
-              value:
-                detail: '/landing_distance_available_ft: needs "landing_rules"'
-                pointer: /landing_distance_available_ft
-                status: 422
-                title: A field breaks a rule
-                type: urn:milstol:problem:invalid-field
 
     BadHttpRequest:
       description: The HTTP layer could not read the request (framing RFC 9112 does not allow, or a header over 8 KiB), or the path, the query or a header is not UTF-8 once decoded (`invalid-utf8`).
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:http-400
-                      - urn:milstol:problem:invalid-utf8
-                  status:
-                    const: 400
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                enum:
+                  - urn:milstol:problem:http-400
+                  - urn:milstol:problem:invalid-utf8
+              status:
+                const: 400
     BadRequestJson:
       description: |
         The body is not JSON (`malformed-json`, also for an empty body), nests
@@ -3218,18 +2609,12 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:malformed-json
-                      - urn:milstol:problem:too-deep
-                      - urn:milstol:problem:incomplete-body
-                      - urn:milstol:problem:invalid-utf8
-                      - urn:milstol:problem:http-400
-                  status:
-                    const: 400
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                $ref: '#/components/schemas/BodyProblemType'
+              status:
+                const: 400
           examples:
             malformed-json:
               value:
@@ -3251,16 +2636,15 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:incomplete-body
-                      - urn:milstol:problem:invalid-utf8
-                      - urn:milstol:problem:http-400
-                  status:
-                    const: 400
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                enum:
+                  - urn:milstol:problem:incomplete-body
+                  - urn:milstol:problem:invalid-utf8
+                  - urn:milstol:problem:http-400
+              status:
+                const: 400
     UnknownAircraft:
       description: |
         The aircraft id is not held by this replica: never sent to it, evicted from
@@ -3272,13 +2656,12 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:unknown-aircraft
-                  status:
-                    const: 404
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                const: urn:milstol:problem:unknown-aircraft
+              status:
+                const: 404
           examples:
             unknown-aircraft:
               value:
@@ -3297,13 +2680,12 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:not-found
-                  status:
-                    const: 404
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                const: urn:milstol:problem:not-found
+              status:
+                const: 404
           examples:
             not-found:
               value:
@@ -3321,13 +2703,12 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:method-not-allowed
-                  status:
-                    const: 405
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                const: urn:milstol:problem:method-not-allowed
+              status:
+                const: 405
           examples:
             method-not-allowed:
               value:
@@ -3349,16 +2730,15 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:body-too-large
-                      - urn:milstol:problem:too-large
-                      - urn:milstol:problem:too-many-values
-                  status:
-                    const: 413
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                enum:
+                  - urn:milstol:problem:body-too-large
+                  - urn:milstol:problem:too-large
+                  - urn:milstol:problem:too-many-values
+              status:
+                const: 413
           examples:
             body-too-large:
               summary: A 200 kB body to a server started with --max-body-bytes 100000
@@ -3382,40 +2762,37 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:body-too-large
-                  status:
-                    const: 413
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                const: urn:milstol:problem:body-too-large
+              status:
+                const: 413
     UriTooLong:
       description: The request line is longer than 8 KiB. Sent by the HTTP layer before any route runs.
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:http-414
-                  status:
-                    const: 414
-    UnsupportedJson:
-      description: The Content-Type is not JSON (`application/json`, `*/*+json`, `application/x-www-form-urlencoded` or none).
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                const: urn:milstol:problem:http-414
+              status:
+                const: 414
+    UnsupportedMediaType:
+      description: The Content-Type is not one the route takes. The JSON routes take `application/json`, `*/*+json`, `application/x-www-form-urlencoded` or none; `/v1/decks` takes `text/plain`, `application/octet-stream`, `application/x-www-form-urlencoded` or none.
       headers:
         X-Request-Id:
           $ref: '#/components/headers/X-Request-Id'
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:unsupported-media-type
-                  status:
-                    const: 415
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                const: urn:milstol:problem:unsupported-media-type
+              status:
+                const: 415
           examples:
             unsupported-media-type:
               value:
@@ -3423,21 +2800,6 @@ components:
                 status: 415
                 title: This route takes JSON
                 type: urn:milstol:problem:unsupported-media-type
-    UnsupportedDeck:
-      description: The Content-Type is not text (`text/plain`, `application/octet-stream`, `application/x-www-form-urlencoded` or none).
-      headers:
-        X-Request-Id:
-          $ref: '#/components/headers/X-Request-Id'
-      content:
-        application/problem+json:
-          schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:unsupported-media-type
-                  status:
-                    const: 415
     UnprocessableJson:
       description: |
         The JSON is well formed but not what the route takes: a field of the wrong
@@ -3451,16 +2813,12 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:wrong-type
-                      - urn:milstol:problem:invalid-field
-                      - urn:milstol:problem:unknown-field
-                  status:
-                    const: 422
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                $ref: '#/components/schemas/FieldProblemType'
+              status:
+                const: 422
           examples:
             wrong-type:
               value:
@@ -3478,7 +2836,7 @@ components:
                 type: urn:milstol:problem:invalid-field
             out-of-range:
               value:
-                detail: '/conditions/runway_altitude_ft: must be <= 40000 ft for a runway'
+                detail: '/conditions/runway_altitude_ft: must be between -5000 and 40000'
                 pointer: /conditions/runway_altitude_ft
                 status: 422
                 title: A field breaks a rule
@@ -3519,25 +2877,22 @@ components:
                 status: 422
                 title: A field this service does not know
                 type: urn:milstol:problem:unknown-field
-    UnprocessableMatrix:
-      description: As for a single run (`wrong-type`, `invalid-field`, `unknown-field`), or the grid has more cases than `--max-grid-cases` (`grid-too-large`, pointer `/weights_lb`).
+    UnprocessableGrid:
+      description: As for a single run (`wrong-type`, `invalid-field`, `unknown-field`, with the `pointer`), or more cases than `--max-grid-cases` (`grid-too-large`, pointer `/weights_lb`; a chart's weight limit counts as 30 cases).
       headers:
         X-Request-Id:
           $ref: '#/components/headers/X-Request-Id'
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:wrong-type
-                      - urn:milstol:problem:invalid-field
-                      - urn:milstol:problem:unknown-field
-                      - urn:milstol:problem:grid-too-large
-                  status:
-                    const: 422
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                anyOf:
+                  - $ref: '#/components/schemas/FieldProblemType'
+                  - const: urn:milstol:problem:grid-too-large
+              status:
+                const: 422
           examples:
             grid-too-large:
               value:
@@ -3546,6 +2901,20 @@ components:
                 status: 422
                 title: The grid has more cases than this service solves in one request
                 type: urn:milstol:problem:grid-too-large
+            chart-too-large:
+              value:
+                detail: '/weights_lb: the grid has 2480 cases (each weight limit counts as 30); at most 2000 (split it into several requests)'
+                pointer: /weights_lb
+                status: 422
+                title: The grid has more cases than this service solves in one request
+                type: urn:milstol:problem:grid-too-large
+            needs-rules:
+              value:
+                detail: '/landing_distance_available_ft: needs "landing_rules"'
+                pointer: /landing_distance_available_ft
+                status: 422
+                title: A field breaks a rule
+                type: urn:milstol:problem:invalid-field
     UnprocessableDeck:
       description: |
         The deck cannot be read (`deck-syntax`, with its `line`), a run breaks a
@@ -3558,16 +2927,15 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:deck-syntax
-                      - urn:milstol:problem:invalid-field
-                      - urn:milstol:problem:grid-too-large
-                  status:
-                    const: 422
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                enum:
+                  - urn:milstol:problem:deck-syntax
+                  - urn:milstol:problem:invalid-field
+                  - urn:milstol:problem:grid-too-large
+              status:
+                const: 422
           examples:
             deck-syntax:
               value:
@@ -3584,13 +2952,12 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:store-too-small
-                  status:
-                    const: 507
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                const: urn:milstol:problem:store-too-small
+              status:
+                const: 507
     InternalError:
       description: The server failed on this request (a bug); it has been logged with the request id.
       headers:
@@ -3599,13 +2966,12 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:internal
-                  status:
-                    const: 500
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                const: urn:milstol:problem:internal
+              status:
+                const: 500
     Refused:
       description: |
         What the HTTP layer refuses before any route runs, and closes the
@@ -3623,24 +2989,22 @@ components:
           description: Seconds to wait before retrying; with `overloaded` only.
           required: false
           schema:
-            type: string
-            pattern: '^[0-9]+$'
+            $ref: '#/components/headers/Retry-After/schema'
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    enum:
-                      - urn:milstol:problem:request-timeout
-                      - urn:milstol:problem:http-417
-                      - urn:milstol:problem:http-431
-                      - urn:milstol:problem:http-501
-                      - urn:milstol:problem:http-505
-                      - urn:milstol:problem:overloaded
-                  status:
-                    enum: [408, 417, 431, 501, 503, 505]
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                enum:
+                  - urn:milstol:problem:request-timeout
+                  - urn:milstol:problem:http-417
+                  - urn:milstol:problem:http-431
+                  - urn:milstol:problem:http-501
+                  - urn:milstol:problem:http-505
+                  - urn:milstol:problem:overloaded
+              status:
+                enum: [408, 417, 431, 501, 503, 505]
           examples:
             request-timeout:
               value:
@@ -3658,13 +3022,12 @@ components:
       content:
         application/problem+json:
           schema:
-            allOf:
-              - $ref: '#/components/schemas/Problem'
-              - properties:
-                  type:
-                    const: urn:milstol:problem:overloaded
-                  status:
-                    const: 503
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                const: urn:milstol:problem:overloaded
+              status:
+                const: 503
           examples:
             overloaded:
               summary: A server started with --max-in-flight 1, while a matrix was running
@@ -3675,6 +3038,47 @@ components:
                 type: urn:milstol:problem:overloaded
 
   schemas:
+    FieldSchema:
+      type: object
+      description: The server's field lists, one array per input object.
+      additionalProperties: false
+      required: [conditions, atmosphere, takeoff_rules, landing_rules, accuracy, aircraft, alpha_limits, coefficient_increment, propulsion]
+      properties:
+        conditions: {$ref: '#/components/schemas/FieldList'}
+        atmosphere: {$ref: '#/components/schemas/FieldList'}
+        takeoff_rules: {$ref: '#/components/schemas/FieldList'}
+        landing_rules: {$ref: '#/components/schemas/FieldList'}
+        accuracy: {$ref: '#/components/schemas/FieldList'}
+        aircraft: {$ref: '#/components/schemas/FieldList'}
+        alpha_limits: {$ref: '#/components/schemas/FieldList'}
+        coefficient_increment: {$ref: '#/components/schemas/FieldList'}
+        propulsion: {$ref: '#/components/schemas/FieldList'}
+    FieldList:
+      type: array
+      items:
+        $ref: '#/components/schemas/FieldDescriptor'
+    FieldDescriptor:
+      type: object
+      additionalProperties: false
+      required: [name, label, unit, listing, type, required]
+      properties:
+        name: {type: string, description: 'The field''s name on the wire.'}
+        label: {type: string, description: A short label for a form.}
+        unit: {type: string, description: 'Its unit (`lb`, `ft`, `kt`, `deg`, `s`, `deg/s`, `ft/s`, `g`, `ft2`, `°F`); empty for a ratio or a choice.'}
+        listing: {type: string, description: 'The 1973 listing''s name of the variable (`DFLP`, `VMCGK`); empty where it has none.'}
+        type: {type: string, enum: [number, string]}
+        required: {type: boolean, description: Whether it must be given (then it has no default).}
+        default: {type: [number, string], description: The value taken when it is absent.}
+        minimum: {type: number}
+        exclusiveMinimum: {type: number}
+        maximum: {type: number}
+        exclusiveMaximum: {type: number}
+        multipleOf: {type: number}
+        enum: {type: array, items: {type: string}}
+        only_with:
+          type: object
+          description: 'Taken only with this choice of another field of the object (`{"day": "temperature"}`).'
+          additionalProperties: {type: string}
     Problem:
       type: object
       description: An RFC 9457 problem.
@@ -3705,6 +3109,24 @@ components:
           description: The input deck's line (1-based), for deck errors.
           minimum: 1
 
+    BodyProblemType:
+      description: Why a JSON body could not be read.
+      enum:
+        - urn:milstol:problem:malformed-json
+        - urn:milstol:problem:too-deep
+        - urn:milstol:problem:incomplete-body
+        - urn:milstol:problem:invalid-utf8
+        - urn:milstol:problem:http-400
+    FieldProblemType:
+      description: Why a JSON body's fields were refused.
+      enum:
+        - urn:milstol:problem:wrong-type
+        - urn:milstol:problem:invalid-field
+        - urn:milstol:problem:unknown-field
+
+    AircraftIdEcho:
+      type: string
+      description: The aircraft solved (the content hash of an inline one).
     AircraftIdString:
       type: string
       description: An aircraft id (see the introduction).
@@ -4286,129 +3708,22 @@ components:
           minimum: 0
           maximum: 100
           default: 0
+        history_format:
+          type: [string, 'null']
+          description: |
+            `rows`: one array of values per condition or step (`History`).
+            `columns`: one array per variable, with the units (`HistoryColumns`),
+            what a chart takes. Default `rows`.
+          enum: [rows, columns, null]
+          default: rows
+        history_digits:
+          type: [number, 'null']
+          description: Significant digits of each value, 3 to 17; 17 (the default) is every bit of the double, fewer shorten the answer (6 is ample for a chart).
+          minimum: 3
+          maximum: 17
+          multipleOf: 1
+          default: 17
 
-    TakeoffRequest:
-      type: object
-      additionalProperties: false
-      required: [conditions, rules]
-      properties:
-        aircraft:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftDefinition'
-            - type: 'null'
-          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: The id of a stored or built-in aircraft.
-        conditions:
-          $ref: '#/components/schemas/Conditions'
-        rules:
-          $ref: '#/components/schemas/TakeoffRules'
-        options:
-          oneOf:
-            - $ref: '#/components/schemas/HistoryOptions'
-            - type: 'null'
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-      oneOf:
-        - required: [aircraft]
-          properties:
-            aircraft:
-              not: {type: 'null'}
-        - required: [aircraft_id]
-          properties:
-            aircraft_id:
-              not: {type: 'null'}
-    TakeoffByIdRequest:
-      type: object
-      additionalProperties: false
-      required: [conditions, rules]
-      properties:
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: Optional; must equal the id in the path.
-        conditions:
-          $ref: '#/components/schemas/Conditions'
-        rules:
-          $ref: '#/components/schemas/TakeoffRules'
-        options:
-          oneOf:
-            - $ref: '#/components/schemas/HistoryOptions'
-            - type: 'null'
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-    LandingRequest:
-      type: object
-      additionalProperties: false
-      required: [conditions]
-      properties:
-        aircraft:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftDefinition'
-            - type: 'null'
-          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: The id of a stored or built-in aircraft.
-        conditions:
-          $ref: '#/components/schemas/Conditions'
-        rules:
-          oneOf:
-            - $ref: '#/components/schemas/LandingRules'
-            - type: 'null'
-          description: 'Default: every landing rule at its default.'
-        options:
-          oneOf:
-            - $ref: '#/components/schemas/HistoryOptions'
-            - type: 'null'
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-      oneOf:
-        - required: [aircraft]
-          properties:
-            aircraft:
-              not: {type: 'null'}
-        - required: [aircraft_id]
-          properties:
-            aircraft_id:
-              not: {type: 'null'}
-    LandingByIdRequest:
-      type: object
-      additionalProperties: false
-      required: [conditions]
-      properties:
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: Optional; must equal the id in the path.
-        conditions:
-          $ref: '#/components/schemas/Conditions'
-        rules:
-          oneOf:
-            - $ref: '#/components/schemas/LandingRules'
-            - type: 'null'
-          description: 'Default: every landing rule at its default.'
-        options:
-          oneOf:
-            - $ref: '#/components/schemas/HistoryOptions'
-            - type: 'null'
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
     WeightsAxis:
       type: array
       description: WTL, gross weights (lb), each > 0 and at most 5,000,000.
@@ -4445,117 +3760,6 @@ components:
         $ref: '#/components/schemas/Atmosphere'
       minItems: 1
       maxItems: 20
-    MatrixRequest:
-      type: object
-      description: The axes (`weights_lb` required) and at least one of `takeoff_rules`, `landing_rules`; the aircraft inline or by id, exactly one of the two.
-      additionalProperties: false
-      required: [weights_lb]
-      properties:
-        aircraft:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftDefinition'
-            - type: 'null'
-          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: The id of a stored or built-in aircraft.
-        weights_lb:
-          $ref: '#/components/schemas/WeightsAxis'
-        runway_altitudes_ft:
-          oneOf:
-            - $ref: '#/components/schemas/AltitudesAxis'
-            - type: 'null'
-        headwinds_kt:
-          oneOf:
-            - $ref: '#/components/schemas/HeadwindsAxis'
-            - type: 'null'
-        atmospheres:
-          oneOf:
-            - $ref: '#/components/schemas/AtmospheresAxis'
-            - type: 'null'
-        takeoff_rules:
-          oneOf:
-            - $ref: '#/components/schemas/TakeoffRules'
-            - type: 'null'
-          description: Solve a takeoff for every case with these rules.
-        landing_rules:
-          oneOf:
-            - $ref: '#/components/schemas/LandingRules'
-            - type: 'null'
-          description: Solve a landing for every case with these rules.
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-      allOf:
-        - oneOf:
-            - required: [aircraft]
-              properties:
-                aircraft:
-                  not: {type: 'null'}
-            - required: [aircraft_id]
-              properties:
-                aircraft_id:
-                  not: {type: 'null'}
-        - anyOf:
-            - required: [takeoff_rules]
-              properties:
-                takeoff_rules:
-                  not: {type: 'null'}
-            - required: [landing_rules]
-              properties:
-                landing_rules:
-                  not: {type: 'null'}
-    MatrixByIdRequest:
-      type: object
-      description: As MatrixRequest, with the aircraft named by the path.
-      additionalProperties: false
-      required: [weights_lb]
-      properties:
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: Optional; must equal the id in the path.
-        weights_lb:
-          $ref: '#/components/schemas/WeightsAxis'
-        runway_altitudes_ft:
-          oneOf:
-            - $ref: '#/components/schemas/AltitudesAxis'
-            - type: 'null'
-        headwinds_kt:
-          oneOf:
-            - $ref: '#/components/schemas/HeadwindsAxis'
-            - type: 'null'
-        atmospheres:
-          oneOf:
-            - $ref: '#/components/schemas/AtmospheresAxis'
-            - type: 'null'
-        takeoff_rules:
-          oneOf:
-            - $ref: '#/components/schemas/TakeoffRules'
-            - type: 'null'
-          description: Solve a takeoff for every case with these rules.
-        landing_rules:
-          oneOf:
-            - $ref: '#/components/schemas/LandingRules'
-            - type: 'null'
-          description: Solve a landing for every case with these rules.
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-      anyOf:
-        - required: [takeoff_rules]
-          properties:
-            takeoff_rules:
-              not: {type: 'null'}
-        - required: [landing_rules]
-          properties:
-            landing_rules:
-              not: {type: 'null'}
 
     Accuracy:
       type: object
@@ -4636,184 +3840,6 @@ components:
     MinClimbRate:
       type: number
       description: The least one-engine-out climb rate at liftoff (ft/min) a takeoff weight must give, when given; `liftoff.climb_rate_available_fpm` of the result. No minimum when omitted.
-    TakeoffWeightLimitRequest:
-      type: object
-      description: The aircraft (inline or by id, exactly one), the conditions without the weight, the takeoff rules, the runway and the weight range.
-      additionalProperties: false
-      required: [conditions, rules, runway_length_available_ft, min_weight_lb, max_weight_lb]
-      properties:
-        aircraft:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftDefinition'
-            - type: 'null'
-          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: The id of a stored or built-in aircraft.
-        conditions:
-          $ref: '#/components/schemas/SiteConditions'
-        rules:
-          $ref: '#/components/schemas/TakeoffRules'
-        runway_length_available_ft:
-          $ref: '#/components/schemas/RunwayLengthAvailable'
-        min_weight_lb:
-          $ref: '#/components/schemas/MinWeight'
-        max_weight_lb:
-          $ref: '#/components/schemas/MaxWeight'
-        weight_tolerance_lb:
-          oneOf:
-            - $ref: '#/components/schemas/WeightTolerance'
-            - type: 'null'
-        min_climb_rate_fpm:
-          oneOf:
-            - $ref: '#/components/schemas/MinClimbRate'
-            - type: 'null'
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-        options:
-          oneOf:
-            - $ref: '#/components/schemas/HistoryOptions'
-            - type: 'null'
-          description: The history of the takeoff at the weight found.
-      oneOf:
-        - required: [aircraft]
-          properties:
-            aircraft:
-              not: {type: 'null'}
-        - required: [aircraft_id]
-          properties:
-            aircraft_id:
-              not: {type: 'null'}
-    TakeoffWeightLimitByIdRequest:
-      type: object
-      description: As TakeoffWeightLimitRequest, with the aircraft named by the path.
-      additionalProperties: false
-      required: [conditions, rules, runway_length_available_ft, min_weight_lb, max_weight_lb]
-      properties:
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: Optional; must equal the id in the path.
-        conditions:
-          $ref: '#/components/schemas/SiteConditions'
-        rules:
-          $ref: '#/components/schemas/TakeoffRules'
-        runway_length_available_ft:
-          $ref: '#/components/schemas/RunwayLengthAvailable'
-        min_weight_lb:
-          $ref: '#/components/schemas/MinWeight'
-        max_weight_lb:
-          $ref: '#/components/schemas/MaxWeight'
-        weight_tolerance_lb:
-          oneOf:
-            - $ref: '#/components/schemas/WeightTolerance'
-            - type: 'null'
-        min_climb_rate_fpm:
-          oneOf:
-            - $ref: '#/components/schemas/MinClimbRate'
-            - type: 'null'
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-        options:
-          oneOf:
-            - $ref: '#/components/schemas/HistoryOptions'
-            - type: 'null'
-          description: The history of the takeoff at the weight found.
-    LandingWeightLimitRequest:
-      type: object
-      description: The aircraft (inline or by id, exactly one), the conditions without the weight, the landing rules (optional), the landing distance available and the weight range.
-      additionalProperties: false
-      required: [conditions, landing_distance_available_ft, min_weight_lb, max_weight_lb]
-      properties:
-        aircraft:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftDefinition'
-            - type: 'null'
-          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: The id of a stored or built-in aircraft.
-        conditions:
-          $ref: '#/components/schemas/SiteConditions'
-        rules:
-          oneOf:
-            - $ref: '#/components/schemas/LandingRules'
-            - type: 'null'
-          description: 'Default: every landing rule at its default.'
-        landing_distance_available_ft:
-          $ref: '#/components/schemas/LandingDistanceAvailable'
-        min_weight_lb:
-          $ref: '#/components/schemas/MinWeight'
-        max_weight_lb:
-          $ref: '#/components/schemas/MaxWeight'
-        weight_tolerance_lb:
-          oneOf:
-            - $ref: '#/components/schemas/WeightTolerance'
-            - type: 'null'
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-        options:
-          oneOf:
-            - $ref: '#/components/schemas/HistoryOptions'
-            - type: 'null'
-          description: The history of the landing at the weight found.
-      oneOf:
-        - required: [aircraft]
-          properties:
-            aircraft:
-              not: {type: 'null'}
-        - required: [aircraft_id]
-          properties:
-            aircraft_id:
-              not: {type: 'null'}
-    LandingWeightLimitByIdRequest:
-      type: object
-      description: As LandingWeightLimitRequest, with the aircraft named by the path.
-      additionalProperties: false
-      required: [conditions, landing_distance_available_ft, min_weight_lb, max_weight_lb]
-      properties:
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: Optional; must equal the id in the path.
-        conditions:
-          $ref: '#/components/schemas/SiteConditions'
-        rules:
-          oneOf:
-            - $ref: '#/components/schemas/LandingRules'
-            - type: 'null'
-          description: 'Default: every landing rule at its default.'
-        landing_distance_available_ft:
-          $ref: '#/components/schemas/LandingDistanceAvailable'
-        min_weight_lb:
-          $ref: '#/components/schemas/MinWeight'
-        max_weight_lb:
-          $ref: '#/components/schemas/MaxWeight'
-        weight_tolerance_lb:
-          oneOf:
-            - $ref: '#/components/schemas/WeightTolerance'
-            - type: 'null'
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-        options:
-          oneOf:
-            - $ref: '#/components/schemas/HistoryOptions'
-            - type: 'null'
-          description: The history of the landing at the weight found.
     SensitivitySteps:
       type: object
       description: The steps of the differences, each > 0 (docs/method.md justifies the defaults; large against the solver's own noise, small against the curvature). A step that would take a run out of the valid range makes the difference one-sided, or its figure not valid.
@@ -4839,11 +3865,18 @@ components:
           description: The headwind step (kt). Default 2.
           exclusiveMinimum: 0
           default: 2
-    TakeoffSensitivitiesRequest:
-      type: object
-      description: As TakeoffRequest (without `options`), with `steps` and `accuracy`.
-      additionalProperties: false
-      required: [conditions, rules]
+
+    # ------------------------------------------------------------- requests
+    # A request body is composed (allOf) of where its aircraft comes from,
+    # AircraftChoice on the /v1/... routes and AircraftInPath on the
+    # /v1/aircraft/{id}/... routes, and the fields of its run; each is closed
+    # with unevaluatedProperties, which sees the properties of every allOf
+    # branch (additionalProperties would see only its own schema's). "Exactly
+    # one" and "at least one" are written with `not` rather than as oneOf or
+    # anyOf branches with `properties`: Redocly's example check loses the
+    # other branches' properties when a branch has such subschemas.
+    AircraftChoice:
+      description: The aircraft inline or by id, exactly one of the two (a null is absent).
       properties:
         aircraft:
           oneOf:
@@ -4855,66 +3888,46 @@ components:
             - $ref: '#/components/schemas/AircraftIdString'
             - type: 'null'
           description: The id of a stored or built-in aircraft.
-        conditions:
-          $ref: '#/components/schemas/Conditions'
-        rules:
-          $ref: '#/components/schemas/TakeoffRules'
-        steps:
+      not:
+        description: Neither, or both.
+        anyOf:
+          - properties:
+              aircraft:
+                type: 'null'
+              aircraft_id:
+                type: 'null'
+          - required: [aircraft, aircraft_id]
+            properties:
+              aircraft:
+                not: {type: 'null'}
+              aircraft_id:
+                not: {type: 'null'}
+    AircraftInPath:
+      description: The aircraft named by the path; the body must not carry `aircraft`.
+      properties:
+        aircraft_id:
           oneOf:
-            - $ref: '#/components/schemas/SensitivitySteps'
+            - $ref: '#/components/schemas/AircraftIdString'
             - type: 'null'
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-      oneOf:
-        - required: [aircraft]
-          properties:
-            aircraft:
-              not: {type: 'null'}
-        - required: [aircraft_id]
-          properties:
-            aircraft_id:
-              not: {type: 'null'}
-    TakeoffSensitivitiesByIdRequest:
+          description: Optional; must equal the id in the path.
+    TakeoffFields:
       type: object
-      description: As TakeoffSensitivitiesRequest, with the aircraft named by the path.
-      additionalProperties: false
+      description: The conditions and the takeoff rules of one takeoff.
       required: [conditions, rules]
       properties:
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: Optional; must equal the id in the path.
         conditions:
           $ref: '#/components/schemas/Conditions'
         rules:
           $ref: '#/components/schemas/TakeoffRules'
-        steps:
-          oneOf:
-            - $ref: '#/components/schemas/SensitivitySteps'
-            - type: 'null'
         accuracy:
           oneOf:
             - $ref: '#/components/schemas/Accuracy'
             - type: 'null'
-    LandingSensitivitiesRequest:
+    LandingFields:
       type: object
-      description: As LandingRequest (without `options`), with `steps` and `accuracy`.
-      additionalProperties: false
+      description: The conditions and the landing rules of one landing.
       required: [conditions]
       properties:
-        aircraft:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftDefinition'
-            - type: 'null'
-          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: The id of a stored or built-in aircraft.
         conditions:
           $ref: '#/components/schemas/Conditions'
         rules:
@@ -4922,69 +3935,122 @@ components:
             - $ref: '#/components/schemas/LandingRules'
             - type: 'null'
           description: 'Default: every landing rule at its default.'
+        accuracy:
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
+    HistoryOption:
+      properties:
+        options:
+          oneOf:
+            - $ref: '#/components/schemas/HistoryOptions'
+            - type: 'null'
+    StepsOption:
+      properties:
         steps:
           oneOf:
             - $ref: '#/components/schemas/SensitivitySteps'
+            - type: 'null'
+    PhaseRules:
+      description: At least one of `takeoff_rules` and `landing_rules`, each selecting its phase.
+      properties:
+        takeoff_rules:
+          oneOf:
+            - $ref: '#/components/schemas/TakeoffRules'
+            - type: 'null'
+          description: Solve a takeoff for every case (chart point) with these rules.
+        landing_rules:
+          oneOf:
+            - $ref: '#/components/schemas/LandingRules'
+            - type: 'null'
+          description: Solve a landing for every case (chart point) with these rules.
+      not:
+        description: Both absent or null.
+        properties:
+          takeoff_rules:
+            type: 'null'
+          landing_rules:
+            type: 'null'
+    MatrixFields:
+      type: object
+      description: The axes of the grid (`weights_lb` required).
+      required: [weights_lb]
+      properties:
+        weights_lb:
+          $ref: '#/components/schemas/WeightsAxis'
+        runway_altitudes_ft:
+          oneOf:
+            - $ref: '#/components/schemas/AltitudesAxis'
+            - type: 'null'
+        headwinds_kt:
+          oneOf:
+            - $ref: '#/components/schemas/HeadwindsAxis'
+            - type: 'null'
+        atmospheres:
+          oneOf:
+            - $ref: '#/components/schemas/AtmospheresAxis'
             - type: 'null'
         accuracy:
           oneOf:
             - $ref: '#/components/schemas/Accuracy'
             - type: 'null'
-      oneOf:
-        - required: [aircraft]
-          properties:
-            aircraft:
-              not: {type: 'null'}
-        - required: [aircraft_id]
-          properties:
-            aircraft_id:
-              not: {type: 'null'}
-    LandingSensitivitiesByIdRequest:
-      type: object
-      description: As LandingSensitivitiesRequest, with the aircraft named by the path.
-      additionalProperties: false
-      required: [conditions]
+    WeightRange:
+      description: The weight range a weight limit is searched in.
+      required: [min_weight_lb, max_weight_lb]
       properties:
-        aircraft_id:
+        min_weight_lb:
+          $ref: '#/components/schemas/MinWeight'
+        max_weight_lb:
+          $ref: '#/components/schemas/MaxWeight'
+        weight_tolerance_lb:
           oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
+            - $ref: '#/components/schemas/WeightTolerance'
             - type: 'null'
-          description: Optional; must equal the id in the path.
+    TakeoffWeightLimitFields:
+      type: object
+      description: The conditions without the weight, the takeoff rules and the runway; `options` asks for the history of the takeoff at the weight found.
+      required: [conditions, rules, runway_length_available_ft]
+      properties:
         conditions:
-          $ref: '#/components/schemas/Conditions'
+          $ref: '#/components/schemas/SiteConditions'
+        rules:
+          $ref: '#/components/schemas/TakeoffRules'
+        runway_length_available_ft:
+          $ref: '#/components/schemas/RunwayLengthAvailable'
+        min_climb_rate_fpm:
+          oneOf:
+            - $ref: '#/components/schemas/MinClimbRate'
+            - type: 'null'
+        accuracy:
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
+    LandingWeightLimitFields:
+      type: object
+      description: The conditions without the weight, the landing rules (optional) and the landing distance available; `options` asks for the history of the landing at the weight found.
+      required: [conditions, landing_distance_available_ft]
+      properties:
+        conditions:
+          $ref: '#/components/schemas/SiteConditions'
         rules:
           oneOf:
             - $ref: '#/components/schemas/LandingRules'
             - type: 'null'
           description: 'Default: every landing rule at its default.'
-        steps:
-          oneOf:
-            - $ref: '#/components/schemas/SensitivitySteps'
-            - type: 'null'
+        landing_distance_available_ft:
+          $ref: '#/components/schemas/LandingDistanceAvailable'
         accuracy:
           oneOf:
             - $ref: '#/components/schemas/Accuracy'
             - type: 'null'
-    ChartsRequest:
+    ChartsFields:
       type: object
       description: |
-        The axes (`weights_lb` required), one headwind, at least one of
-        `takeoff_rules` and `landing_rules` (each selects its phase), and
-        optionally a distance available per phase, which needs that phase's rules
-        and the weight range; the aircraft inline or by id, exactly one of the two.
-      additionalProperties: false
+        The axes (`weights_lb` required), one headwind, and optionally a
+        distance available per phase, which needs that phase's rules and the
+        weight range (the weight range only with a distance available).
       required: [weights_lb]
       properties:
-        aircraft:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftDefinition'
-            - type: 'null'
-          description: The aircraft inline; it is stored as if posted to /v1/aircraft.
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: The id of a stored or built-in aircraft.
         weights_lb:
           $ref: '#/components/schemas/WeightsAxis'
           description: The weights of every curve's points (lb), in this order.
@@ -5001,16 +4067,6 @@ components:
           oneOf:
             - $ref: '#/components/schemas/Conditions/properties/headwind_kt'
             - type: 'null'
-        takeoff_rules:
-          oneOf:
-            - $ref: '#/components/schemas/TakeoffRules'
-            - type: 'null'
-          description: Chart the takeoff with these rules.
-        landing_rules:
-          oneOf:
-            - $ref: '#/components/schemas/LandingRules'
-            - type: 'null'
-          description: Chart the landing with these rules.
         runway_length_available_ft:
           oneOf:
             - $ref: '#/components/schemas/RunwayLengthAvailable'
@@ -5038,115 +4094,141 @@ components:
       dependentRequired:
         runway_length_available_ft: [takeoff_rules, min_weight_lb, max_weight_lb]
         landing_distance_available_ft: [landing_rules, min_weight_lb, max_weight_lb]
+      not:
+        description: A weight range without a distance available.
+        properties:
+          runway_length_available_ft: false
+          landing_distance_available_ft: false
+        not:
+          description: No weight range.
+          properties:
+            min_weight_lb: false
+            max_weight_lb: false
+    TakeoffRequest:
+      type: object
       allOf:
-        - oneOf:
-            - required: [aircraft]
-              properties:
-                aircraft:
-                  not: {type: 'null'}
-            - required: [aircraft_id]
-              properties:
-                aircraft_id:
-                  not: {type: 'null'}
-        - anyOf:
-            - required: [takeoff_rules]
-              properties:
-                takeoff_rules:
-                  not: {type: 'null'}
-            - required: [landing_rules]
-              properties:
-                landing_rules:
-                  not: {type: 'null'}
-        - description: The weight range only with a distance available.
-          anyOf:
-            - required: [runway_length_available_ft]
-            - required: [landing_distance_available_ft]
-            - properties:
-                min_weight_lb: false
-                max_weight_lb: false
+        - $ref: '#/components/schemas/AircraftChoice'
+        - $ref: '#/components/schemas/TakeoffFields'
+        - $ref: '#/components/schemas/HistoryOption'
+      unevaluatedProperties: false
+    TakeoffByIdRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftInPath'
+        - $ref: '#/components/schemas/TakeoffFields'
+        - $ref: '#/components/schemas/HistoryOption'
+      unevaluatedProperties: false
+    LandingRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftChoice'
+        - $ref: '#/components/schemas/LandingFields'
+        - $ref: '#/components/schemas/HistoryOption'
+      unevaluatedProperties: false
+    LandingByIdRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftInPath'
+        - $ref: '#/components/schemas/LandingFields'
+        - $ref: '#/components/schemas/HistoryOption'
+      unevaluatedProperties: false
+    MatrixRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftChoice'
+        - $ref: '#/components/schemas/MatrixFields'
+        - $ref: '#/components/schemas/PhaseRules'
+      unevaluatedProperties: false
+    MatrixByIdRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftInPath'
+        - $ref: '#/components/schemas/MatrixFields'
+        - $ref: '#/components/schemas/PhaseRules'
+      unevaluatedProperties: false
+    TakeoffWeightLimitRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftChoice'
+        - $ref: '#/components/schemas/TakeoffWeightLimitFields'
+        - $ref: '#/components/schemas/WeightRange'
+        - $ref: '#/components/schemas/HistoryOption'
+      unevaluatedProperties: false
+    TakeoffWeightLimitByIdRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftInPath'
+        - $ref: '#/components/schemas/TakeoffWeightLimitFields'
+        - $ref: '#/components/schemas/WeightRange'
+        - $ref: '#/components/schemas/HistoryOption'
+      unevaluatedProperties: false
+    LandingWeightLimitRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftChoice'
+        - $ref: '#/components/schemas/LandingWeightLimitFields'
+        - $ref: '#/components/schemas/WeightRange'
+        - $ref: '#/components/schemas/HistoryOption'
+      unevaluatedProperties: false
+    LandingWeightLimitByIdRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftInPath'
+        - $ref: '#/components/schemas/LandingWeightLimitFields'
+        - $ref: '#/components/schemas/WeightRange'
+        - $ref: '#/components/schemas/HistoryOption'
+      unevaluatedProperties: false
+    TakeoffSensitivitiesRequest:
+      type: object
+      description: As TakeoffRequest without `options`, with `steps`.
+      allOf:
+        - $ref: '#/components/schemas/AircraftChoice'
+        - $ref: '#/components/schemas/TakeoffFields'
+        - $ref: '#/components/schemas/StepsOption'
+      unevaluatedProperties: false
+    TakeoffSensitivitiesByIdRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftInPath'
+        - $ref: '#/components/schemas/TakeoffFields'
+        - $ref: '#/components/schemas/StepsOption'
+      unevaluatedProperties: false
+    LandingSensitivitiesRequest:
+      type: object
+      description: As LandingRequest without `options`, with `steps`.
+      allOf:
+        - $ref: '#/components/schemas/AircraftChoice'
+        - $ref: '#/components/schemas/LandingFields'
+        - $ref: '#/components/schemas/StepsOption'
+      unevaluatedProperties: false
+    LandingSensitivitiesByIdRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftInPath'
+        - $ref: '#/components/schemas/LandingFields'
+        - $ref: '#/components/schemas/StepsOption'
+      unevaluatedProperties: false
+    ChartsRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftChoice'
+        - $ref: '#/components/schemas/ChartsFields'
+        - $ref: '#/components/schemas/PhaseRules'
+      unevaluatedProperties: false
     ChartsByIdRequest:
       type: object
-      description: As ChartsRequest, with the aircraft named by the path.
-      additionalProperties: false
-      required: [weights_lb]
-      properties:
-        aircraft_id:
-          oneOf:
-            - $ref: '#/components/schemas/AircraftIdString'
-            - type: 'null'
-          description: Optional; must equal the id in the path.
-        weights_lb:
-          $ref: '#/components/schemas/WeightsAxis'
-          description: The weights of every curve's points (lb), in this order.
-        runway_altitudes_ft:
-          oneOf:
-            - $ref: '#/components/schemas/AltitudesAxis'
-            - type: 'null'
-        atmospheres:
-          oneOf:
-            - $ref: '#/components/schemas/AtmospheresAxis'
-            - type: 'null'
-          description: 'The temperatures of the chart: a curve per runway altitude x atmosphere. Default `[{"day":"standard"}]`.'
-        headwind_kt:
-          oneOf:
-            - $ref: '#/components/schemas/Conditions/properties/headwind_kt'
-            - type: 'null'
-        takeoff_rules:
-          oneOf:
-            - $ref: '#/components/schemas/TakeoffRules'
-            - type: 'null'
-          description: Chart the takeoff with these rules.
-        landing_rules:
-          oneOf:
-            - $ref: '#/components/schemas/LandingRules'
-            - type: 'null'
-          description: Chart the landing with these rules.
-        runway_length_available_ft:
-          oneOf:
-            - $ref: '#/components/schemas/RunwayLengthAvailable'
-            - type: 'null'
-          description: The runway available (ft), > 0; gives every curve its takeoff weight limit. Needs `takeoff_rules`, `min_weight_lb` and `max_weight_lb`.
-        landing_distance_available_ft:
-          oneOf:
-            - $ref: '#/components/schemas/LandingDistanceAvailable'
-            - type: 'null'
-          description: The landing distance available (ft), > 0; gives every curve its landing weight limit. Needs `landing_rules`, `min_weight_lb` and `max_weight_lb`.
-        min_weight_lb:
-          oneOf:
-            - $ref: '#/components/schemas/MinWeight'
-            - type: 'null'
-          description: The lightest weight the weight limits search (lb); only with a distance available.
-        max_weight_lb:
-          oneOf:
-            - $ref: '#/components/schemas/MaxWeight'
-            - type: 'null'
-          description: The heaviest weight the weight limits search (lb), > `min_weight_lb`; only with a distance available.
-        accuracy:
-          oneOf:
-            - $ref: '#/components/schemas/Accuracy'
-            - type: 'null'
-      dependentRequired:
-        runway_length_available_ft: [takeoff_rules, min_weight_lb, max_weight_lb]
-        landing_distance_available_ft: [landing_rules, min_weight_lb, max_weight_lb]
       allOf:
-        - anyOf:
-            - required: [takeoff_rules]
-              properties:
-                takeoff_rules:
-                  not: {type: 'null'}
-            - required: [landing_rules]
-              properties:
-                landing_rules:
-                  not: {type: 'null'}
-        - description: The weight range only with a distance available.
-          anyOf:
-            - required: [runway_length_available_ft]
-            - required: [landing_distance_available_ft]
-            - properties:
-                min_weight_lb: false
-                max_weight_lb: false
+        - $ref: '#/components/schemas/AircraftInPath'
+        - $ref: '#/components/schemas/ChartsFields'
+        - $ref: '#/components/schemas/PhaseRules'
+      unevaluatedProperties: false
 
     # ------------------------------------------------------------- outputs
+    AtmosphereEcho:
+      description: The atmosphere solved, its day present.
+      allOf:
+        - $ref: '#/components/schemas/Atmosphere'
+      required: [day]
     ConditionsEcho:
       description: The conditions solved, every field present.
       allOf:
@@ -5154,9 +4236,7 @@ components:
         - required: [weight_lb, runway_altitude_ft, headwind_kt, atmosphere]
           properties:
             atmosphere:
-              allOf:
-                - $ref: '#/components/schemas/Atmosphere'
-              required: [day]
+              $ref: '#/components/schemas/AtmosphereEcho'
     TakeoffRulesEcho:
       description: The takeoff rules solved, every field present.
       allOf:
@@ -5264,6 +4344,34 @@ components:
           type: array
           items:
             $ref: '#/components/schemas/HistoryRow'
+    HistoryColumns:
+      type: object
+      description: |
+        The same history with `"history_format": "columns"`: one array per
+        variable (`series[i]` holds the values of `columns[i]`, one per
+        condition or step, in order), with each variable's unit.
+      additionalProperties: false
+      required: [columns, units, segments, series]
+      properties:
+        columns:
+          $ref: '#/components/schemas/History/properties/columns'
+        units:
+          type: array
+          description: The unit of each column (`s`, `ft`, `kt`, `ft/min`, `deg`, `deg/s`, `ft/s2`, `lb`; empty for a count, a flag or a coefficient).
+          items:
+            type: string
+          minItems: 24
+          maxItems: 24
+        segments:
+          $ref: '#/components/schemas/History/properties/segments'
+        series:
+          type: array
+          minItems: 24
+          maxItems: 24
+          items:
+            type: array
+            items:
+              type: [number, boolean, 'null']
     HistoryRow:
       type: array
       description: |
@@ -5280,29 +4388,10 @@ components:
         - type: integer
         - type: integer
         - type: boolean
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-        - type: number
-      items: false
+      items:
+        type: number
       minItems: 24
+      maxItems: 24
     TakeoffResult:
       type: object
       description: The balanced-field takeoff (report Table 4-8 summary).
@@ -5455,7 +4544,9 @@ components:
           items:
             $ref: '#/components/schemas/Warning'
         history:
-          $ref: '#/components/schemas/History'
+          oneOf:
+            - $ref: '#/components/schemas/History'
+            - $ref: '#/components/schemas/HistoryColumns'
           description: 'Only with `"options":{"history":"conditions"}` or `"all"`. Segments: 1 liftoff alpha, 2 VLO increased to avoid ground contact, 3 R/C available at liftoff one engine out, 4 VLO to VR integration step, 5 conditions after VLO to VR, 6 VR to V1 integration step, 7 conditions after VR to V1, 8 V1 to stop integration step, 9 conditions after V1 to stop, 10 V=0 to V1 integration step, 11 conditions after the ground run to V1.'
     LandingResult:
       type: object
@@ -5591,7 +4682,9 @@ components:
           items:
             $ref: '#/components/schemas/Warning'
         history:
-          $ref: '#/components/schemas/History'
+          oneOf:
+            - $ref: '#/components/schemas/History'
+            - $ref: '#/components/schemas/HistoryColumns'
           description: 'Only with `"options":{"history":"conditions"}` or `"all"`. Segments: 1 touchdown alpha, 2 R/C available at touchdown one engine out, 3 obstacle alpha, 4 R/C available at the obstacle one engine out, 5 obstacle to touchdown, 6 touchdown to nosedown integration step, 7 conditions at nosedown, 8 nosedown to stop integration step, 9 conditions at stop.'
     TakeoffResponse:
       type: object
@@ -5599,8 +4692,7 @@ components:
       required: [aircraft_id, accuracy, conditions, rules, result]
       properties:
         aircraft_id:
-          type: string
-          description: The aircraft solved (the content hash of an inline one).
+          $ref: '#/components/schemas/AircraftIdEcho'
         accuracy:
           $ref: '#/components/schemas/AccuracyEcho'
         conditions:
@@ -5615,8 +4707,7 @@ components:
       required: [aircraft_id, accuracy, conditions, rules, result]
       properties:
         aircraft_id:
-          type: string
-          description: The aircraft solved (the content hash of an inline one).
+          $ref: '#/components/schemas/AircraftIdEcho'
         accuracy:
           $ref: '#/components/schemas/AccuracyEcho'
         conditions:
@@ -5641,9 +4732,7 @@ components:
           type: number
           description: VWK (kt).
         atmosphere:
-          allOf:
-            - $ref: '#/components/schemas/Atmosphere'
-          required: [day]
+          $ref: '#/components/schemas/AtmosphereEcho'
         takeoff:
           $ref: '#/components/schemas/TakeoffResult'
         landing:
@@ -5696,9 +4785,7 @@ components:
         - required: [runway_altitude_ft, headwind_kt, atmosphere]
           properties:
             atmosphere:
-              allOf:
-                - $ref: '#/components/schemas/Atmosphere'
-              required: [day]
+              $ref: '#/components/schemas/AtmosphereEcho'
     WeightLimitStatus:
       type: string
       description: |
@@ -5827,8 +4914,7 @@ components:
         - weight_limit
       properties:
         aircraft_id:
-          type: string
-          description: The aircraft solved (the content hash of an inline one).
+          $ref: '#/components/schemas/AircraftIdEcho'
         accuracy:
           $ref: '#/components/schemas/AccuracyEcho'
         conditions:
@@ -5866,8 +4952,7 @@ components:
         - weight_limit
       properties:
         aircraft_id:
-          type: string
-          description: The aircraft solved (the content hash of an inline one).
+          $ref: '#/components/schemas/AircraftIdEcho'
         accuracy:
           $ref: '#/components/schemas/AccuracyEcho'
         conditions:
@@ -5892,32 +4977,38 @@ components:
       allOf:
         - $ref: '#/components/schemas/SensitivitySteps'
         - required: [weight_lb, runway_altitude_ft, temperature_F, headwind_kt]
-    SensitivityScheme:
-      type: string
-      description: |
-        `central`: (f(x+h) - f(x-h)) / 2h. `forward`: looking up from x; second
-        order, (-3f(x) + 4f(x+h) - f(x+2h)) / 2h, from a zero headwind or at the
-        bottom of the valid range (looking down, with a negative step, at its top);
-        first order, (f(x+h) - f(x)) / h, when a discrete change lies between x-h
-        and x. `backward`: first order, (f(x) - f(x-h)) / h, when a discrete change
-        lies between x and x+h.
-      enum: [central, forward, backward]
-    SensitivityValid:
-      type: boolean
-      description: Every run the difference needed gave a solution, and at most one side of a central difference spans a discrete change.
-    SensitivitySpansJump:
-      type: boolean
-      description: The runs within the step differ in a discrete choice (a liftoff or approach speed raise, what sets the liftoff speed, the balance status, a glide slope reset); `note` says which.
-    SensitivityJump:
-      type: number
-      description: 'The distance''s change across the discrete change located, in the direction of increasing variable, beyond what the slope accounts for (ft): f(x+h) - (f(x) + slope h) for one above x, f(x) - (f(x-h) + slope h) for one below; 0 when none was located.'
-    SensitivityNote:
-      type: string
-      description: Why the figure is not valid, or what jump it spans (empty when neither).
+    SensitivityFigure:
+      type: object
+      description: How a sensitivity was differenced and whether it holds, beside its slope and step.
+      required: [scheme, valid, spans_jump, jump_ft, note]
+      properties:
+        scheme:
+          type: string
+          description: |
+            `central`: (f(x+h) - f(x-h)) / 2h. `forward`: looking up from x; second
+            order, (-3f(x) + 4f(x+h) - f(x+2h)) / 2h, from a zero headwind or at the
+            bottom of the valid range (looking down, with a negative step, at its top);
+            first order, (f(x+h) - f(x)) / h, when a discrete change lies between x-h
+            and x. `backward`: first order, (f(x) - f(x-h)) / h, when a discrete change
+            lies between x and x+h.
+          enum: [central, forward, backward]
+        valid:
+          type: boolean
+          description: Every run the difference needed gave a solution, and at most one side of a central difference spans a discrete change.
+        spans_jump:
+          type: boolean
+          description: The runs within the step differ in a discrete choice (a liftoff or approach speed raise, what sets the liftoff speed, the balance status, a glide slope reset); `note` says which.
+        jump_ft:
+          type: number
+          description: 'The distance''s change across the discrete change located, in the direction of increasing variable, beyond what the slope accounts for (ft): f(x+h) - (f(x) + slope h) for one above x, f(x) - (f(x-h) + slope h) for one below; 0 when none was located.'
+        note:
+          type: string
+          description: Why the figure is not valid, or what jump it spans (empty when neither).
     WeightSensitivity:
       type: object
-      additionalProperties: false
-      required: [ft_per_1000_lb, step_lb, scheme, valid, spans_jump, jump_ft, note]
+      allOf:
+        - $ref: '#/components/schemas/SensitivityFigure'
+      required: [ft_per_1000_lb, step_lb]
       properties:
         ft_per_1000_lb:
           type: [number, 'null']
@@ -5925,20 +5016,12 @@ components:
         step_lb:
           type: number
           description: The step (lb); negative when the one-sided difference looks down.
-        scheme:
-          $ref: '#/components/schemas/SensitivityScheme'
-        valid:
-          $ref: '#/components/schemas/SensitivityValid'
-        spans_jump:
-          $ref: '#/components/schemas/SensitivitySpansJump'
-        jump_ft:
-          $ref: '#/components/schemas/SensitivityJump'
-        note:
-          $ref: '#/components/schemas/SensitivityNote'
+      unevaluatedProperties: false
     AltitudeSensitivity:
       type: object
-      additionalProperties: false
-      required: [ft_per_1000_ft, step_ft, scheme, valid, spans_jump, jump_ft, note]
+      allOf:
+        - $ref: '#/components/schemas/SensitivityFigure'
+      required: [ft_per_1000_ft, step_ft]
       properties:
         ft_per_1000_ft:
           type: [number, 'null']
@@ -5946,20 +5029,12 @@ components:
         step_ft:
           type: number
           description: The step (ft); negative when the one-sided difference looks down.
-        scheme:
-          $ref: '#/components/schemas/SensitivityScheme'
-        valid:
-          $ref: '#/components/schemas/SensitivityValid'
-        spans_jump:
-          $ref: '#/components/schemas/SensitivitySpansJump'
-        jump_ft:
-          $ref: '#/components/schemas/SensitivityJump'
-        note:
-          $ref: '#/components/schemas/SensitivityNote'
+      unevaluatedProperties: false
     TemperatureSensitivity:
       type: object
-      additionalProperties: false
-      required: [ft_per_deg_F, step_deg_F, scheme, valid, spans_jump, jump_ft, note]
+      allOf:
+        - $ref: '#/components/schemas/SensitivityFigure'
+      required: [ft_per_deg_F, step_deg_F]
       properties:
         ft_per_deg_F:
           type: [number, 'null']
@@ -5967,20 +5042,12 @@ components:
         step_deg_F:
           type: number
           description: The step (°F); negative when the one-sided difference looks down.
-        scheme:
-          $ref: '#/components/schemas/SensitivityScheme'
-        valid:
-          $ref: '#/components/schemas/SensitivityValid'
-        spans_jump:
-          $ref: '#/components/schemas/SensitivitySpansJump'
-        jump_ft:
-          $ref: '#/components/schemas/SensitivityJump'
-        note:
-          $ref: '#/components/schemas/SensitivityNote'
+      unevaluatedProperties: false
     HeadwindSensitivity:
       type: object
-      additionalProperties: false
-      required: [ft_per_kt, step_kt, scheme, valid, spans_jump, jump_ft, note]
+      allOf:
+        - $ref: '#/components/schemas/SensitivityFigure'
+      required: [ft_per_kt, step_kt]
       properties:
         ft_per_kt:
           type: [number, 'null']
@@ -5988,16 +5055,7 @@ components:
         step_kt:
           type: number
           description: The step (kt); negative when the one-sided difference looks down.
-        scheme:
-          $ref: '#/components/schemas/SensitivityScheme'
-        valid:
-          $ref: '#/components/schemas/SensitivityValid'
-        spans_jump:
-          $ref: '#/components/schemas/SensitivitySpansJump'
-        jump_ft:
-          $ref: '#/components/schemas/SensitivityJump'
-        note:
-          $ref: '#/components/schemas/SensitivityNote'
+      unevaluatedProperties: false
     Sensitivities:
       type: object
       additionalProperties: false
@@ -6017,8 +5075,7 @@ components:
       required: [aircraft_id, accuracy, conditions, rules, steps, base, sensitivities, solver_runs]
       properties:
         aircraft_id:
-          type: string
-          description: The aircraft solved (the content hash of an inline one).
+          $ref: '#/components/schemas/AircraftIdEcho'
         accuracy:
           $ref: '#/components/schemas/AccuracyEcho'
         conditions:
@@ -6053,8 +5110,7 @@ components:
       required: [aircraft_id, accuracy, conditions, rules, steps, base, sensitivities, solver_runs]
       properties:
         aircraft_id:
-          type: string
-          description: The aircraft solved (the content hash of an inline one).
+          $ref: '#/components/schemas/AircraftIdEcho'
         accuracy:
           $ref: '#/components/schemas/AccuracyEcho'
         conditions:
@@ -6143,9 +5199,7 @@ components:
           type: number
           description: HF (ft).
         atmosphere:
-          allOf:
-            - $ref: '#/components/schemas/Atmosphere'
-          required: [day]
+          $ref: '#/components/schemas/AtmosphereEcho'
         points:
           type: array
           description: One per weight, in the request's order.
@@ -6163,8 +5217,7 @@ components:
       required: [aircraft_id, accuracy, headwind_kt, curves]
       properties:
         aircraft_id:
-          type: string
-          description: The aircraft solved (the content hash of an inline one).
+          $ref: '#/components/schemas/AircraftIdEcho'
         accuracy:
           $ref: '#/components/schemas/AccuracyEcho'
         headwind_kt:
@@ -6197,54 +5250,50 @@ components:
         mapping:
           takeoff: '#/components/schemas/TakeoffDeckRun'
           landing: '#/components/schemas/LandingDeckRun'
+    DeckRunFields:
+      type: object
+      description: What every run of a deck has.
+      required: [line, aircraft_id, cases]
+      properties:
+        line:
+          type: integer
+          description: The deck line of the namelist MAIN that started the case.
+          minimum: 1
+        aircraft_id:
+          type: string
+          description: The content hash of the aircraft the deck defined for this run; stored, so usable afterwards.
+          pattern: '^[0-9a-f]{32}$'
+        cases:
+          type: array
+          description: Runway altitudes (outer) by weights (inner); each case has the result its run's `kind` names.
+          items:
+            $ref: '#/components/schemas/MatrixCase'
     TakeoffDeckRun:
       type: object
       description: An EXSEQ 5, a takeoff for every case.
-      additionalProperties: false
-      required: [kind, line, aircraft_id, takeoff_rules, cases]
+      allOf:
+        - $ref: '#/components/schemas/DeckRunFields'
+      required: [kind, takeoff_rules]
       properties:
         kind:
           type: string
           const: takeoff
-        line:
-          type: integer
-          description: The deck line of the namelist MAIN that started the case.
-          minimum: 1
-        aircraft_id:
-          type: string
-          description: The content hash of the aircraft the deck defined for this run; stored, so usable afterwards.
-          pattern: '^[0-9a-f]{32}$'
         takeoff_rules:
           $ref: '#/components/schemas/TakeoffRulesEcho'
-        cases:
-          type: array
-          description: Runway altitudes (outer) by weights (inner); each case has `takeoff`.
-          items:
-            $ref: '#/components/schemas/MatrixCase'
+      unevaluatedProperties: false
     LandingDeckRun:
       type: object
       description: An EXSEQ 6, a landing for every case.
-      additionalProperties: false
-      required: [kind, line, aircraft_id, landing_rules, cases]
+      allOf:
+        - $ref: '#/components/schemas/DeckRunFields'
+      required: [kind, landing_rules]
       properties:
         kind:
           type: string
           const: landing
-        line:
-          type: integer
-          description: The deck line of the namelist MAIN that started the case.
-          minimum: 1
-        aircraft_id:
-          type: string
-          description: The content hash of the aircraft the deck defined for this run; stored, so usable afterwards.
-          pattern: '^[0-9a-f]{32}$'
         landing_rules:
           $ref: '#/components/schemas/LandingRulesEcho'
-        cases:
-          type: array
-          description: Runway altitudes (outer) by weights (inner); each case has `landing`.
-          items:
-            $ref: '#/components/schemas/MatrixCase'
+      unevaluatedProperties: false
     DeckResponse:
       type: object
       additionalProperties: false

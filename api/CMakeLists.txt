@@ -25,7 +25,9 @@ add_library(milstol_api
   # the wire format
   src/analysis_json.cpp
   src/chart_csv.cpp
+  src/field_schema.cpp
   src/hashing.cpp
+  src/history_wire.cpp
   src/json_reader.cpp
   src/request_body.cpp
   src/text.cpp

@@ -21,6 +21,13 @@ add_executable(core_tests
   core/planner_test.cpp
   core/summary_figures_test.cpp
   core/evaluation_count_test.cpp
+  core/runway_inputs_test.cpp
+  core/slope_test.cpp
+  core/climb_test.cpp
+  core/surface_test.cpp
+  core/far25_takeoff_test.cpp
+  core/far25_landing_test.cpp
+  core/runway_analyses_test.cpp
 )
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(core_tests PRIVATE milstol_test_support GTest::gtest_main)

@@ -6,13 +6,13 @@
 
 #include "equations_of_motion.hpp"
 #include "milstol/constants.hpp"
-#include "phase_run.hpp"
+#include "landing_run.hpp"
 #include "stall_speed.hpp"
 
 namespace milstol {
+namespace detail {
 namespace {
 
-using namespace detail;
 using constants::degrees_per_radian;
 using constants::fps_per_knot;
 using constants::knots_per_fps;
@@ -22,64 +22,7 @@ constexpr double rollout_step_s = 0.2;   // touchdown to nosedown, nosedown to s
 constexpr double stall_height_ft = 50.0;  // LANDING computes the stall speed 50 ft up
 constexpr int max_glide_slope_resets = 20;
 
-enum class Next { go_on, retry, stop };
-
-class LandingRun : PhaseRun<LandingResult, LandingStatus> {
- public:
-  LandingRun(const Aircraft& aircraft, const Conditions& c, const LandingRules& r, const SolveOptions& o)
-      : PhaseRun(aircraft, aircraft.definition().landing_limits, r.flap_deg, c, o,
-                 "a tailwind makes the airspeed negative at the end of the roll; the 1973 equations treat "
-                 "it as positive there"),
-        rules_(r) {}
-
-  LandingResult run();
-
- private:
-  bool step(int segment) { return PhaseRun::step(EomMode::ground, segment); }
-  void at_height(double height_ft) {
-    set_altitude(model_, s_, runway_ft_ + model_.quarter_chord_height_ft + height_ft);
-    s_.qs_lb = half_rho_s(model_, s_) * s_.airspeed_fps * s_.airspeed_fps;
-  }
-  // A steady glide at the current speed and gamma: alpha and throttle.
-  void trim_glide() {
-    s_.gn = 1.0;
-    s_.gt = 0.0;
-    s_.friction = 0.0;
-    equations_of_motion(model_, s_, EomMode::solve_alpha_throttle);
-  }
-  // R/C available at full thrust with the critical engine out (125, 175).
-  double climb_available(int segment);
-  void report_throttle(int segment);
-
-  void approach_speed();
-  Next touchdown();
-  Next obstacle();
-  Next air_distance();
-  Next touchdown_to_nosedown();
-  Next nose_down();
-  Next nosedown_to_stop();
-  Next converged_nosedown_to_stop();
-  Next stopped_on_runway();
-  template <typename Passed>
-  void switch_rollout_aids(Passed passed);
-  void summarize();
-  void report_speeds();
-  LandingResult stopped() {
-    report_speeds();
-    return finished();
-  }
-  void raise_approach_speed();
-
-  const LandingRules& rules_;
-  double approach_fps_ = 0;     // VAPF
-  double approach_factor_ = 0;  // APV
-  int raises_ = 0;              // IAPV
-  int gamma_resets_ = 0;        // IGAM
-  double touchdown_gamma_rad_ = 0;  // GAMTR
-  double air_time_s_ = 0, air_distance_ft_ = 0;            // TIME1, DIST1
-  double nosedown_time_s_ = 0, nosedown_distance_ft_ = 0;  // TIME2, DIST2
-  bool dumpers_reported_ = false, brakes_reported_ = false, reverse_reported_ = false;
-};
+}  // namespace
 
 // The output block's throttle checks. The listing's test is always true-skipped
 // (ISEG.NE.1 .OR. ISEG.NE.3 ...), so the 1973 program never printed these.
@@ -234,8 +177,15 @@ Next LandingRun::air_distance() {
          "THETA IS LT. ZERO - CONFIGURATION LANDS NOSEWHEEL FIRST - RETURN");
     return Next::stop;
   }
-  air_time_s_ = rules_.obstacle_height_ft / (approach_fps_ * std::sin(std::abs(s_.gamma_rad)));
-  air_distance_ft_ = air_time_s_ * approach_fps_ * std::cos(s_.gamma_rad);
+  // On a sloped runway the glide closes on the surface at gamma - slope.
+  const double to_runway_rad = model_.sloped ? s_.gamma_rad - model_.slope_rad : s_.gamma_rad;
+  if (to_runway_rad >= 0.0) {
+    fail(LandingStatus::gamma_not_negative, "GAMMA_NOT_NEGATIVE",
+         "the glide is not steeper than the downhill runway: it never reaches the surface");
+    return Next::stop;
+  }
+  air_time_s_ = rules_.obstacle_height_ft / (approach_fps_ * std::sin(std::abs(to_runway_rad)));
+  air_distance_ft_ = air_time_s_ * approach_fps_ * std::cos(to_runway_rad);
   s_.time_s = air_time_s_;
   s_.xe_ft = air_distance_ft_;
   s_.ze_ft = 0.0;
@@ -254,6 +204,15 @@ Next LandingRun::touchdown_to_nosedown() {
   s_.time_s = 0.0;
   s_.throttle = 0.0;
   s_.xe_ft = s_.ze_ft = 0.0;
+  if (model_.sloped) {  // into the runway's frame: path and attitude measured from its surface
+    s_.gamma_rad -= model_.slope_rad;
+    s_.theta_rad -= model_.slope_rad;
+    if (s_.theta_rad < -0.001) {
+      fail(LandingStatus::nosewheel_first, "NOSEWHEEL_FIRST",
+           "on this uphill runway the touchdown attitude is below the surface's: it lands nosewheel first");
+      return Next::stop;
+    }
+  }
   s_.xe_dot = approach_fps_ * std::cos(s_.gamma_rad);
   s_.ze_dot = 0.0;
   s_.gamma_rad = 0.0;
@@ -335,28 +294,6 @@ Next LandingRun::nosedown_to_stop() {
   return stopped_on_runway();
 }
 
-// Dumpers, brakes and reverse thrust, each once its delay from touchdown has
-// passed (`passed(delay_s)`), reported the first time.
-template <typename Passed>
-void LandingRun::switch_rollout_aids(Passed passed) {
-  if (passed(rules_.dumper_delay_s)) s_.dumpers_on = true;
-  if (passed(rules_.brake_delay_s)) s_.friction = rules_.braking_friction;
-  if (passed(rules_.reverse_delay_s)) s_.reverse_on = true;
-  if (s_.dumpers_on && !dumpers_reported_) {
-    dumpers_reported_ = true;
-    log_.warn("LIFT_DUMPERS_DEPLOYED", Severity::info, "LIFT DUMPERS DEPLOYED");
-  }
-  if (s_.friction == rules_.braking_friction && !brakes_reported_) {
-    brakes_reported_ = true;
-    log_.warn("BRAKES_ON", Severity::info, "BRAKES ON");
-  }
-  if (s_.reverse_on && !reverse_reported_) {
-    reverse_reported_ = true;
-    s_.engine_mode = 1;
-    log_.warn("REVERSE_THRUST_ON", Severity::info, "REVERSE THRUST ON");
-  }
-}
-
 // The same roll with each aid switched at its exact time (segment time
 // delay - nosedown time), the stop found by root finding.
 Next LandingRun::converged_nosedown_to_stop() {
@@ -398,21 +335,22 @@ void LandingRun::report_speeds() {
 }
 
 // 350: the summary.
-void LandingRun::summarize() {
+void LandingRun::summarize(double braking_ft, double braking_s) {
   report_speeds();
   out_.air_distance_ft = air_distance_ft_;
   out_.air_time_s = air_time_s_;
   out_.nosedown_distance_ft = nosedown_distance_ft_;
   out_.nosedown_time_s = nosedown_time_s_;
-  out_.braking_distance_ft = s_.xe_ft;
-  out_.braking_time_s = s_.time_s;
-  out_.ground_distance_ft = nosedown_distance_ft_ + s_.xe_ft;
-  out_.ground_time_s = nosedown_time_s_ + s_.time_s;
+  out_.braking_distance_ft = braking_ft;
+  out_.braking_time_s = braking_s;
+  out_.ground_distance_ft = nosedown_distance_ft_ + braking_ft;
+  out_.ground_time_s = nosedown_time_s_ + braking_s;
   out_.total_distance_ft = out_.ground_distance_ft + air_distance_ft_;
   out_.total_time_s = out_.ground_time_s + air_time_s_;
 }
 
 LandingResult LandingRun::run() {
+  if (far25_) vsr0_fps_ = reference_stall_speed_fps(model_, s_);
   approach_speed();
   for (;;) {
     if (touchdown() == Next::stop) return stopped();
@@ -422,21 +360,30 @@ LandingResult LandingRun::run() {
     if (next == Next::stop) return stopped();
     if (next == Next::go_on) break;
   }
+  if (far25_) {
+    if (far25_air() == Next::stop) return stopped();
+    if (far25_rollout() == Next::stop) return stopped();
+    far25_summary();
+    return finished();
+  }
   if (air_distance() == Next::stop) return stopped();
   if (touchdown_to_nosedown() == Next::stop) return stopped();
   if (nosedown_to_stop() == Next::stop) return stopped();
-  summarize();
+  summarize(s_.xe_ft, s_.time_s);  // the roll from the nosedown starts at 0
   return finished();
 }
 
-}  // namespace
+}  // namespace detail
 
 LandingResult solve_landing(const Aircraft& aircraft, const Conditions& conditions, const LandingRules& rules,
                             const SolveOptions& options) {
   validate(conditions);
   validate(rules);
   validate(options.accuracy);
-  return LandingRun(aircraft, conditions, rules, options).run();
+  const detail::RunEnvironment env =
+      detail::resolve_environment(aircraft, conditions, rules.standard, rules.wind_factors, rules.braking_friction);
+  if (rules.standard == RuleSet::far_25) return detail::solve_far25_landing(aircraft, env, rules, options);
+  return detail::LandingRun(aircraft, env, rules, options).run();
 }
 
 }  // namespace milstol

@@ -3,9 +3,10 @@
 #include <cmath>
 
 #include "equations_of_motion.hpp"
+#include "far25_takeoff.hpp"
 #include "milstol/constants.hpp"
-#include "phase_run.hpp"
 #include "stall_speed.hpp"
+#include "takeoff_segments.hpp"
 
 namespace milstol {
 namespace {
@@ -23,13 +24,10 @@ constexpr double ground_run_step_s = 1.0;     // V = 0 to V1
 
 enum class Next { go_on, retry, stop };
 
-class TakeoffRun : PhaseRun<TakeoffResult, TakeoffStatus> {
+class TakeoffRun : TakeoffSegments {
  public:
-  TakeoffRun(const Aircraft& aircraft, const Conditions& c, const TakeoffRules& r, const SolveOptions& o)
-      : PhaseRun(aircraft, aircraft.definition().takeoff_limits, r.flap_deg, c, o,
-                 "a tailwind makes the airspeed negative at the start of the run; the 1973 equations "
-                 "treat it as positive there"),
-        rules_(r) {}
+  TakeoffRun(const Aircraft& aircraft, const RunEnvironment& env, const TakeoffRules& r, const SolveOptions& o)
+      : TakeoffSegments(aircraft, env, r, o) {}
 
   TakeoffResult run();
 
@@ -39,7 +37,6 @@ class TakeoffRun : PhaseRun<TakeoffResult, TakeoffStatus> {
     equations_of_motion(model_, s_, EomMode::ground);
     log_.row(model_, s_, segment);
   }
-  void at_runway() { set_altitude(model_, s_, runway_ft_ + model_.quarter_chord_height_ft); }
 
   void set_liftoff_speed();
   Next liftoff_alpha();
@@ -53,7 +50,8 @@ class TakeoffRun : PhaseRun<TakeoffResult, TakeoffStatus> {
   Next stopped_after_abort();
   void idle_after_reaction() { s_.throttle = 0.0; }
   void brake_after_delay() {
-    s_.friction = rules_.braking_friction;
+    s_.friction = model_.braking.coefficient;  // BCOEF, or the surface's
+    s_.wet_braking = model_.braking.wet_curve;
     s_.reverse_on = true;
     s_.engine_mode = 2;
     s_.dumpers_on = true;
@@ -68,7 +66,8 @@ class TakeoffRun : PhaseRun<TakeoffResult, TakeoffStatus> {
     return finished();
   }
 
-  const TakeoffRules& rules_;
+  void screen_paths();
+
   double vmca_fps_ = 0, vmcg_fps_ = 0, v1_fps_ = 0, vlof_fps_ = 0, vr_fps_ = 0;
   double liftoff_alpha_rad_ = 0;  // ALFLO
   int raises_ = 0;                // IVSC
@@ -114,6 +113,7 @@ Next TakeoffRun::liftoff_alpha() {
     s_.dumpers_on = false;
     s_.reverse_on = false;
     s_.friction = rules_.rolling_friction;
+    s_.wet_braking = false;
     s_.time_s = s_.xe_ft = s_.ze_ft = 0.0;
     s_.pitch_rate_rps = 0.0;
     at_runway();
@@ -441,18 +441,7 @@ Next TakeoffRun::balance() {
 // 800-840: all engines from V = 0 to V1.
 Next TakeoffRun::ground_run_to_v1() {
   s_.step_s = ground_run_step_s;
-  at_runway();
-  s_.time_s = s_.xe_ft = s_.ze_ft = 0.0;
-  s_.theta_rad = 0.0;
-  s_.throttle = 1.0;
-  s_.engines_operating += 1.0;
-  s_.engine_mode = 0;
-  s_.friction = rules_.rolling_friction;
-  s_.dumpers_on = false;
-  s_.reverse_on = false;
-  s_.xe_dot = s_.headwind_fps;
-  s_.ze_dot = 0.0;
-  s_.pitch_rate_rps = 0.0;
+  start_from_rest(Engines::all);  // ENGNO back to all engines, NENG 0
   s_.gill_pass = 1;
   log_.start_segment();
   if (converged()) {
@@ -545,17 +534,50 @@ TakeoffResult TakeoffRun::run() {
   }
   if (ground_run_to_v1() == Next::stop) return stopped();
   summarize();
+  if (rules_.screen_height_ft) screen_paths();
   return finished();
 }
 
+// Ours, when a screen height is asked for: past the 1973 liftoff with the
+// engine out, and the all-engines takeoff through the 1973 VR, to the screen.
+void TakeoffRun::screen_paths() {
+  const double screen_ft = *rules_.screen_height_ft;
+  TakeoffPath engine_out;
+  engine_out.v1_kt = out_.v1_kt;
+  engine_out.vr_kt = out_.vr_kt;
+  set_engines(Engines::one_out);
+  at_runway();
+  s_.throttle = 1.0;
+  s_.reverse_on = s_.dumpers_on = s_.wet_braking = false;
+  s_.friction = rules_.rolling_friction;
+  s_.xe_ft = out_.continued_distance_ft;
+  s_.time_s = out_.continued_time_s;
+  s_.xe_dot = vlof_fps_;
+  s_.ze_ft = s_.ze_dot = 0.0;
+  s_.theta_rad = liftoff_alpha_rad_ - model_.wing_incidence_rad;
+  climb_path(screen_ft, false, engine_out);
+  out_.engine_out_path = engine_out;
+  TakeoffPath all_engines;
+  all_engines_path(vr_fps_, screen_ft, all_engines);
+  out_.all_engines_path = all_engines;
+}
+
 }  // namespace
+
+TakeoffResult detail::solve_1973_takeoff(const Aircraft& aircraft, const RunEnvironment& env, const TakeoffRules& rules,
+                                         const SolveOptions& options) {
+  return TakeoffRun(aircraft, env, rules, options).run();
+}
 
 TakeoffResult solve_takeoff(const Aircraft& aircraft, const Conditions& conditions, const TakeoffRules& rules,
                             const SolveOptions& options) {
   validate(conditions);
   validate(rules);
   validate(options.accuracy);
-  return TakeoffRun(aircraft, conditions, rules, options).run();
+  const RunEnvironment env =
+      resolve_environment(aircraft, conditions, rules.standard, rules.wind_factors, rules.braking_friction);
+  if (rules.standard == RuleSet::far_25) return solve_far25_takeoff(aircraft, env, rules, options);
+  return TakeoffRun(aircraft, env, rules, options).run();
 }
 
 }  // namespace milstol
