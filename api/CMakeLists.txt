@@ -30,6 +30,7 @@ add_library(milstol_api
   src/history_wire.cpp
   src/json_reader.cpp
   src/request_body.cpp
+  src/runway_wire.cpp
   src/text.cpp
   src/wire.cpp
 )
