@@ -1,4 +1,5 @@
-// The matrix: POST /v1/matrix (and by aircraft id), every case of a grid.
+// The matrix: POST /v1/performance/matrix (and /v1/aircraft/{id}/matrix),
+// every case of a grid.
 #include "milstol/api/service.hpp"
 
 #include <string>
