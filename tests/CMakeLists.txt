@@ -18,7 +18,7 @@ add_executable(core_tests
   core/invalid_input_test.cpp
   core/property_test.cpp
   core/converged_test.cpp
-  core/analyses_test.cpp
+  core/planner_test.cpp
   core/summary_figures_test.cpp
   core/evaluation_count_test.cpp
   core/runway_inputs_test.cpp
@@ -38,8 +38,15 @@ add_executable(milstol_print_summary_figures tools/print_summary_figures.cpp)
 target_link_libraries(milstol_print_summary_figures PRIVATE milstol_test_support)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
+# The deck reader on its own: it links the core and nothing else.
+add_executable(deck_tests deck/deck_reader_test.cpp)
+target_link_libraries(deck_tests PRIVATE milstol::deck GTest::gtest_main)
+target_compile_definitions(deck_tests PRIVATE MILSTOL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+gtest_discover_tests(deck_tests DISCOVERY_TIMEOUT 60)
+
 if(MILSTOL_BUILD_SERVER)
   # Slow clients against a running server (tests/scaling/slow_clients.sh, docs/reliability.md).
+  find_package(Threads REQUIRED)
   add_executable(milstol-slow-clients load/slow_clients.cpp)
   target_link_libraries(milstol-slow-clients PRIVATE Threads::Threads)
   add_subdirectory(api)
@@ -62,6 +69,9 @@ if(MILSTOL_BUILD_SERVER)
            ${CMAKE_CURRENT_SOURCE_DIR}/data/sample-takeoff.json --accuracy converged)
   set_tests_properties(cli_sample_takeoff_converged PROPERTIES
     PASS_REGULAR_EXPRESSION "ENGINE FAILURE SPEED =   82\\.48 KTS.*BALANCED FIELD LENGTH =  2405\\.3")
-  add_test(NAME cli_bad_input COMMAND milstol-cli takeoff ${CMAKE_CURRENT_SOURCE_DIR}/data/sample-deck.txt)
-  set_tests_properties(cli_bad_input PROPERTIES WILL_FAIL TRUE)
+  # A deck where a JSON case belongs: the message says why, and the exit status is 1.
+  add_test(NAME cli_bad_input COMMAND sh -c "\"$0\" takeoff \"$1\" 2>&1; echo \"exit status $?\""
+           $<TARGET_FILE:milstol-cli> ${CMAKE_CURRENT_SOURCE_DIR}/data/sample-deck.txt)
+  set_tests_properties(cli_bad_input PROPERTIES
+    PASS_REGULAR_EXPRESSION "^milstol: The body is not valid JSON: byte 1: syntax error[^\n]*\nexit status 1\n")
 endif()

@@ -1,13 +1,13 @@
 // The planner analyses with the runway inputs and the rule sets: the weight
 // limit naming the declared distance, gradient or crosswind that binds, and
 // fitting it when fed back; sensitivities to slope, wind speed and surface;
-// matrix and charts over a declared runway.
+// charts over a declared runway.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "milstol/analyses.hpp"
+#include "milstol/planner.hpp"
 #include "milstol/errors.hpp"
 #include "milstol/reference_case.hpp"
 #include "milstol/solver.hpp"
@@ -218,23 +218,12 @@ TEST_F(RunwayAnalyses, SensitivitiesToSlopeWindSpeedAndSurface) {
             4u);
 }
 
-TEST_F(RunwayAnalyses, MatrixAndChartsTakeTheRunway) {
+// (A grid of single runs takes the runway through each case's Conditions:
+// the core has no grid call of its own, see solver.hpp.)
+TEST_F(RunwayAnalyses, ChartsTakeTheRunway) {
   Runway runway;
   runway.slope_percent = 1.0;
   runway.distances.takeoff_run_available_ft = 2800;
-  MatrixRequest m;
-  m.weights_lb = {100000, 110000};
-  m.runway_altitudes_ft = {0, 2500};
-  m.atmosphere = {DayType::hot};
-  m.runway = runway;
-  const std::vector<MatrixCase> cases = solve_matrix(*aircraft, m, &far_takeoff, nullptr);
-  ASSERT_EQ(cases.size(), 4u);
-  for (const MatrixCase& mc : cases) {
-    ASSERT_TRUE(mc.conditions.runway);
-    EXPECT_EQ(mc.takeoff->balanced_field_length_ft,
-              solve_takeoff(*aircraft, mc.conditions, far_takeoff).balanced_field_length_ft);
-    EXPECT_EQ(mc.takeoff->runway->slope_percent, 1.0);
-  }
   ChartRequest chart;
   chart.weights_lb = {100000, 110000};
   chart.runway_altitudes_ft = {2500};

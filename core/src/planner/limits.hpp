@@ -7,8 +7,8 @@
 #include <limits>
 #include <optional>
 
-#include "analyses/phase.hpp"
-#include "milstol/analyses.hpp"
+#include "planner/phase.hpp"
+#include "milstol/planner.hpp"
 
 namespace milstol::detail {
 

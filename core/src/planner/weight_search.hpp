@@ -6,9 +6,9 @@
 #include <optional>
 #include <string>
 
-#include "analyses/limits.hpp"
-#include "analyses/phase.hpp"
-#include "milstol/analyses.hpp"
+#include "planner/limits.hpp"
+#include "planner/phase.hpp"
+#include "milstol/planner.hpp"
 #include "milstol/errors.hpp"
 #include "validation.hpp"
 

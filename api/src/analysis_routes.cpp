@@ -1,0 +1,192 @@
+// The planner analyses but the charts (chart_routes.cpp): the heaviest
+// weight the distance available takes (POST /v1/takeoff/weight-limit,
+// /v1/landing/weight-limit) and how the field length moves with each
+// condition (/v1/takeoff/sensitivities, /v1/landing/sensitivities). Takeoff
+// and landing share each route's code through their phase's traits.
+#include "milstol/api/service.hpp"
+
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "analysis_fields.hpp"
+#include "case_results.hpp"
+#include "milstol/api/text.hpp"
+#include "milstol/api/wire.hpp"
+#include "milstol/errors.hpp"
+#include "milstol/planner.hpp"
+#include "service_state.hpp"
+#include "spliced_json.hpp"
+
+namespace milstol::api {
+namespace {
+
+struct TakeoffPhase {
+  static constexpr Phase phase = Phase::takeoff;
+  static constexpr const char* weight_limit_kind = "takeoff-weight-limit";
+  static constexpr const char* sensitivities_kind = "takeoff-sensitivities";
+  static constexpr const char* available_field = "runway_length_available_ft";
+  static constexpr bool has_climb_rate = true;
+  using Rules = TakeoffRules;
+  static Rules read_rules(ObjectReader& r) { return read_takeoff_rules(r); }
+  static TakeoffWeightLimit weight_limit(const Aircraft& a, const WeightLimitQuery& q, const Rules& rules,
+                                         const SolveOptions& o) {
+    return takeoff_weight_limit(a, q, rules, o);
+  }
+  static SensitivityReport sensitivities(const Aircraft& a, const Conditions& c, const Rules& rules,
+                                         const SolveOptions& o, const SensitivitySteps& steps) {
+    return takeoff_sensitivities(a, c, rules, o, steps);
+  }
+  static bool cut_short(const TakeoffResult& r) { return r.status == TakeoffStatus::deadline_exceeded; }
+};
+
+struct LandingPhase {
+  static constexpr Phase phase = Phase::landing;
+  static constexpr const char* weight_limit_kind = "landing-weight-limit";
+  static constexpr const char* sensitivities_kind = "landing-sensitivities";
+  static constexpr const char* available_field = "landing_distance_available_ft";
+  static constexpr bool has_climb_rate = false;
+  using Rules = LandingRules;
+  static Rules read_rules(ObjectReader& r) { return read_landing_rules(r); }
+  static LandingWeightLimit weight_limit(const Aircraft& a, const WeightLimitQuery& q, const Rules& rules,
+                                         const SolveOptions& o) {
+    return landing_weight_limit(a, q, rules, o);
+  }
+  static SensitivityReport sensitivities(const Aircraft& a, const Conditions& c, const Rules& rules,
+                                         const SolveOptions& o, const SensitivitySteps& steps) {
+    return landing_sensitivities(a, c, rules, o, steps);
+  }
+  static bool cut_short(const LandingResult& r) { return r.status == LandingStatus::deadline_exceeded; }
+};
+
+// The head of an analysis' answer with the cached analysis object's members
+// after it.
+Response analysis_response(const json& head, const std::string& analysis, bool hit) {
+  Response r;
+  r.body = SplicedObject(head).add_members_of(analysis).finish();
+  r.headers.emplace_back("X-Cache", hit ? "hit" : "miss");
+  return r;
+}
+
+template <typename P>
+Response weight_limit_route(ServiceState& state, std::string_view body, const std::string& path_id) {
+  const json j = parse_request_body(body, state.body_limits());
+  ObjectReader r(j, "");
+  const auto aircraft = state.aircraft.resolve(r, path_id);
+  if (!r.has("conditions")) throw invalid_field("/conditions", "is required");
+  WeightLimitQuery q;
+  q.conditions = parse_conditions_without_weight(r.raw("conditions"), "/conditions",
+                                                 "is what this analysis finds; give min_weight_lb and max_weight_lb");
+  const typename P::Rules rules = P::read_rules(r);
+  q.distance_available_ft = r.required_number(P::available_field);
+  q.min_weight_lb = r.required_number("min_weight_lb");
+  q.max_weight_lb = r.required_number("max_weight_lb");
+  if constexpr (P::has_climb_rate) {
+    const double climb = r.number("min_climb_rate_fpm", absent);
+    if (!std::isnan(climb)) q.min_climb_rate_fpm = climb;
+  }
+  q.weight_tolerance_lb = r.number("weight_tolerance_lb", q.weight_tolerance_lb);
+  HistoryOptions history;
+  if (r.has("options")) history = parse_history_options(r.raw("options"), "/options");
+  const AccuracyOptions accuracy = read_accuracy(r);
+  r.finish();
+  check_weight(q.min_weight_lb, q.conditions, "/min_weight_lb");
+  check_weight(q.max_weight_lb, q.conditions, "/max_weight_lb");
+
+  json query{{"conditions", to_json_without_weight(q.conditions)},
+             {P::available_field, q.distance_available_ft},
+             {"min_weight_lb", q.min_weight_lb},
+             {"max_weight_lb", q.max_weight_lb},
+             {"weight_tolerance_lb", q.weight_tolerance_lb}};
+  if (q.min_climb_rate_fpm) query["min_climb_rate_fpm"] = *q.min_climb_rate_fpm;
+  const json rules_json = to_json(rules);
+  const RunContext req{*aircraft, history, state.deadline(), accuracy};
+  bool hit = false;
+  const auto analysis = state.results.cached(P::weight_limit_kind, aircraft->id, dump_text(query), dump_text(rules_json),
+                                    req.options_key(), &hit, [&] {
+    const auto w = [&] {
+      try {
+        return P::weight_limit(*aircraft->aircraft, q, rules, req.options());
+      } catch (const InvalidInput& e) {
+        throw invalid_field(query_pointer(e.field(), "/" + std::string(P::available_field), "/conditions"), e.rule());
+      }
+    }();
+    state.counters.count_runs(P::phase, w.solver_runs);
+    SplicedObject text(json{{"weight_limit", to_json(w, q.distance_available_ft)}});
+    if (w.result) text.add("result", dump_text(to_json(*w.result, history)));
+    const bool cut = w.status == WeightLimitStatus::deadline_exceeded || (w.result && P::cut_short(*w.result)) ||
+                     req.expired();
+    return std::pair(text.finish(), !cut);
+  });
+  json head = std::move(query);
+  head["aircraft_id"] = aircraft->id;
+  head["accuracy"] = to_json(accuracy);
+  head["rules"] = rules_json;
+  return analysis_response(head, *analysis, hit);
+}
+
+// The request field that the core's complaint about a sensitivity request
+// names (its steps are "steps/altitude_ft" and so on).
+std::string sensitivities_pointer(const std::string& field) {
+  if (field == "steps/altitude_ft") return "/steps/runway_altitude_ft";
+  if (field.rfind("steps/", 0) == 0) return "/" + field;
+  return query_pointer(field, "", "/conditions");
+}
+
+template <typename P>
+Response sensitivities_route(ServiceState& state, std::string_view body, const std::string& path_id) {
+  const json j = parse_request_body(body, state.body_limits());
+  ObjectReader r(j, "");
+  const auto aircraft = state.aircraft.resolve(r, path_id);
+  if (!r.has("conditions")) throw invalid_field("/conditions", "is required");
+  const Conditions conditions = parse_conditions(r.raw("conditions"), "/conditions");
+  const typename P::Rules rules = P::read_rules(r);
+  const SensitivitySteps steps =
+      r.has("steps") ? parse_sensitivity_steps(r.raw("steps"), "/steps") : SensitivitySteps{};
+  const AccuracyOptions accuracy = read_accuracy(r);
+  r.finish();
+
+  json inputs{{"conditions", to_json(conditions)}, {"steps", to_json(steps)}};
+  const json rules_json = to_json(rules);
+  const HistoryOptions no_history;
+  const RunContext req{*aircraft, no_history, state.deadline(), accuracy};
+  bool hit = false;
+  const auto analysis = state.results.cached(P::sensitivities_kind, aircraft->id, dump_text(inputs), dump_text(rules_json),
+                                    req.options_key(), &hit, [&] {
+    const SensitivityReport report = [&] {
+      try {
+        return P::sensitivities(*aircraft->aircraft, conditions, rules, req.options(), steps);
+      } catch (const InvalidInput& e) {
+        throw invalid_field(sensitivities_pointer(e.field()), e.rule());
+      }
+    }();
+    state.counters.count_runs(P::phase, report.solver_runs);
+    const bool cut = report.base_status == "deadline_exceeded" || req.expired();
+    return std::pair(dump_text(to_json(report, P::phase)), !cut);
+  });
+  json head = std::move(inputs);
+  head["aircraft_id"] = aircraft->id;
+  head["accuracy"] = to_json(accuracy);
+  head["rules"] = rules_json;
+  return analysis_response(head, *analysis, hit);
+}
+
+}  // namespace
+
+Response Service::takeoff_weight_limit(std::string_view body, const std::string& path_id) {
+  return weight_limit_route<TakeoffPhase>(*state_, body, path_id);
+}
+
+Response Service::landing_weight_limit(std::string_view body, const std::string& path_id) {
+  return weight_limit_route<LandingPhase>(*state_, body, path_id);
+}
+
+Response Service::takeoff_sensitivities(std::string_view body, const std::string& path_id) {
+  return sensitivities_route<TakeoffPhase>(*state_, body, path_id);
+}
+
+Response Service::landing_sensitivities(std::string_view body, const std::string& path_id) {
+  return sensitivities_route<LandingPhase>(*state_, body, path_id);
+}
+
+}  // namespace milstol::api
