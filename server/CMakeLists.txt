@@ -3,8 +3,11 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 
-# Files the binary carries, "served-path=source" joined by "|".
-file(GLOB MILSTOL_WEB_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/*)
+# Files the binary carries, "served-path=source" joined by "|". The vendored
+# libraries in web/vendor/ are served by their file names, like the page's own
+# files (the route table serves one path segment).
+file(GLOB MILSTOL_WEB_FILES LIST_DIRECTORIES false CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/web/* ${CMAKE_CURRENT_SOURCE_DIR}/web/vendor/*)
 set(MILSTOL_EMBEDDED "/openapi.yaml=${PROJECT_SOURCE_DIR}/openapi.yaml")
 set(MILSTOL_EMBED_SOURCES ${PROJECT_SOURCE_DIR}/openapi.yaml)
 foreach(f IN LISTS MILSTOL_WEB_FILES)
