@@ -1,17 +1,23 @@
 // MILSTOL mission planner: the page's wiring and the run flow; the modules it imports do the rest.
 import { $, setText } from './dom.js';
 import { ApiProblem, api } from './http.js';
-import { fieldName, clearProblems, showProblem } from './problems.js';
+import { clearProblems, showProblem } from './problems.js';
 import { CONDITIONS, TAKEOFF, LANDING, ACCURACY, LIMITS, SWEEP, buildFields, loadFieldSchema, syncVisibility } from './fields.js';
 import { PHASES, PHASE_LIST } from './phases.js';
-import { InputError, readObject, readConditions, readAccuracy, readLimits, readSweep } from './inputs.js';
+import { InputError, readCase, valuesSource } from './inputs.js';
+import { checkAll, watchTyping } from './typing.js';
 import { setStatus } from './results.js';
 import { resetPlot } from './histories.js';
-import { showAccuracy, clearLimit, renderLimit, buildSensitivityRows, clearSensitivities, renderSensitivities } from './analyses.js';
-import { SAMPLE_ID, loadAircraftList, uploadAircraft, uploadDeck } from './aircraft.js';
+import { accuracyText, showAccuracy, clearLimit, renderLimit, buildSensitivityRows, clearSensitivities, renderSensitivities } from './analyses.js';
+import { SAMPLE_ID, loadAircraftList, uploadAircraft, uploadDeck, describeAircraft, ensureAircraft } from './aircraft.js';
 import { progress, enableCsv, runSweep, downloadCsv } from './sweep.js';
+import { HISTORY, phaseRequest, weightLimitRequest, solveSummary } from './requests.js';
+import { renderTold, clearTold, setToldState } from './told.js';
+import { rememberStart, formValues, linkTo, writeUrl, readUrl, applyValues } from './scenario.js';
+import { pin, unpin, pinnedValues, renderCompare } from './compare.js';
 
-let current = null;
+let current = null; // the run in flight
+let shown = null; // {values, outcome} of the case whose figures are on the page
 
 function setBusy(busy) {
   document.body.classList.toggle('busy', busy);
@@ -19,17 +25,13 @@ function setBusy(busy) {
   $('run').textContent = busy ? 'Running…' : 'Run';
 }
 
-function phaseRequest(base, phase, extra = {}) {
-  return { aircraft_id: base.aircraft_id, conditions: base.conditions, rules: base[PHASES[phase].rulesKey], ...extra, accuracy: base.accuracy };
-}
-
-function weightLimitRequest(base, phase) {
-  const P = PHASES[phase];
-  const L = base.limits;
-  const { weight_lb, ...conditions } = base.conditions; // the weight is what it finds
-  const body = { ...phaseRequest(base, phase), conditions, [P.available]: L[P.available], min_weight_lb: L.min_weight_lb, max_weight_lb: L.max_weight_lb };
-  if (phase === 'takeoff' && L.min_climb_rate_fpm !== undefined) body.min_climb_rate_fpm = L.min_climb_rate_fpm;
-  return body;
+// The figures on the page belong to the inputs they were computed for: when the inputs move on, say so.
+function markStale() {
+  const stale = Boolean(shown?.outcome) && document.body.dataset.state !== 'running' && JSON.stringify(formValues()) !== JSON.stringify(shown.values);
+  document.body.dataset.stale = String(stale);
+  $('stale').hidden = !stale;
+  if (stale) setToldState('stale');
+  else if (shown?.told) setToldState(shown.told);
 }
 
 // Sends one request per phase together, renders each answer and shows each
@@ -52,7 +54,7 @@ async function runPhases({ phases, path, body, render, clear, suffix = '', card,
   return state;
 }
 
-function runLimits(base, signal) {
+function runLimits(base, outcome, signal) {
   const asked = base.limits.asked;
   for (const phase of PHASE_LIST)
     if (!asked.includes(phase)) clearLimit(phase, `Not asked: give the ${PHASES[phase].availableName}.`);
@@ -63,7 +65,11 @@ function runLimits(base, signal) {
   }
   return runPhases({
     phases: asked, path: (p) => `/v1/${p}/weight-limit`, body: (p) => weightLimitRequest(base, p), suffix: '-weight-limit',
-    render: renderLimit, clear: (p) => clearLimit(p, 'No answer: see the message above.'), card: 'limit-card', signal,
+    render: (p, resp) => {
+      outcome.limits[p] = resp;
+      renderLimit(p, resp);
+    },
+    clear: (p) => clearLimit(p, 'No answer: see the message above.'), card: 'limit-card', signal,
   });
 }
 
@@ -81,22 +87,21 @@ async function runCharts(base, sweep, signal) {
     if (e.name === 'AbortError') return;
     if (!(e instanceof ApiProblem)) throw e;
     showProblem('charts', e.problem);
-    const drawn = $('sweep-progress').dataset.done !== '0'; // this run's curves so far stay
     progress(0, 0, 'failed');
     for (const id of ['weight-chart', 'altitude-chart']) {
       if ($(id).dataset.state !== 'running') continue;
       $(id).dataset.state = 'error';
-      if (!drawn) resetPlot(id, 'The chart request failed: see the message above.');
+      resetPlot(id, 'The chart request failed: see the message above.');
     }
   }
 }
 
 const ANALYSES = ['weight-chart', 'altitude-chart', 'limit-card', 'sens-card'];
 
-function skipAnalyses() {
+function skipAnalyses(why) {
   progress(0, 0, '');
-  resetPlot('weight-chart', 'Weight sweep not run: fix the inputs named above first.');
-  resetPlot('altitude-chart', 'Not run: fix the inputs named above first.');
+  resetPlot('weight-chart', `Weight sweep not run: ${why}.`);
+  resetPlot('altitude-chart', `Not run: ${why}.`);
   setText('sweep-note', '');
   setText('altitude-note', '');
   enableCsv(false, false);
@@ -108,63 +113,103 @@ function skipAnalyses() {
   for (const id of ANALYSES) $(id).dataset.state = 'skipped';
 }
 
-async function runAll() {
-  if (current) current.abort();
-  const controller = new AbortController();
-  current = controller;
-  const signal = controller.signal;
-  clearProblems();
-  let base;
-  let sweep;
+function clearPhase(phase, why) {
+  PHASES[phase].clear();
+  resetPlot(PHASES[phase].chartId, `No time history: ${why}.`);
+  showAccuracy(`${phase}-accuracy`, null);
+}
+
+// The inputs could not make a request: every input in the way is named, and no figure stays up.
+function refuse(values, bad) {
+  for (const [inputId, detail] of bad) showProblem('input', { local: true, inputId, detail });
+  for (const phase of PHASE_LIST) {
+    clearPhase(phase, 'fix the inputs named above');
+    setStatus(`${phase}-status`, 'not_run');
+  }
+  skipAnalyses('fix the inputs named above');
+  clearTold('refused', 'No TOLD card: the inputs named above must be fixed first.');
+  shown = { values, told: 'refused' };
+}
+
+// Every input the form has wrong now, with its words; the first reading error when the checks pass.
+function badInputs() {
+  const bad = checkAll();
+  if (bad.length) return { bad };
   try {
-    base = {
-      aircraft_id: $('aircraft').value,
-      conditions: readConditions(),
-      ...Object.fromEntries(PHASE_LIST.map((p) => [PHASES[p].rulesKey, readObject(PHASES[p].prefix, PHASES[p].defs)])),
-      accuracy: readAccuracy(),
-      limits: readLimits(),
-    };
-    sweep = readSweep();
+    return { kase: readCase() };
   } catch (e) {
     if (!(e instanceof InputError)) throw e;
-    showProblem('input', { title: 'Check this input', detail: `${fieldName(e.inputId)}: ${e.message}`, inputId: e.inputId });
-    return;
+    return { bad: [[e.inputId, e.message]] };
   }
-  setBusy(true);
+}
+
+async function runCase(signal) {
+  clearProblems();
+  const values = formValues();
+  writeUrl(values, pinnedValues());
+  const { bad, kase } = badInputs();
+  if (bad) return refuse(values, bad);
+  const { base, sweep } = kase;
+  shown = { values };
   document.body.dataset.state = 'running';
+  markStale();
+  clearTold('running', 'Computing the case…');
   for (const id of ANALYSES) $(id).dataset.state = 'running';
+  const outcome = { base, limits: {}, link: linkTo(values) };
   const state = await runPhases({
-    phases: PHASE_LIST, path: (p) => `/v1/${p}`, body: (p) => phaseRequest(base, p, { options: { history: 'all' } }), signal,
+    phases: PHASE_LIST, path: (p) => `/v1/${p}`, body: (p) => phaseRequest(base, p, { options: HISTORY }), signal,
     render: (p, resp) => {
+      outcome[p] = resp;
       PHASES[p].render(resp);
-      PHASES[p].renderChart(resp);
+      PHASES[p].renderChart(resp, base.limits.asked.includes(p) ? base.limits[PHASES[p].available] : undefined);
       showAccuracy(`${p}-accuracy`, resp.accuracy);
     },
     clear: (p) => {
-      PHASES[p].clear();
-      resetPlot(PHASES[p].chartId, `No time history: the ${p} request failed.`);
+      clearPhase(p, `the ${p} request failed`);
       setStatus(`${p}-status`, 'error');
-      showAccuracy(`${p}-accuracy`, null);
     },
   });
   if (!state) return;
   if (state === 'error') {
-    skipAnalyses();
-  } else {
-    const done = await Promise.allSettled([runLimits(base, signal), runSensitivities(base, signal), runCharts(base, sweep, signal)]);
-    if (signal.aborted) return;
-    const failure = done.find((d) => d.status === 'rejected' && d.reason?.name !== 'AbortError');
-    if (failure) throw failure.reason;
+    skipAnalyses('fix the inputs named above first');
+    clearTold('refused', 'No TOLD card: the server refused the case (see the message above).');
+    shown.told = 'refused';
+    return;
   }
-  if (current === controller) {
-    setBusy(false);
-    document.body.dataset.state = 'done';
-    current = null;
+  outcome.accuracy = accuracyText(outcome.takeoff.accuracy);
+  const told = runLimits(base, outcome, signal).then(() => {
+    if (signal.aborted) return;
+    const s = renderTold(outcome);
+    shown = { values, outcome, told: s.takeoff?.ok && s.landing?.ok ? 'current' : 'failed' };
+    renderCompare(values, outcome);
+  });
+  const done = await Promise.allSettled([told, runSensitivities(base, signal), runCharts(base, sweep, signal)]);
+  if (signal.aborted) return;
+  const failure = done.find((d) => d.status === 'rejected' && d.reason?.name !== 'AbortError');
+  if (failure) throw failure.reason;
+}
+
+// Runs the form's case; whatever happens, the run that is last clears the busy state.
+async function runAll() {
+  if (current) current.abort();
+  const controller = new AbortController();
+  current = controller;
+  setBusy(true);
+  try {
+    await runCase(controller.signal);
+  } finally {
+    if (current === controller) {
+      current = null;
+      setBusy(false);
+      document.body.dataset.state = 'done';
+      markStale();
+    }
   }
 }
 
 function fillSample() {
   $('aircraft').value = SAMPLE_ID;
+  $('landing-aircraft').value = '';
   const set = (id, v) => ($(id).value = v ?? '');
   for (const [prefix, defs] of [['t', TAKEOFF], ['l', LANDING], ['w', LIMITS], ['s', SWEEP]])
     for (const [key, , , , , value] of defs) set(`${prefix}-${key}`, value);
@@ -174,6 +219,74 @@ function fillSample() {
   set('c-temperature_F', '');
   set('c-headwind_kt', '');
   syncVisibility();
+  describeAircraft();
+}
+
+function onEdit() {
+  writeUrl(formValues(), pinnedValues());
+  markStale();
+}
+
+// The case in the URL, if any: the pinned one solved first, then the case itself run.
+async function openLink() {
+  const { values, pinned } = readUrl();
+  if (pinned) {
+    try {
+      const { base } = readCase(valuesSource(pinned));
+      pin(pinned, await solveSummary(base));
+    } catch (e) {
+      if (e instanceof ApiProblem) showProblem('scenario', e.problem);
+      else if (e instanceof InputError) showProblem('scenario', { title: 'The pinned case in the link is not valid', detail: `${e.inputId} ${e.message}` });
+      else throw e;
+    }
+  }
+  if (!values) return;
+  applyValues(values, ensureAircraft);
+  describeAircraft();
+  await runAll();
+}
+
+function wire() {
+  for (const id of ['c-atmosphere', 'a-mode']) $(id).addEventListener('change', syncVisibility);
+  for (const id of ['aircraft', 'landing-aircraft']) $(id).addEventListener('change', describeAircraft);
+  watchTyping($('inputs'));
+  $('inputs').addEventListener('input', onEdit);
+  $('inputs').addEventListener('change', onEdit);
+  $('weight-csv').addEventListener('click', () => downloadCsv('points').catch(reportBug));
+  $('altitude-csv').addEventListener('click', () => downloadCsv('weight-limits').catch(reportBug));
+  $('inputs').addEventListener('submit', (e) => {
+    e.preventDefault();
+    runAll().catch(reportBug);
+  });
+  $('sample').addEventListener('click', () => {
+    fillSample();
+    runAll().catch(reportBug);
+  });
+  $('print').addEventListener('click', () => window.print());
+  $('copy-link').addEventListener('click', () => {
+    const link = linkTo(formValues(), pinnedValues());
+    navigator.clipboard?.writeText(link).catch(() => {});
+    $('copy-link').textContent = 'Link copied';
+    setTimeout(() => ($('copy-link').textContent = 'Copy link'), 2000);
+  });
+  $('pin').addEventListener('click', () => {
+    if (!shown?.outcome) return;
+    pin(shown.values, shown.outcome);
+    writeUrl(formValues(), pinnedValues());
+    renderCompare(shown.values, shown.outcome);
+  });
+  $('unpin').addEventListener('click', () => {
+    unpin();
+    writeUrl(formValues(), null);
+  });
+  $('aircraft-file').addEventListener('change', (e) => {
+    const f = e.target.files[0];
+    if (f) uploadAircraft(f).catch(reportBug).finally(() => (e.target.value = ''));
+  });
+  $('deck-file').addEventListener('change', (e) => {
+    const f = e.target.files[0];
+    if (f) uploadDeck(f).catch(reportBug).finally(() => (e.target.value = ''));
+  });
 }
 
 async function init() {
@@ -186,27 +299,12 @@ async function init() {
   buildFields('sweep-fields', 's', SWEEP);
   buildSensitivityRows();
   syncVisibility();
-  for (const id of ['c-atmosphere', 'a-mode']) $(id).addEventListener('change', syncVisibility);
-  $('weight-csv').addEventListener('click', () => downloadCsv('points').catch(reportBug));
-  $('altitude-csv').addEventListener('click', () => downloadCsv('weight-limits').catch(reportBug));
-  $('inputs').addEventListener('submit', (e) => {
-    e.preventDefault();
-    runAll().catch(reportBug);
-  });
-  $('sample').addEventListener('click', () => {
-    fillSample();
-    runAll().catch(reportBug);
-  });
-  $('aircraft-file').addEventListener('change', (e) => {
-    const f = e.target.files[0];
-    if (f) uploadAircraft(f).catch(reportBug).finally(() => (e.target.value = ''));
-  });
-  $('deck-file').addEventListener('change', (e) => {
-    const f = e.target.files[0];
-    if (f) uploadDeck(f).catch(reportBug).finally(() => (e.target.value = ''));
-  });
+  wire();
   progress(0, 0, '');
-  loadAircraftList().finally(() => (document.body.dataset.ready = 'true'));
+  await loadAircraftList();
+  rememberStart();
+  document.body.dataset.ready = 'true';
+  await openLink();
 }
 
 function reportBug(e) {

@@ -1,274 +1,323 @@
-// A small SVG line-chart maker: stacked panels sharing one x axis, nice
-// ticks, event lines, a legend and a hover readout. No dependencies.
+// Line charts on uPlot (server/web/vendor/uPlot.esm.js, 1.6.32): stacked panels sharing one x
+// axis, with a labelled readout that follows the pointer or the arrow keys,
+// drag and button zoom, lines at the distances available, event marks, and
+// the same numbers as a table for keyboard and screen-reader users.
+import uPlot from './uPlot.js'; // server/web/vendor/, served by its name
 
-const NS = 'http://www.w3.org/2000/svg';
+const FONT_FAMILY = 'system-ui, -apple-system, "Segoe UI", Roboto, "Helvetica Neue", Arial, sans-serif';
+const TEXT_PX = 12; // canvas text is drawn at CSS pixels: it does not shrink with the chart
+const MUTED = '#3e4852';
+const live = new WeakMap(); // plot element -> ends the chart drawn in it
 
-function el(name, attrs = {}, text) {
-  const e = document.createElementNS(NS, name);
-  for (const [k, v] of Object.entries(attrs)) if (v !== undefined && v !== null) e.setAttribute(k, v);
-  if (text !== undefined) e.textContent = text;
-  return e;
-}
-
-// Round steps of 1, 2 or 5 times a power of ten covering [lo, hi] in about `count` ticks.
-export function niceTicks(lo, hi, count = 6) {
-  if (!Number.isFinite(lo) || !Number.isFinite(hi)) return { lo: 0, hi: 1, step: 0.2, ticks: [0, 0.2, 0.4, 0.6, 0.8, 1] };
-  if (hi - lo < 1e-9) {
-    const pad = Math.abs(hi) > 1 ? Math.abs(hi) * 0.05 : 1;
-    lo -= pad;
-    hi += pad;
-  }
-  const raw = (hi - lo) / Math.max(1, count);
-  const mag = Math.pow(10, Math.floor(Math.log10(raw)));
-  const f = raw / mag;
-  const step = (f <= 1 ? 1 : f <= 2 ? 2 : f <= 2.5 ? 2.5 : f <= 5 ? 5 : 10) * mag;
-  const nlo = Math.floor(lo / step + 1e-9) * step;
-  const nhi = Math.ceil(hi / step - 1e-9) * step;
-  const ticks = [];
-  for (let v = nlo; v <= nhi + step * 1e-6; v += step) ticks.push(Math.abs(v) < step * 1e-9 ? 0 : v);
-  return { lo: nlo, hi: nhi, step, ticks };
-}
-
-function tickLabel(v, step) {
-  const decimals = Math.max(0, Math.min(4, -Math.floor(Math.log10(step) + 1e-9)));
-  return v.toLocaleString('en-US', { minimumFractionDigits: decimals, maximumFractionDigits: decimals });
-}
-
-function extent(values) {
-  let lo = Infinity, hi = -Infinity;
-  for (const v of values) if (Number.isFinite(v)) { if (v < lo) lo = v; if (v > hi) hi = v; }
-  return [lo, hi];
+export function fmtValue(v, decimals) {
+  if (!Number.isFinite(v)) return '—';
+  const a = Math.abs(v);
+  const d = decimals ?? (a >= 1000 ? 0 : a >= 100 ? 1 : 2);
+  return v.toLocaleString('en-US', { minimumFractionDigits: d, maximumFractionDigits: d });
 }
 
 // Linear interpolation of y at x on points sorted by x; null outside them.
 function yAt(points, x) {
   if (!points.length || x < points[0][0] || x > points[points.length - 1][0]) return null;
-  for (let i = 1; i < points.length; i++) {
-    const [x0, y0] = points[i - 1], [x1, y1] = points[i];
-    if (x <= x1) return x1 === x0 ? y1 : y0 + ((y1 - y0) * (x - x0)) / (x1 - x0);
+  let lo = 0, hi = points.length - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (points[mid][0] <= x) lo = mid;
+    else hi = mid;
   }
-  return points[points.length - 1][1];
+  const [x0, y0] = points[lo], [x1, y1] = points[hi];
+  return x1 === x0 ? y1 : y0 + ((y1 - y0) * (x - x0)) / (x1 - x0);
+}
+
+function el(tag, className, text) {
+  const e = document.createElement(tag);
+  if (className) e.className = className;
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+// Every x of every series, sorted and unique, and each series' y on them (null where it has none).
+function align(panels) {
+  const xs = [...new Set(panels.flatMap((p) => p.series.flatMap((s) => s.points.map((pt) => pt[0]))))].sort((a, b) => a - b);
+  const index = new Map(xs.map((x, i) => [x, i]));
+  const columns = (p) => p.series.map((s) => {
+    const ys = new Array(xs.length).fill(null);
+    for (const [x, y] of s.points) ys[index.get(x)] = y;
+    return ys;
+  });
+  return { xs, columns };
+}
+
+function yRange(panel) {
+  const ys = [...panel.series.flatMap((s) => s.points.map((p) => p[1])), ...(panel.lines || []).map((l) => l.y)].filter(Number.isFinite);
+  let lo = Math.min(...ys), hi = Math.max(...ys);
+  if (!ys.length) [lo, hi] = [0, 1];
+  if (panel.y.zero) lo = Math.min(0, lo);
+  const pad = (hi - lo || Math.abs(hi) || 1) * 0.06;
+  return [panel.y.zero && lo >= 0 ? 0 : lo - pad, hi + pad];
+}
+
+// Dashed lines across the plot at the distances available, with their labels.
+function drawLines(u, lines) {
+  const { ctx } = u;
+  const r = uPlot.pxRatio;
+  ctx.save();
+  ctx.font = `600 ${Math.round(TEXT_PX * r)}px ${FONT_FAMILY}`;
+  ctx.textAlign = 'right';
+  ctx.textBaseline = 'bottom';
+  for (const line of lines) {
+    const y = Math.round(u.valToPos(line.y, 'y', true));
+    if (y < u.bbox.top || y > u.bbox.top + u.bbox.height) continue;
+    ctx.strokeStyle = line.color;
+    ctx.fillStyle = line.color;
+    ctx.lineWidth = 2 * r;
+    ctx.setLineDash([8 * r, 4 * r]);
+    ctx.beginPath();
+    ctx.moveTo(u.bbox.left, y);
+    ctx.lineTo(u.bbox.left + u.bbox.width, y);
+    ctx.stroke();
+    ctx.fillText(line.label, u.bbox.left + u.bbox.width - 4 * r, y - 3 * r);
+  }
+  ctx.restore();
+}
+
+// Vertical marks at the events; their labels on the top panel, staggered so they do not overlap.
+function drawEvents(u, events, labelled) {
+  const { ctx } = u;
+  const r = uPlot.pxRatio;
+  ctx.save();
+  ctx.font = `600 ${Math.round(TEXT_PX * r)}px ${FONT_FAMILY}`;
+  ctx.textBaseline = 'top';
+  const rows = [];
+  for (const e of [...events].sort((a, b) => a.x - b.x)) {
+    const x = Math.round(u.valToPos(e.x, 'x', true));
+    if (x < u.bbox.left - 1 || x > u.bbox.left + u.bbox.width + 1) continue;
+    ctx.strokeStyle = e.color;
+    ctx.lineWidth = r;
+    ctx.setLineDash([3 * r, 3 * r]);
+    ctx.beginPath();
+    ctx.moveTo(x, u.bbox.top);
+    ctx.lineTo(x, u.bbox.top + u.bbox.height);
+    ctx.stroke();
+    if (!labelled) continue;
+    const w = ctx.measureText(e.label).width + 6 * r;
+    const right = x + w > u.bbox.left + u.bbox.width;
+    const span = right ? [x - w, x] : [x, x + w];
+    let level = 0;
+    while (rows[level]?.some(([a, b]) => span[0] < b && span[1] > a)) level++;
+    (rows[level] ||= []).push(span);
+    ctx.fillStyle = e.color;
+    ctx.textAlign = right ? 'right' : 'left';
+    ctx.fillText(e.label, right ? x - 3 * r : x + 3 * r, u.bbox.top + (2 + level * (TEXT_PX + 3)) * r);
+  }
+  ctx.restore();
+}
+
+function legendOf(spec) {
+  const box = el('ul', 'chart-legend');
+  const seen = new Set();
+  const items = [...spec.legend || [], ...spec.panels.flatMap((p) => (p.lines || []).map((l) => ({ label: l.label, color: l.color, dash: '8 4' })))];
+  for (const item of items) {
+    if (seen.has(item.label)) continue;
+    seen.add(item.label);
+    const li = el('li');
+    const swatch = el('span', 'swatch');
+    swatch.style.borderTopColor = item.color;
+    swatch.style.borderTopStyle = item.dash ? 'dashed' : 'solid';
+    if (item.marker) swatch.classList.add('marker');
+    li.append(swatch, item.label);
+    box.append(li);
+  }
+  return box;
+}
+
+const dashOf = (d) => (typeof d === 'string' ? d.split(/\s+/).map(Number) : d);
+const panelName = (panel) => panel.y.label.replace(/ \(.*\)$/, '');
+const xName = (spec) => spec.x.label.replace(/ \(.*\)$/, '');
+
+// The numbers of every series as a table, one row per x.
+function dataTable(spec, xs) {
+  const more = el('details', 'chart-table');
+  more.append(el('summary', '', 'Data table'));
+  more.addEventListener('toggle', () => {
+    if (!more.open || more.querySelector('table')) return;
+    const table = el('table', 'grid-table');
+    table.createCaption().textContent = `${spec.title}${spec.note ? `, ${spec.note}` : ''}`;
+    const head = table.createTHead().insertRow();
+    const cols = spec.panels.flatMap((p) => p.series.filter((s) => !s.noTable).map((s) => ({ s, name: `${panelName(p)}, ${s.label}${p.y.unit ? ` (${p.y.unit})` : ''}` })));
+    for (const name of [spec.x.label, ...cols.map((c) => c.name)]) {
+      const th = el('th', '', name);
+      th.scope = 'col';
+      head.append(th);
+    }
+    const body = table.createTBody();
+    for (const x of xs) {
+      const tr = body.insertRow();
+      const th = el('th', '', (spec.x.format || fmtValue)(x));
+      th.scope = 'row';
+      tr.append(th);
+      for (const { s } of cols) {
+        const p = s.points.find((pt) => pt[0] === x);
+        tr.insertCell().textContent = p ? fmtValue(p[1], s.decimals) : '';
+      }
+    }
+    const scroll = el('div', 'table-scroll');
+    scroll.tabIndex = 0;
+    scroll.setAttribute('role', 'region');
+    scroll.setAttribute('aria-label', `${spec.title}: data table`);
+    scroll.append(table);
+    more.append(scroll);
+  });
+  return more;
+}
+
+// The readout at x: every series of every panel, named by its panel and its own label.
+function readoutLines(spec, x) {
+  const lines = [];
+  for (const panel of spec.panels)
+    for (const s of panel.series) {
+      if (s.noReadout) continue;
+      const y = yAt(s.points, x);
+      if (y !== null) lines.push(`${panelName(panel)}, ${s.label}: ${fmtValue(y, s.decimals)}${panel.y.unit ? ` ${panel.y.unit}` : ''}`);
+    }
+  return lines;
 }
 
 /**
+ * Draws into `plot` (an element; its content is replaced):
  * spec = {
- *   title, width, x: {label, min, max, format},
- *   panels: [{height, y: {label, min, max, zero}, series: [{label, color, dash, points, markers, group}]}],
+ *   title, note,
+ *   x: {label, format},
+ *   panels: [{height, y: {label, unit, zero}, series: [{label, color, dash, points, markers, noReadout, decimals}], lines: [{y, label, color}]}],
  *   events: [{x, label, color}],
  *   legend: [{label, color, dash, marker}],
  * }
- * Returns an <svg> element.
  */
-export function lineChart(spec) {
-  const width = spec.width || 760;
-  const margin = { left: 70, right: 30, top: 34, bottom: 46 };
-  const gap = 22;
+export function lineChart(plot, spec) {
+  plot.classList.remove('empty');
+  const wrap = el('div', 'chart');
+  const tools = el('div', 'chart-tools');
+  const readout = el('div', 'chart-readout');
+  readout.dataset.testid = 'chart-readout';
+  readout.setAttribute('aria-live', 'polite');
+  const stack = el('div', 'chart-stack');
+  stack.tabIndex = 0;
+  stack.setAttribute('role', 'group');
+  stack.setAttribute('aria-label', `${spec.title}${spec.note ? `, ${spec.note}` : ''}. Left and right arrows read the values; the data table below lists them all.`);
   const events = spec.events || [];
-  const plotW = width - margin.left - margin.right;
-
-  // x scale over all series and events
-  const allX = [];
-  for (const p of spec.panels) for (const s of p.series) for (const pt of s.points) allX.push(pt[0]);
-  for (const e of events) allX.push(e.x);
-  let [xlo, xhi] = extent(allX);
-  if (spec.x.min !== undefined) xlo = spec.x.min;
-  if (spec.x.max !== undefined) xhi = spec.x.max;
-  const xt = niceTicks(xlo, xhi, Math.max(4, Math.round(plotW / 80)));
-  const sx = (x) => margin.left + ((x - xt.lo) / (xt.hi - xt.lo)) * plotW;
-
-  // legend items left to right, wrapping onto more rows when they do not fit
-  const legendItems = [];
-  let lx = margin.left, ly = 14;
-  for (const item of spec.legend || []) {
-    const w = 32 + item.label.length * 6.4;
-    if (lx + w > width - margin.right + 20 && lx > margin.left) {
-      lx = margin.left;
-      ly += 18;
-    }
-    legendItems.push({ item, x: lx, y: ly });
-    lx += w;
+  const eventList = el('p', 'chart-events');
+  eventList.textContent = events.length ? `Marked: ${events.map((e) => e.label).join('; ')}.` : '';
+  wrap.append(legendOf(spec), tools, stack, readout);
+  live.get(plot)?.();
+  plot.replaceChildren(wrap, eventList);
+  const { xs, columns } = align(spec.panels);
+  plot.append(dataTable(spec, xs));
+  if (!xs.length) {
+    stack.textContent = 'No points to draw.';
+    return;
   }
-  const labels = layoutEventLabels(events, sx, margin.left, margin.left + plotW);
-  const eventBand = events.length ? 14 * labels.levels + 4 : 0;
-  const top = margin.top + (ly - 14) + eventBand;
-  const heights = spec.panels.map((p) => p.height || 150);
-  const height = top + heights.reduce((a, b) => a + b, 0) + gap * (heights.length - 1) + margin.bottom;
-
-  const svg = el('svg', {
-    viewBox: `0 0 ${width} ${height}`,
-    width: '100%',
-    class: 'chart',
-    role: 'img',
-    'aria-label': spec.title || 'chart',
-  });
-  if (spec.title) svg.appendChild(el('title', {}, spec.title));
-
-  // legend
-  const legend = el('g', { class: 'legend' });
-  for (const { item, x, y } of legendItems) {
-    const g = el('g', { transform: `translate(${x},${y})` });
-    if (item.marker) g.appendChild(el('circle', { cx: 9, cy: 0, r: 3.5, fill: item.color }));
-    g.appendChild(el('line', { x1: 0, y1: 0, x2: 18, y2: 0, stroke: item.color, 'stroke-width': 2.2, 'stroke-dasharray': item.dash }));
-    g.appendChild(el('text', { x: 23, y: 4 }, item.label));
-    legend.appendChild(g);
+  const full = [xs[0], xs[xs.length - 1]];
+  for (const e of events) {
+    full[0] = Math.min(full[0], e.x);
+    full[1] = Math.max(full[1], e.x);
   }
-  svg.appendChild(legend);
-
-  const panels = [];
-  let y0 = top;
-  spec.panels.forEach((panel, pi) => {
-    const h = heights[pi];
-    const allY = [];
-    for (const s of panel.series) for (const pt of s.points) allY.push(pt[1]);
-    let [ylo, yhi] = extent(allY);
-    if (panel.y.zero) { ylo = Math.min(0, ylo); yhi = Math.max(0, yhi); }
-    if (panel.y.min !== undefined) ylo = panel.y.min;
-    if (panel.y.max !== undefined) yhi = panel.y.max;
-    const yt = niceTicks(ylo, yhi, Math.max(3, Math.round(h / 40)));
-    const sy = (y) => y0 + h - ((y - yt.lo) / (yt.hi - yt.lo)) * h;
-    const g = el('g', { class: 'panel', 'data-panel': panel.y.label });
-
-    // grid and y ticks
-    for (const t of yt.ticks) {
-      const y = sy(t);
-      g.appendChild(el('line', { x1: margin.left, x2: margin.left + plotW, y1: y, y2: y, class: 'grid' }));
-      g.appendChild(el('text', { x: margin.left - 6, y: y + 4, class: 'tick', 'text-anchor': 'end' }, tickLabel(t, yt.step)));
-    }
-    for (const t of xt.ticks) {
-      const x = sx(t);
-      g.appendChild(el('line', { x1: x, x2: x, y1: y0, y2: y0 + h, class: 'grid' }));
-    }
-    g.appendChild(el('rect', { x: margin.left, y: y0, width: plotW, height: h, class: 'frame' }));
-    const ylab = el('text', { class: 'axis-label', 'text-anchor': 'middle', transform: `translate(16,${y0 + h / 2}) rotate(-90)` }, panel.y.label);
-    g.appendChild(ylab);
-
-    // clip the data to the plot
-    const clipId = `clip-${Math.random().toString(36).slice(2)}`;
-    const clip = el('clipPath', { id: clipId });
-    clip.appendChild(el('rect', { x: margin.left - 4, y: y0 - 4, width: plotW + 8, height: h + 8 }));
-    g.appendChild(clip);
-    const data = el('g', { 'clip-path': `url(#${clipId})` });
-    for (const s of panel.series) {
-      if (!s.points.length) continue;
-      const d = s.points.map((p, i) => `${i ? 'L' : 'M'}${sx(p[0]).toFixed(1)},${sy(p[1]).toFixed(1)}`).join('');
-      data.appendChild(el('path', {
-        d, class: 'series', fill: 'none', stroke: s.color, 'stroke-width': s.width || 2,
-        'stroke-dasharray': s.dash, 'stroke-linejoin': 'round', 'data-series': s.label, 'data-points': s.points.length,
-      }));
-      if (s.markers) {
-        for (const p of s.points) {
-          const c = el('circle', { cx: sx(p[0]).toFixed(1), cy: sy(p[1]).toFixed(1), r: 3.2, fill: s.color, class: 'point' });
-          c.appendChild(el('title', {}, `${s.label}: ${fmtPair(spec, panel, p)}`));
-          data.appendChild(c);
-        }
-      }
-    }
-    g.appendChild(data);
-
-    // event lines
-    for (const e of events) {
-      const x = sx(e.x);
-      g.appendChild(el('line', { x1: x, x2: x, y1: y0, y2: y0 + h, class: 'event', stroke: e.color || '#555' }));
-    }
-
-    // x tick labels on the last panel
-    if (pi === spec.panels.length - 1) {
-      for (const t of xt.ticks) {
-        g.appendChild(el('text', { x: sx(t), y: y0 + h + 16, class: 'tick', 'text-anchor': 'middle' }, spec.x.format ? spec.x.format(t) : tickLabel(t, xt.step)));
-      }
-      g.appendChild(el('text', { x: margin.left + plotW / 2, y: y0 + h + 38, class: 'axis-label', 'text-anchor': 'middle' }, spec.x.label));
-    }
-    svg.appendChild(g);
-    panels.push({ panel, sy, y0, h, yt });
-    y0 += h + gap;
-  });
-
-  // event labels above the first panel
-  events.forEach((e, i) => {
-    const x = sx(e.x);
-    const { level, anchor } = labels.place[i];
-    const y = top - 6 - 14 * level;
-    svg.appendChild(el('line', { x1: x, x2: x, y1: y - 9, y2: top, class: 'event', stroke: e.color || '#555' }));
-    svg.appendChild(el('text', { x: anchor === 'end' ? x - 3 : x + 3, y, 'text-anchor': anchor, class: 'event-label', fill: e.color || '#333' }, e.label));
-  });
-
-  addReadout(svg, spec, panels, sx, xt, margin, plotW, top, height - margin.bottom);
-  return svg;
-}
-
-function fmtPair(spec, panel, p) {
-  return `${spec.x.label.replace(/ \(.*/, '')} ${(spec.x.format || fmt)(p[0])}, ${panel.y.label.replace(/ \(.*/, '')} ${fmt(p[1])}`;
-}
-
-function fmt(v) {
-  const a = Math.abs(v);
-  const d = a >= 1000 ? 0 : a >= 100 ? 1 : 2;
-  return v.toLocaleString('en-US', { minimumFractionDigits: d, maximumFractionDigits: d });
-}
-
-// Staggers event labels on as many rows as needed so they do not overlap;
-// a label that would run past the right edge is written leftwards of its line.
-function layoutEventLabels(events, sx, left, right) {
-  const place = [];
-  const rows = [];
-  const order = events.map((_, i) => i).sort((a, b) => events[a].x - events[b].x);
-  for (const i of order) {
-    const x = sx(events[i].x);
-    const w = events[i].label.length * 6.3 + 6;
-    const anchor = x + w > right + 24 ? 'end' : 'start';
-    const span = anchor === 'end' ? [x - w, x] : [x, x + w];
-    let level = 0;
-    while (rows[level] && rows[level].some(([a, b]) => span[0] < b + 4 && span[1] > a - 4)) level++;
-    (rows[level] = rows[level] || []).push(span);
-    place[i] = { level, anchor };
-  }
-  return { levels: rows.length, place };
-}
-
-// A crosshair that follows the pointer and lists each series' value there.
-function addReadout(svg, spec, panels, sx, xt, margin, plotW, top, bottom) {
-  const cross = el('line', { y1: top, y2: bottom, class: 'crosshair', visibility: 'hidden' });
-  const box = el('g', { class: 'readout', visibility: 'hidden' });
-  const bg = el('rect', { rx: 4, ry: 4 });
-  const text = el('text', {});
-  box.appendChild(bg);
-  box.appendChild(text);
-  svg.appendChild(cross);
-  svg.appendChild(box);
-  const hit = el('rect', { x: margin.left, y: top, width: plotW, height: bottom - top, fill: 'transparent', class: 'hit' });
-  svg.appendChild(hit);
-  const toX = (evt) => {
-    const pt = svg.createSVGPoint();
-    pt.x = evt.clientX;
-    pt.y = evt.clientY;
-    const m = svg.getScreenCTM();
-    return m ? pt.matrixTransform(m.inverse()).x : null;
+  const key = `chart-${Math.random().toString(36).slice(2)}`;
+  const plots = [];
+  let syncing = false;
+  const setX = (min, max) => {
+    syncing = true;
+    for (const u of plots) u.setScale('x', { min, max });
+    syncing = false;
+    showRange();
   };
-  hit.addEventListener('pointermove', (evt) => {
-    const px = toX(evt);
-    if (px === null) return;
-    const x = xt.lo + ((px - margin.left) / plotW) * (xt.hi - xt.lo);
-    const lines = [`${spec.x.label}: ${fmt(x)}`];
-    for (const { panel } of panels)
-      for (const s of panel.series) {
-        const y = yAt(s.points, x);
-        if (y !== null && !s.noReadout) lines.push(`${s.label}: ${fmt(y)} ${panel.y.short || ''}`.trimEnd());
-      }
-    text.textContent = '';
-    lines.forEach((l, i) => text.appendChild(el('tspan', { x: 8, dy: i ? 15 : 16 }, l)));
-    const w = Math.max(...lines.map((l) => l.length)) * 6.3 + 16;
-    const h = lines.length * 15 + 10;
-    bg.setAttribute('width', w);
-    bg.setAttribute('height', h);
-    const bx = px + w + 12 > margin.left + plotW ? px - w - 10 : px + 10;
-    box.setAttribute('transform', `translate(${bx},${top + 4})`);
-    cross.setAttribute('x1', px);
-    cross.setAttribute('x2', px);
-    cross.setAttribute('visibility', 'visible');
-    box.setAttribute('visibility', 'visible');
+  // The x range shown, on the element (for tests and for whoever reads the page's state).
+  const showRange = () => Object.assign(stack.dataset, { xMin: plots[0].scales.x.min, xMax: plots[0].scales.x.max });
+  const showReadout = (x) => {
+    const lines = x === null ? [] : readoutLines(spec, x);
+    readout.replaceChildren(...(x === null ? [] : [el('strong', '', `${xName(spec)} ${(spec.x.format || fmtValue)(x)}`)]), ...lines.map((l) => el('span', '', l)));
+  };
+  const width = () => Math.max(240, Math.floor(stack.clientWidth || plot.clientWidth || 600));
+  spec.panels.forEach((panel, i) => {
+    const last = i === spec.panels.length - 1;
+    const font = `${TEXT_PX}px ${FONT_FAMILY}`;
+    const opts = {
+      width: width(),
+      height: panel.height || 170,
+      legend: { show: false },
+      scales: { x: { time: false, range: (u, min, max) => (min === null ? full : [min, max]) }, y: { range: () => yRange(panel) } },
+      cursor: { sync: { key }, drag: { x: true, y: false }, points: { size: 7 } },
+      axes: [
+        { stroke: MUTED, font, labelFont: `600 ${font}`, label: last ? spec.x.label : undefined, size: last ? 44 : 26, labelSize: 18, space: 70,
+          values: (u, splits) => splits.map((v) => (last ? (spec.x.format || ((t) => fmtValue(t)))(v) : '')), grid: { stroke: '#e9edf1' }, ticks: { stroke: '#c3cad4' } },
+        { stroke: MUTED, font, labelFont: `600 ${font}`, label: panel.y.label, size: 62, labelSize: 20,
+          values: (u, splits) => splits.map((v) => fmtValue(v, Math.abs(splits[1] - splits[0]) < 1 ? 1 : 0)), grid: { stroke: '#e9edf1' }, ticks: { stroke: '#c3cad4' } },
+      ],
+      series: [{ label: spec.x.label }, ...panel.series.map((s) => ({
+        label: s.label, stroke: s.color, width: s.width || 2, dash: dashOf(s.dash), spanGaps: true,
+        points: { show: Boolean(s.markers), size: 6, fill: s.color, stroke: '#fff' },
+      }))],
+      hooks: {
+        draw: [(u) => {
+          drawLines(u, panel.lines || []);
+          drawEvents(u, events, i === 0);
+        }],
+        setCursor: [(u) => {
+          if (u.cursor.left == null || u.cursor.left < 0) return;
+          showReadout(u.posToVal(u.cursor.left, 'x'));
+        }],
+        setScale: [(u, scale) => {
+          if (scale !== 'x' || syncing || plots.length < spec.panels.length) return;
+          setX(u.scales.x.min, u.scales.x.max);
+        }],
+      },
+    };
+    const u = new uPlot(opts, [xs, ...columns(panel)], stack);
+    u.root.dataset.panel = panelName(panel);
+    plots.push(u);
   });
-  hit.addEventListener('pointerleave', () => {
-    cross.setAttribute('visibility', 'hidden');
-    box.setAttribute('visibility', 'hidden');
+  showRange();
+  wrap.addEventListener('mouseleave', () => showReadout(null));
+
+  // Zoom by buttons as well as by dragging; the arrow keys walk the readout along x.
+  const zoom = (factor) => {
+    const { min, max } = plots[0].scales.x;
+    const mid = (min + max) / 2;
+    const half = Math.min((max - min) * factor, full[1] - full[0]) / 2;
+    const lo = Math.max(full[0], Math.min(mid - half, full[1] - 2 * half));
+    setX(lo, lo + 2 * half);
+  };
+  const button = (text, label, onClick) => {
+    const b = el('button', 'chart-button', text);
+    b.type = 'button';
+    b.setAttribute('aria-label', label);
+    b.addEventListener('click', onClick);
+    tools.append(b);
+  };
+  button('Zoom in', `${spec.title}: zoom in`, () => zoom(0.5));
+  button('Zoom out', `${spec.title}: zoom out`, () => zoom(2));
+  button('Reset zoom', `${spec.title}: reset zoom`, () => setX(full[0], full[1]));
+  let at = -1;
+  stack.addEventListener('keydown', (e) => {
+    const step = { ArrowRight: 1, ArrowLeft: -1, PageDown: 10, PageUp: -10, Home: -xs.length, End: xs.length }[e.key];
+    if (!step) return;
+    e.preventDefault();
+    at = Math.max(0, Math.min(xs.length - 1, (at < 0 ? 0 : at) + step));
+    for (const u of plots) u.setCursor({ left: u.valToPos(xs[at], 'x'), top: u.bbox.height / uPlot.pxRatio / 2 });
+    showReadout(xs[at]);
   });
+  const resize = new ResizeObserver(() => {
+    const w = width();
+    for (const u of plots) if (Math.abs(u.width - w) > 2) u.setSize({ width: w, height: u.height });
+  });
+  resize.observe(stack);
+  live.set(plot, () => {
+    resize.disconnect();
+    for (const u of plots) u.destroy();
+  });
+}
+
+// Ends the chart drawn in `plot` (its observers and canvases), if any.
+export function endChart(plot) {
+  live.get(plot)?.();
+  live.delete(plot);
 }

@@ -1,5 +1,6 @@
 // The form's fields: their definitions, building them and which of them show.
 import { $ } from './dom.js';
+import { rangeText } from './checks.js';
 
 // The form's fields: [key, label, listing name, unit, default (placeholder),
 // prefilled value, hint]. Labels, listing names, units and defaults come from
@@ -48,19 +49,26 @@ export const RULES = {};
 // Fetches the field lists and fills the form's definitions from them.
 export async function loadFieldSchema(fetchJson) {
   const schema = await fetchJson('/v1/schema/fields');
+  const ids = {}; // "list.name" -> input id, for the rules that apply only with another field's value
   const fill = (target, prefix, rows) => {
     for (const [list, name, key, value, hint] of rows) {
       const f = schema[list].find((x) => x.name === name);
       if (!f) throw new Error(`the server lists no ${list}.${name}`);
       const label = LABELS[list]?.[name] ?? f.label;
       target.push([key ?? name, label, f.listing, f.unit, f.required ? 'required' : f.default, value ?? null, hint]);
-      RULES[`${prefix}-${key ?? name}`] = f;
+      const id = `${prefix}-${key ?? name}`;
+      ids[`${list}.${name}`] = id;
+      RULES[id] = { ...f, list };
     }
   };
   fill(CONDITIONS, 'c', FORM.conditions);
   fill(TAKEOFF, 't', FORM.takeoff);
   fill(LANDING, 'l', FORM.landing);
   fill(ACCURACY, 'a', FORM.accuracy);
+  for (const rule of Object.values(RULES)) {
+    const [[field, value] = []] = Object.entries(rule.only_with || {});
+    if (field) rule.onlyWith = { id: ids[`${rule.list}.${field}`], value };
+  }
 }
 // The weight-limit search: the phase's distance available (empty: that phase is skipped) and the range searched.
 export const LIMITS = [
@@ -140,14 +148,18 @@ export function buildFields(containerId, prefix, defs) {
     msg.className = 'field-error';
     msg.id = `${id}-error`;
     row.append(lab, input, u, msg);
+    const described = [msg.id];
     if (hint) {
       const h = document.createElement('div');
       h.className = 'hint';
       h.id = `${id}-hint`;
       h.textContent = hint;
       row.append(h);
-      input.setAttribute('aria-describedby', h.id);
+      described.push(h.id);
     }
+    input.setAttribute('aria-describedby', described.join(' '));
+    lab.dataset.fieldName = `${label}${unit ? ` (${unit})` : ''}`;
+    if (RULES[id] && rangeText(RULES[id])) input.title = `${input.title ? `${input.title}. ` : ''}Allowed: ${rangeText(RULES[id])}`;
     box.append(row);
   }
 }

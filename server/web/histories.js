@@ -1,5 +1,5 @@
 // The takeoff and landing time-history charts.
-import { lineChart } from './chart.js';
+import { lineChart, endChart } from './chart.js';
 import { $ } from './dom.js';
 import { kt, ft } from './format.js';
 
@@ -52,23 +52,28 @@ function takeoffTimeline(resp) {
 
 export function resetPlot(figId, text) {
   const plot = $(figId).querySelector('.plot');
+  endChart(plot);
   plot.classList.add('empty');
   plot.textContent = text;
 }
 
-export const C = { run: '#1d5fb4', out: '#d4691c', abort: '#b3261e', ink: '#333', grey: '#6b7280' };
+export const C = { run: '#1d5fb4', out: '#c05a12', abort: '#b3261e', ink: '#333', grey: '#5b6470', avail: '#1e7b48' };
 
-export function renderTakeoffChart(resp) {
-  const fig = $('takeoff-chart');
-  const plot = fig.querySelector('.plot');
+// The dashed line at a distance available, when one is given.
+export function availableLine(feet, what) {
+  return Number.isFinite(feet) ? [{ y: feet, label: `${what} ${ft(feet).replace(/\.0$/, '')} ft`, color: C.avail }] : [];
+}
+
+export function renderTakeoffChart(resp, available) {
+  const plot = $('takeoff-chart').querySelector('.plot');
   const r = resp.result;
   if (!r.history || !(r.continued_time_s > 0 || r.aborted_time_s > 0))
     return resetPlot('takeoff-chart', `No time history: the takeoff ended with status ${r.status.replaceAll('_', ' ')}.`);
   const tl = takeoffTimeline(resp);
   const P = (pts, key) => pts.map((p) => [p.t, p[key]]);
-  const svg = lineChart({
-    title: 'Takeoff time history: speed, distance and attitude against time',
-    width: 820,
+  lineChart(plot, {
+    title: 'Takeoff time history',
+    note: atmosphereNote(resp),
     x: { label: 'Time from brake release (s)' },
     legend: [
       { label: 'All engines, 0 to V1', color: C.run },
@@ -84,7 +89,7 @@ export function renderTakeoffChart(resp) {
     ],
     panels: [
       {
-        height: 170, y: { label: 'Airspeed (kt)', short: 'kt', zero: true },
+        height: 170, y: { label: 'Airspeed (kt)', unit: 'kt', zero: true },
         series: [
           { label: 'All engines', color: C.run, points: P(tl.run, 'v') },
           { label: 'Continued', color: C.out, points: P(tl.engineOut, 'v') },
@@ -92,15 +97,16 @@ export function renderTakeoffChart(resp) {
         ],
       },
       {
-        height: 170, y: { label: 'Distance (ft)', short: 'ft', zero: true },
+        height: 170, y: { label: 'Distance (ft)', unit: 'ft', zero: true },
         series: [
           { label: 'All engines', color: C.run, points: P(tl.run, 'd') },
           { label: 'Continued', color: C.out, points: P(tl.engineOut, 'd') },
           { label: 'Aborted', color: C.abort, points: P(tl.aborted, 'd') },
         ],
+        lines: availableLine(available, 'Runway available'),
       },
       {
-        height: 120, y: { label: 'Attitude, alpha (deg)', short: 'deg', zero: true },
+        height: 130, y: { label: 'Attitude, alpha (deg)', unit: 'deg', zero: true },
         series: [
           { label: 'Attitude', color: C.out, points: P(tl.engineOut, 'theta') },
           { label: 'Alpha', color: C.out, dash: '5 3', points: P(tl.engineOut, 'alpha') },
@@ -110,8 +116,14 @@ export function renderTakeoffChart(resp) {
       },
     ],
   });
-  plot.classList.remove('empty');
-  plot.replaceChildren(svg);
+}
+
+// Which day the run is of: a chart of one atmosphere says so.
+export function atmosphereNote(resp) {
+  const c = resp.conditions || {};
+  const a = c.atmosphere || {};
+  const day = a.day === 'temperature' ? `${a.temperature_F} °F` : `${a.day || 'standard'} day`;
+  return `${(c.weight_lb ?? 0).toLocaleString('en-US')} lb, runway at ${(c.runway_altitude_ft ?? 0).toLocaleString('en-US')} ft, ${day}`;
 }
 
 function landingTimeline(resp) {
@@ -136,18 +148,17 @@ function landingTimeline(resp) {
   return { air, nose, brake, ttd: r.air_time_s, tnd: r.air_time_s + s.nosedown_time_s, tstop: r.total_time_s };
 }
 
-export function renderLandingChart(resp) {
-  const fig = $('landing-chart');
-  const plot = fig.querySelector('.plot');
+export function renderLandingChart(resp, available) {
+  const plot = $('landing-chart').querySelector('.plot');
   const r = resp.result;
   if (!r.history || !(r.total_time_s > 0))
     return resetPlot('landing-chart', `No time history: the landing ended with status ${r.status.replaceAll('_', ' ')}.`);
   const tl = landingTimeline(resp);
   const P = (pts, key) => pts.map((p) => [p.t, p[key]]);
   const ground = [...tl.nose, ...tl.brake.slice(1)];
-  const svg = lineChart({
-    title: 'Landing time history: speed and distance against time from the obstacle',
-    width: 820,
+  lineChart(plot, {
+    title: 'Landing time history',
+    note: atmosphereNote(resp),
     x: { label: 'Time from the obstacle (s)' },
     legend: [
       { label: 'Air, obstacle to touchdown', color: C.run },
@@ -160,21 +171,20 @@ export function renderLandingChart(resp) {
     ],
     panels: [
       {
-        height: 170, y: { label: 'Airspeed (kt)', short: 'kt', zero: true },
+        height: 170, y: { label: 'Airspeed (kt)', unit: 'kt', zero: true },
         series: [
           { label: 'Air', color: C.run, points: P(tl.air, 'v') },
           { label: 'Ground', color: C.abort, points: P(ground, 'v') },
         ],
       },
       {
-        height: 170, y: { label: 'Distance (ft)', short: 'ft', zero: true },
+        height: 170, y: { label: 'Distance (ft)', unit: 'ft', zero: true },
         series: [
           { label: 'Air', color: C.run, points: P(tl.air, 'd') },
           { label: 'Ground', color: C.abort, points: P(ground, 'd') },
         ],
+        lines: availableLine(available, 'Landing distance available'),
       },
     ],
   });
-  plot.classList.remove('empty');
-  plot.replaceChildren(svg);
 }

@@ -1,14 +1,17 @@
-// Showing problem+json answers and local complaints, and marking the input they name.
+// Showing problem+json answers and local complaints in words, marking the
+// input they name; the server's own text stays under "Technical details".
 import { $ } from './dom.js';
+import { RULES } from './fields.js';
+import { rangeText } from './checks.js';
+import { markInput } from './typing.js';
 
 // Where a problem's JSON pointer lands on the form, per request kind.
 function inputForPointer(kind, pointer) {
-  if (!pointer) return null;
-  const parts = pointer.split('/').slice(1);
-  const [a, b, c] = parts;
-  if (a === 'aircraft_id' || a === 'aircraft') return kind === 'aircraft-upload' ? 'aircraft-file' : 'aircraft';
   if (kind === 'aircraft-upload') return 'aircraft-file';
   if (kind === 'deck') return 'deck-file';
+  if (!pointer) return null;
+  const [a, b, c] = pointer.split('/').slice(1);
+  if (a === 'aircraft_id' || a === 'aircraft') return kind.startsWith('landing') && $('landing-aircraft').value ? 'landing-aircraft' : 'aircraft';
   if (a === 'conditions') {
     if (b === 'atmosphere') return c === 'temperature_F' ? 'c-temperature_F' : 'c-atmosphere';
     return $(`c-${b}`) ? `c-${b}` : null;
@@ -31,79 +34,102 @@ const KIND_NAMES = {
   takeoff: 'Takeoff', landing: 'Landing', matrix: 'Weight sweep', charts: 'Charts', 'charts-csv': 'CSV download',
   'takeoff-weight-limit': 'Takeoff weight limit', 'landing-weight-limit': 'Landing weight limit',
   'takeoff-sensitivities': 'Takeoff sensitivities', 'landing-sensitivities': 'Landing sensitivities',
-  'aircraft-upload': 'Aircraft upload', deck: 'Deck', aircraft: 'Aircraft list', input: 'Input',
+  'aircraft-upload': 'Aircraft upload', deck: 'Deck', aircraft: 'Aircraft list', input: 'Input', scenario: 'Link',
 };
 
-// An input's label as the form shows it, with its unit: "Runway length available (ft)".
+// An input's name as the form shows it, with its unit: "Runway length available (ft)".
 export function fieldName(inputId) {
   const label = document.querySelector(`label[for="${inputId}"]`);
-  if (!label) return inputId;
-  const unit = label.querySelector('.sr-only')?.textContent || '';
-  return `${label.firstChild?.textContent?.trim() || inputId}${unit}`;
+  return label?.dataset.fieldName || label?.textContent.trim() || inputId;
+}
+
+// The server's rule text in words: "> 0 and at most 5000000" -> "more than 0 and at most 5000000".
+const inWords = (text) => text.replace(/>=\s?/g, 'at least ').replace(/<=\s?/g, 'at most ').replace(/>\s?/g, 'more than ').replace(/<\s?/g, 'less than ');
+
+// What went wrong, for the person at the page: [short head, a sentence].
+function explain(kind, problem, inputId) {
+  const type = (problem.type || '').replace('urn:milstol:problem:', '');
+  const field = inputId ? fieldName(inputId) : '';
+  const own = problem.pointer && problem.detail?.startsWith(`${problem.pointer}: `) ? problem.detail.slice(problem.pointer.length + 2) : problem.detail || '';
+  if (problem.local) return [`check ${field}`, `${field} ${problem.detail}.`];
+  if (kind === 'aircraft-upload') {
+    if (type === 'malformed-json') return ['the file is not JSON', `The aircraft definition file is not valid JSON (${problem.detail}). Upload a definition in the form of docs/examples/sample-aircraft.json.`];
+    if (problem.pointer) return ['the definition breaks a rule', `In the aircraft definition file, ${problem.pointer.slice(1).replaceAll('/', ' → ')} ${inWords(own)}.`];
+    return [problem.title || 'refused', `The aircraft definition file was refused: ${problem.detail || problem.title}.`];
+  }
+  if (kind === 'deck') return ['the deck could not be read', `The deck file could not be read: ${problem.detail || problem.title}.`];
+  if (type === 'unknown-aircraft') return ['aircraft not stored', 'The chosen aircraft is not stored on this server (it restarted, or its store dropped it): upload its definition or deck again, or choose another aircraft.'];
+  if (!problem.status) return ['no answer', `The server could not be reached (${problem.detail || 'no answer'}): check the connection and run again.`];
+  if (problem.status === 503 || problem.status === 408 || type === 'overloaded' || type === 'request-timeout')
+    return ['the server is busy', 'The server is busy or the request took too long: run again in a moment.'];
+  if (field && type === 'invalid-field') {
+    const rule = RULES[inputId];
+    const range = rule && rangeText(rule);
+    return [`check ${field}`, range && /must be/.test(own) ? `${field} must be ${range}.` : `${field} ${inWords(own)}.`];
+  }
+  if (field) return [`check ${field}`, `${field}: ${inWords(own)}.`];
+  return [problem.title || 'the request failed', `${problem.title || 'The request failed'}${own ? `: ${inWords(own)}` : ''}.`];
 }
 
 export function clearProblems() {
   $('problems').replaceChildren();
-  for (const e of document.querySelectorAll('.invalid')) {
-    e.classList.remove('invalid');
-    e.removeAttribute('aria-invalid');
-  }
-  for (const e of document.querySelectorAll('.field-error')) e.textContent = '';
+  for (const e of document.querySelectorAll('.invalid')) markInput(e.id, '');
 }
 
-function openSection(input) {
-  const details = input.closest('details');
-  if (details) details.open = true;
+function namesOf(kinds) {
+  return kinds.split(' ').map((k, i) => (i ? (KIND_NAMES[k] || k).toLowerCase() : KIND_NAMES[k] || k)).join(' and ');
 }
 
-// Shows a problem+json body (or a local complaint) verbatim, and marks the input it names.
+// Shows a problem+json body (or a local complaint, with `local` and `inputId`) and marks the input it names.
 export function showProblem(kind, problem) {
+  const inputId = problem.inputId || inputForPointer(kind, problem.pointer);
+  const input = inputId && $(inputId) ? $(inputId) : null;
+  const [head, words] = explain(kind, problem, input ? inputId : null);
   const signature = JSON.stringify([problem.status, problem.title, problem.detail, problem.pointer, problem.line]);
   const same = [...$('problems').children].find((b) => b.dataset.signature === signature);
   if (same) {
     // The same complaint about the same input from another request: say so once.
     same.dataset.kinds += ` ${kind}`;
-    const names = same.dataset.kinds.split(' ').map((k, i) => (i ? (KIND_NAMES[k] || k).toLowerCase() : KIND_NAMES[k] || k));
-    same.querySelector('.problem-head').textContent = `${names.join(' and ')}: ${problem.status ? problem.status + ' ' : ''}${problem.title || 'request failed'}`;
+    same.querySelector('.problem-head').textContent = `${namesOf(same.dataset.kinds)}: ${head}`;
     return;
   }
   const box = document.createElement('div');
-  box.dataset.signature = signature;
-  box.dataset.kinds = kind;
+  Object.assign(box.dataset, { signature, kinds: kind, kind, testid: 'problem' });
   box.className = 'problem';
   box.setAttribute('role', 'alert');
-  box.dataset.testid = 'problem';
-  box.dataset.kind = kind;
-  const head = document.createElement('div');
-  head.className = 'problem-head';
-  const status = problem.status ? `${problem.status} ` : '';
-  head.textContent = `${KIND_NAMES[kind] || kind}: ${status}${problem.title || 'request failed'}`;
+  const top = document.createElement('div');
+  top.className = 'problem-head';
+  top.textContent = `${KIND_NAMES[kind] || kind}: ${head}`;
+  const text = document.createElement('p');
+  text.className = 'problem-words';
+  text.dataset.testid = 'problem-words';
+  text.textContent = words;
+  box.append(top, text);
+  if (!problem.local) box.append(technical(problem));
+  $('problems').append(box);
+  if ($('problems').children.length === 1) $('problems').scrollIntoView({ block: 'nearest' }); // wherever the page was scrolled to
+  if (input) {
+    markInput(inputId, words);
+    input.dataset.problemPointer = problem.pointer || '';
+    const details = input.closest('details');
+    if (details) details.open = true;
+  }
+}
+
+// The server's answer as it came, folded away: for a bug report, not for reading.
+function technical(problem) {
+  const more = document.createElement('details');
+  more.className = 'problem-tech';
+  const summary = document.createElement('summary');
+  summary.textContent = 'Technical details';
   const detail = document.createElement('code');
   detail.className = 'problem-detail';
   detail.dataset.testid = 'problem-detail';
   detail.textContent = problem.detail || '';
-  box.append(head, detail);
-  const inputId = problem.inputId || inputForPointer(kind, problem.pointer);
-  const input = inputId && $(inputId);
-  const extra = [];
-  if (input) extra.push(`field: ${fieldName(inputId)}`);
-  if (problem.pointer) extra.push(`pointer ${problem.pointer}`);
-  if (problem.line) extra.push(`deck line ${problem.line}`);
-  if (problem.type) extra.push(problem.type);
-  if (extra.length) {
-    const meta = document.createElement('div');
-    meta.className = 'problem-meta';
-    meta.textContent = extra.join(' · ');
-    box.append(meta);
-  }
-  $('problems').append(box);
-  if (input) {
-    input.classList.add('invalid');
-    input.setAttribute('aria-invalid', 'true');
-    input.dataset.problemPointer = problem.pointer || '';
-    const msg = $(`${inputId}-error`) || input.closest('.field, .upload')?.querySelector('.field-error');
-    if (msg) msg.textContent = problem.detail || problem.title || '';
-    openSection(input);
-    if (document.querySelectorAll('.invalid').length === 1) input.scrollIntoView({ block: 'nearest' });
-  }
+  const meta = document.createElement('div');
+  meta.className = 'problem-meta';
+  meta.textContent = [problem.status && `HTTP ${problem.status}`, problem.title, problem.pointer && `pointer ${problem.pointer}`,
+    problem.line && `deck line ${problem.line}`, problem.type].filter(Boolean).join(' · ');
+  more.append(summary, detail, meta);
+  return more;
 }

@@ -47,38 +47,86 @@ function renderWarnings(id, warnings) {
   }
 }
 
+const TAKEOFF_FIGURES = ['v1-kt', 'vr-kt', 'vlof-kt', 'vstall-kt', 'balanced-field-ft', 'balance-iterations', 'continued-distance-ft',
+  'continued-time-s', 'aborted-distance-ft', 'aborted-time-s', 'seg-v1-ft', 'seg-v1-s', 'seg-vr-ft', 'seg-vr-s', 'seg-rot-ft',
+  'seg-rot-s', 'seg-stop-ft', 'seg-stop-s'];
+const LANDING_FIGURES = ['approach-speed-kt', 'landing-stall-kt', 'glide-slope-deg', 'landing-total-ft', 'landing-total-s', 'landing-air-ft',
+  'landing-air-s', 'landing-ground-ft', 'landing-ground-s', 'nosedown-ft', 'nosedown-s', 'braking-ft', 'braking-s'];
+
+// Why a run has no valid figures, in words, by the status it ended with.
+export const WHY = {
+  not_run: 'there is no answer: see the problem above.',
+  not_balanced: 'The program could not balance the continued and aborted takeoffs in 20 iterations, so there is no V1 and no balanced field length.',
+  liftoff_attitude_negative: 'The aircraft would lift off with its nose below the horizon: there is no valid liftoff at these conditions.',
+  liftoff_speed_not_found: 'No liftoff speed meets the ground rules (liftoff speed ratio, VMCA, the alpha limit) at these conditions.',
+  nosewheel_first: 'The aircraft would touch down nosewheel first (pitch attitude below zero): there is no valid landing at these conditions.',
+  gamma_not_negative: 'No descending approach meets the rules (glide slope and maximum sink rate) at these conditions.',
+  approach_speed_not_found: 'No approach speed meets the alpha and attitude limits at these conditions.',
+  trim_failed: 'The aircraft cannot be trimmed at these conditions.',
+  integration_limit: 'The run reached the program\'s integration limit before it ended: the aircraft is too heavy, or has too little thrust, for these conditions.',
+  deadline_exceeded: 'The server\'s compute deadline stopped the run before it finished.',
+};
+
+function showWhy(phase, status) {
+  const e = $(`${phase}-why`);
+  const failed = status && !STATUS_OK.has(status);
+  e.textContent = failed ? `No valid ${phase}: ${WHY[status] || `the run ended "${status.replaceAll('_', ' ')}"`} None of its figures is shown.` : '';
+  $(`${phase}-card`).dataset.failed = String(Boolean(failed));
+}
+
 export function clearTakeoff() {
-  for (const id of ['v1-kt', 'vr-kt', 'vlof-kt', 'vstall-kt', 'balanced-field-ft', 'balance-iterations', 'continued-distance-ft',
-    'continued-time-s', 'aborted-distance-ft', 'aborted-time-s', 'seg-v1-ft', 'seg-v1-s', 'seg-vr-ft', 'seg-vr-s', 'seg-rot-ft',
-    'seg-rot-s', 'seg-stop-ft', 'seg-stop-s']) setText(id, '—');
+  for (const id of TAKEOFF_FIGURES) setText(id, '—');
   setText('takeoff-facts', '');
+  showWhy('takeoff', '');
+  showClimb(null);
   $('takeoff-warnings').replaceChildren();
 }
 
 export function clearLanding() {
-  for (const id of ['approach-speed-kt', 'landing-stall-kt', 'glide-slope-deg', 'landing-total-ft', 'landing-total-s', 'landing-air-ft',
-    'landing-air-s', 'landing-ground-ft', 'landing-ground-s', 'nosedown-ft', 'nosedown-s', 'braking-ft', 'braking-s']) setText(id, '—');
+  for (const id of LANDING_FIGURES) setText(id, '—');
   setText('landing-facts', '');
+  showWhy('landing', '');
   $('landing-warnings').replaceChildren();
 }
 
-// A run that ended without an answer reports zeros: show those as dashes.
+// A run that ended without an answer shows no figure at all: only dashes, and why in words.
 function figures(status) {
   if (STATUS_OK.has(status)) return { kt, ft, sec, deg };
-  const dash = (f) => (v) => (v === 0 ? '—' : f(v));
-  return { kt: dash(kt), ft: dash(ft), sec: dash(sec), deg: dash(deg) };
+  const dash = () => '—';
+  return { kt: dash, ft: dash, sec: dash, deg: dash };
+}
+
+// The engine-out climb at liftoff, loud when it is not a climb.
+function showClimb(liftoff, status) {
+  const box = $('takeoff-climb');
+  const rate = liftoff?.climb_rate_available_fpm;
+  const shown = STATUS_OK.has(status) && Number.isFinite(rate);
+  box.hidden = !shown;
+  box.dataset.state = !shown ? '' : rate < 0 ? 'negative' : 'positive';
+  if (!shown) return box.replaceChildren();
+  const head = document.createElement('strong');
+  const text = document.createElement('span');
+  if (rate < 0) {
+    head.textContent = `No engine-out climb at liftoff: ${fmt(rate, 0)} ft/min.`;
+    text.textContent = ` With an engine failed the aircraft would descend at ${fmt(-rate, 0)} ft/min after liftoff, although the takeoff balances.`;
+  } else {
+    head.textContent = `Engine-out climb at liftoff: ${fmt(rate, 0)} ft/min.`;
+  }
+  box.replaceChildren(head, text);
 }
 
 export function renderTakeoff(resp) {
   const r = resp.result;
   const { kt, ft, sec, deg } = figures(r.status);
   setStatus('takeoff-status', r.status);
+  showWhy('takeoff', r.status);
+  showClimb(r.liftoff, r.status);
   setText('v1-kt', kt(r.v1_kt));
   setText('vr-kt', kt(r.vr_kt));
   setText('vlof-kt', kt(r.vlof_kt));
   setText('vstall-kt', kt(r.vstall_kt));
   setText('balanced-field-ft', ft(r.balanced_field_length_ft));
-  setText('balance-iterations', String(r.balance_iterations));
+  setText('balance-iterations', STATUS_OK.has(r.status) ? String(r.balance_iterations) : '—');
   setText('continued-distance-ft', ft(r.continued_distance_ft));
   setText('continued-time-s', sec(r.continued_time_s));
   setText('aborted-distance-ft', ft(r.aborted_distance_ft));
@@ -93,11 +141,10 @@ export function renderTakeoff(resp) {
   setText('seg-stop-ft', ft(s.stop_from_v1_ft));
   setText('seg-stop-s', sec(s.stop_from_v1_s));
   const lo = r.liftoff || {};
-  if (!r.vlof_kt) setText('takeoff-facts', '');
+  if (!STATUS_OK.has(r.status)) setText('takeoff-facts', '');
   else setText('takeoff-facts',
     `Liftoff at ${fmt(lo.speed_factor, 2)} × ${lo.speed_reference === 'vstall' ? 'Vstall' : 'VMCA'}, alpha ${deg(lo.alpha_deg)} deg, ` +
-    `CL ${fmt(lo.cl, 3)}; engine-out climb rate available ${fmt(lo.climb_rate_available_fpm, 0)} ft/min. ` +
-    `VMCG ${kt(r.vmcg_kt)} kt, VMCA ${kt(r.vmca_kt)} kt.`);
+    `CL ${fmt(lo.cl, 3)}. VMCG ${kt(r.vmcg_kt)} kt, VMCA ${kt(r.vmca_kt)} kt.`);
   renderWarnings('takeoff-warnings', r.warnings || []);
 }
 
@@ -105,6 +152,7 @@ export function renderLanding(resp) {
   const r = resp.result;
   const { kt, ft, sec, deg } = figures(r.status);
   setStatus('landing-status', r.status);
+  showWhy('landing', r.status);
   setText('approach-speed-kt', kt(r.approach_speed_kt));
   setText('landing-stall-kt', kt(r.stall_speed_kt));
   setText('glide-slope-deg', deg(r.glide_slope_deg));
@@ -121,7 +169,7 @@ export function renderLanding(resp) {
   setText('braking-s', sec(s.braking_time_s));
   setText('obstacle-note', `over a ${fmt(resp.rules?.obstacle_height_ft ?? 50, 0)} ft obstacle`);
   const td = r.touchdown || {};
-  if (!r.approach_speed_kt) setText('landing-facts', '');
+  if (!STATUS_OK.has(r.status)) setText('landing-facts', '');
   else setText('landing-facts',
     `Approach at ${fmt(r.approach_speed_factor, 3)} × Vstall. Touchdown alpha ${deg(td.alpha_deg)} deg, attitude ${deg(td.theta_deg)} deg, ` +
     `sink rate ${fmt(td.sink_rate_fpm, 0)} ft/min, throttle ${fmt(td.throttle, 3)}; engine-out climb rate available ` +

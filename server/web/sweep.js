@@ -6,7 +6,7 @@ import { ApiProblem, send, api } from './http.js';
 import { showProblem } from './problems.js';
 import { PHASES } from './phases.js';
 import { STATUS_OK } from './results.js';
-import { resetPlot, C } from './histories.js';
+import { resetPlot, availableLine, C } from './histories.js';
 import { accuracyText } from './analyses.js';
 
 const ALT_COLORS = ['#1d5fb4', '#d4691c', '#2e7d4f', '#7b4fb3', '#b3261e', '#0f8a8a', '#8a6d0f', '#555'];
@@ -28,22 +28,38 @@ export function progress(done, total, text) {
   box.dataset.total = String(total);
 }
 
-// A /v1/charts request for some altitudes of the sweep; the weight limits when a distance available is given.
-function chartsRequest(base, sweep, altitudes) {
+// A /v1/charts request for some altitudes of the sweep, of the phases given
+// (both, or one when the landing flies another aircraft); the weight limits
+// when a distance available is given.
+function chartsRequest(base, sweep, altitudes, phases = ['takeoff', 'landing']) {
   const body = {
-    aircraft_id: base.aircraft_id,
+    aircraft_id: phases.includes('takeoff') ? base.aircraft_id : base.landing_aircraft_id,
     weights_lb: sweep.weights,
     runway_altitudes_ft: altitudes,
     atmospheres: sweep.atmospheres,
-    takeoff_rules: base.takeoff_rules,
-    landing_rules: base.landing_rules,
+    ...Object.fromEntries(phases.map((p) => [PHASES[p].rulesKey, base[PHASES[p].rulesKey]])),
     accuracy: base.accuracy,
   };
   if (base.conditions.headwind_kt !== undefined) body.headwind_kt = base.conditions.headwind_kt;
   const limits = base.limits;
-  for (const phase of limits.asked) body[PHASES[phase].available] = limits[PHASES[phase].available];
-  if (limits.asked.length) Object.assign(body, { min_weight_lb: limits.min_weight_lb, max_weight_lb: limits.max_weight_lb });
+  const asked = limits.asked.filter((p) => phases.includes(p));
+  for (const phase of asked) body[PHASES[phase].available] = limits[PHASES[phase].available];
+  if (asked.length) Object.assign(body, { min_weight_lb: limits.min_weight_lb, max_weight_lb: limits.max_weight_lb });
   return body;
+}
+
+// One altitude's curves. A landing on another aircraft than the takeoff is
+// asked apart, and its landing figures joined to the takeoff's points.
+async function altitudeCurves(base, sweep, altitude, signal) {
+  const ask = (phases) => api('POST', '/v1/charts', chartsRequest(base, sweep, [altitude], phases), 'application/json', signal);
+  if (base.landing_aircraft_id === base.aircraft_id) return ask(undefined);
+  const [takeoff, landing] = await Promise.all([ask(['takeoff']), ask(['landing'])]);
+  const curves = takeoff.curves.map((c, j) => ({
+    ...c,
+    points: c.points.map((p, k) => ({ ...p, landing: landing.curves[j].points[k].landing })),
+    landing_weight_limit: landing.curves[j].landing_weight_limit,
+  }));
+  return { ...takeoff, curves };
 }
 
 let lastCharts = null; // the whole sweep's /v1/charts request, for the CSV downloads
@@ -69,14 +85,16 @@ export async function runSweep(base, sweep, signal) {
   }
   let answer;
   for (let i = 0; i < total; i++) {
-    answer = await api('POST', '/v1/charts', chartsRequest(base, sweep, [sweep.altitudes[i]]), 'application/json', signal);
+    answer = await altitudeCurves(base, sweep, sweep.altitudes[i], signal);
     answer.curves.forEach((c, j) => curves.push({ ...c, altIndex: i, atmIndex: j }));
     progress(i + 1, total, `${i + 1} of ${total} altitudes`);
-    drawWeightChart(curves, sweep, base.conditions.weight_lb, answer.accuracy);
+    drawWeightChart(curves, sweep, base, answer.accuracy);
     if (limits) drawAltitudeChart(curves, sweep, base, answer.accuracy);
   }
-  lastCharts = chartsRequest(base, sweep, sweep.altitudes);
-  enableCsv(true, limits);
+  // The CSV is of one aircraft: a case that lands another one has none.
+  const oneAircraft = base.landing_aircraft_id === base.aircraft_id;
+  lastCharts = oneAircraft ? chartsRequest(base, sweep, sweep.altitudes) : null;
+  enableCsv(oneAircraft, oneAircraft && limits);
   $('weight-chart').dataset.state = 'done';
   if (limits) $('altitude-chart').dataset.state = 'done';
 }
@@ -90,12 +108,18 @@ function chartLegend(curves, sweep) {
 }
 
 function drawChart(figId, spec) {
-  const plot = $(figId).querySelector('.plot');
-  plot.classList.remove('empty');
-  plot.replaceChildren(lineChart({ width: 820, ...spec }));
+  lineChart($(figId).querySelector('.plot'), spec);
 }
 
-function drawWeightChart(curves, sweep, weight, accuracy) {
+// What the sweep holds besides the weights: the atmospheres, named, and the wind.
+function sweepNote(sweep, base) {
+  const wind = base.conditions.headwind_kt ? `, headwind ${fmt(base.conditions.headwind_kt, 0)} kt` : '';
+  return `${sweep.atmospheres.map(atmName).join(', ')}${wind}`;
+}
+
+function drawWeightChart(curves, sweep, base, accuracy) {
+  const weight = base.conditions.weight_lb;
+  const L = base.limits;
   const several = sweep.atmospheres.length > 1;
   const skipped = [];
   const series = (phase, key) =>
@@ -112,13 +136,16 @@ function drawWeightChart(curves, sweep, weight, accuracy) {
   const lo = Math.min(...sweep.weights), hi = Math.max(...sweep.weights);
   const events = Number.isFinite(weight) && weight >= lo && weight <= hi ? [{ x: weight, label: `This case ${lb(weight)} lb`, color: C.ink }] : [];
   drawChart('weight-chart', {
-    title: 'Balanced field length and landing distance against weight',
+    title: 'Field lengths against weight',
+    note: sweepNote(sweep, base),
     x: { label: 'Gross weight (lb)', format: lb },
     legend: chartLegend(curves, sweep),
     events,
     panels: [
-      { height: 190, y: { label: 'Balanced field (ft)', short: 'ft' }, series: series('takeoff', 'balanced_field_length_ft') },
-      { height: 190, y: { label: 'Landing total (ft)', short: 'ft' }, series: series('landing', 'total_distance_ft') },
+      { height: 190, y: { label: 'Balanced field (ft)', unit: 'ft' }, series: series('takeoff', 'balanced_field_length_ft'),
+        lines: L.asked.includes('takeoff') ? availableLine(L.runway_length_available_ft, 'Runway available') : [] },
+      { height: 190, y: { label: 'Landing total (ft)', unit: 'ft' }, series: series('landing', 'total_distance_ft'),
+        lines: L.asked.includes('landing') ? availableLine(L.landing_distance_available_ft, 'Landing distance available') : [] },
     ],
   });
   setText('sweep-note', (skipped.length
@@ -151,15 +178,18 @@ function drawAltitudeChart(curves, sweep, base, accuracy) {
         if (w.status === 'deadline_exceeded') notes.late[1].push(where);
       }
       pts.sort((p, q) => p[0] - q[0]);
-      return { label: `${P.title}, ${atmName(a)}`, color: pick(ALT_COLORS, j), points: pts, markers: true };
+      return { label: atmName(a), color: pick(ALT_COLORS, j), points: pts, markers: true, decimals: 0 };
     });
-    return { height: 190, y: { label: `${P.title} weight limit (lb)`, short: 'lb' }, series };
+    const own = base.conditions.weight_lb;
+    const lines = Number.isFinite(own) ? [{ y: own, label: `This case ${lb(own)} lb`, color: C.ink }] : [];
+    return { height: 190, y: { label: `${P.title} weight limit (lb)`, unit: 'lb' }, series, lines };
   });
   const h = base.conditions.runway_altitude_ft ?? 0;
   const alts = curves.map((c) => c.runway_altitude_ft);
   const events = h >= Math.min(...alts) && h <= Math.max(...alts) ? [{ x: h, label: `This case ${fmt(h, 0)} ft`, color: C.ink }] : [];
   drawChart('altitude-chart', {
     title: 'Field-limited weight against runway altitude',
+    note: sweepNote(sweep, base),
     x: { label: 'Runway altitude (ft)', format: (v) => fmt(v, 0) },
     legend: sweep.atmospheres.map((a, j) => ({ label: atmName(a), color: pick(ALT_COLORS, j), marker: true })),
     events,

@@ -1,0 +1,31 @@
+// The request bodies of a case, and solving a case's summary on its own (the case pinned for comparison).
+import { api } from './http.js';
+import { PHASES, PHASE_LIST } from './phases.js';
+
+// Only the history the charts draw: a step at least this long after the last one kept (the chart is some 800 px
+// over 30 to 40 s, so a quarter second is a few pixels); each segment's ends come exactly from the summary.
+export const HISTORY = { history: 'all', history_interval_s: 0.25 };
+
+export function phaseRequest(base, phase, extra = {}) {
+  const aircraft_id = phase === 'landing' ? base.landing_aircraft_id : base.aircraft_id;
+  return { aircraft_id, conditions: base.conditions, rules: base[PHASES[phase].rulesKey], ...extra, accuracy: base.accuracy };
+}
+
+export function weightLimitRequest(base, phase) {
+  const P = PHASES[phase];
+  const L = base.limits;
+  const { weight_lb, ...conditions } = base.conditions; // the weight is what it finds
+  const body = { ...phaseRequest(base, phase), conditions, [P.available]: L[P.available], min_weight_lb: L.min_weight_lb, max_weight_lb: L.max_weight_lb };
+  if (phase === 'takeoff' && L.min_climb_rate_fpm !== undefined) body.min_climb_rate_fpm = L.min_climb_rate_fpm;
+  return body;
+}
+
+// The takeoff, landing and weight limits of a case, for its summary (no histories, no sweep).
+export async function solveSummary(base, signal) {
+  const ask = (path, body) => api('POST', path, body, 'application/json', signal);
+  const [takeoff, landing, ...limits] = await Promise.all([
+    ...PHASE_LIST.map((p) => ask(`/v1/${p}`, phaseRequest(base, p))),
+    ...base.limits.asked.map((p) => ask(`/v1/${p}/weight-limit`, weightLimitRequest(base, p))),
+  ]);
+  return { base, takeoff, landing, limits: Object.fromEntries(base.limits.asked.map((p, i) => [p, limits[i]])) };
+}
