@@ -4,8 +4,22 @@
 #include <string_view>
 #include <vector>
 
+#include "milstol/input_fields.hpp"
+
 namespace milstol::deck {
 namespace {
+
+// Every listed field of `out` whose 1973 listing name the group holds, from
+// the deck (milstol/input_fields.hpp: the same lists the JSON reads); a
+// variable the deck never set keeps its value.
+template <class Struct>
+void read_listed(const VariableStore& s, const GroupSpec& g, Struct& out,
+                 std::span<const input::NumberField<Struct>> fields) {
+  for (const input::NumberField<Struct>& f : fields) {
+    if (!*f.listing) continue;
+    input::assign(out, f.member, s.real(g, f.listing, input::value_of(out, f.member).value_or(0.0)));
+  }
+}
 
 AeroTableData aero_tables_from(const VariableStore& s) {
   const GroupSpec& g = aero_group;
@@ -27,10 +41,8 @@ PropulsionData propulsion_from(const VariableStore& s) {
     return s.given(g, name) ? s.first(g, name, n) : std::vector<double>{};
   };
   constexpr ReverseMode modes[] = {ReverseMode::none, ReverseMode::all_engines, ReverseMode::engine_out_symmetric};
-  PropulsionData p;  // ENGNO, SCALE and NENG as loaded
-  p.engine_count = s.real(g, "ENGNO", p.engine_count);
-  p.scale = s.real(g, "SCALE", p.scale);
-  p.thrust_incidence_deg = s.real(g, "THID");
+  PropulsionData p;  // ENGNO, SCALE, THID and NENG as loaded
+  read_listed(s, g, p, input::propulsion_fields());
   if (s.given(g, "NENG")) p.reverse_mode = modes[s.integer(g, "NENG")];  // 0..2, checked when read
   p.airspeed_kt = s.first(g, "VKS", n);
   p.max_gross_thrust_lb = s.first(g, "THST", n);
@@ -43,7 +55,9 @@ PropulsionData propulsion_from(const VariableStore& s) {
 }
 
 AlphaLimits alpha_limits_from(const VariableStore& s) {
-  return {s.real(aero_group, "ACLMD"), s.real(aero_group, "ALPMX"), s.real(aero_group, "GALMX")};
+  AlphaLimits l;
+  read_listed(s, aero_group, l, input::alpha_limit_fields());
+  return l;
 }
 
 }  // namespace
@@ -58,39 +72,14 @@ AtmosphereSpec atmosphere_from(const VariableStore& s) {
 }
 
 TakeoffRules takeoff_rules_from(const VariableStore& s) {
-  const GroupSpec& g = takeoff_group;
   TakeoffRules r;  // the DATA statements
-  r.flap_deg = s.real(g, "DFLP", r.flap_deg);
-  r.liftoff_speed_ratio = s.real(g, "VSC", r.liftoff_speed_ratio);
-  r.liftoff_load_factor_increment = s.real(g, "DGLO", r.liftoff_load_factor_increment);
-  r.rolling_friction = s.real(g, "RCOEF", r.rolling_friction);
-  r.braking_friction = s.real(g, "BCOEF", r.braking_friction);
-  r.vmcg_kt = s.real(g, "VMCGK", r.vmcg_kt);
-  r.vmca_kt = s.real(g, "VMCAK", r.vmca_kt);
-  r.rotation_rate_dps = s.real(g, "ROTATN", r.rotation_rate_dps);
-  r.reaction_time_s = s.real(g, "TIMR", r.reaction_time_s);
-  r.braking_delay_s = s.real(g, "TIMB", r.braking_delay_s);
+  read_listed(s, takeoff_group, r, input::takeoff_rule_fields());
   return r;
 }
 
 LandingRules landing_rules_from(const VariableStore& s) {
-  const GroupSpec& g = landing_group;
   LandingRules r;  // the DATA statements
-  r.flap_deg = s.real(g, "DFLP", r.flap_deg);
-  r.obstacle_height_ft = s.real(g, "HFOB", r.obstacle_height_ft);
-  r.rotation_rate_dps = s.real(g, "ROTATN", r.rotation_rate_dps);
-  r.brake_delay_s = s.real(g, "TBRK", r.brake_delay_s);
-  r.dumper_delay_s = s.real(g, "TSP", r.dumper_delay_s);
-  r.reverse_delay_s = s.real(g, "TREV", r.reverse_delay_s);
-  r.approach_speed_ratio = s.real(g, "APR", r.approach_speed_ratio);
-  r.obstacle_load_factor_increment = s.real(g, "DGTH", r.obstacle_load_factor_increment);
-  r.touchdown_load_factor_increment = s.real(g, "DGTD", r.touchdown_load_factor_increment);
-  r.rolling_friction = s.real(g, "RCOEF", r.rolling_friction);
-  r.braking_friction = s.real(g, "BCOEF", r.braking_friction);
-  r.glide_slope_deg = s.real(g, "GAMMA", r.glide_slope_deg);
-  r.max_sink_rate_fps = s.real(g, "RS", r.max_sink_rate_fps);
-  r.vmcg_kt = s.real(g, "VMCGK", r.vmcg_kt);
-  r.vmca_kt = s.real(g, "VMCAK", r.vmca_kt);
+  read_listed(s, landing_group, r, input::landing_rule_fields());
   return r;
 }
 
@@ -99,11 +88,7 @@ AircraftDefinition aircraft_from(const VariableStore& s, const std::string& name
   AircraftDefinition a;
   a.name = name;
   a.configuration = static_cast<Configuration>(s.integer(g, "JFIG"));
-  a.wing_area_ft2 = s.real(g, "S");
-  a.wing_span_ft = s.real(g, "BW");
-  a.quarter_chord_height_ft = s.real(g, "C4HT");
-  a.wing_incidence_deg = s.real(g, "WINCD");
-  a.flat_plate_drag_area_ft2 = s.real(g, "FBP");
+  read_listed(s, g, a, input::aircraft_fields());
   a.lift_dumpers = {s.real(g, "DCLSP"), s.real(g, "DCDSP")};
   a.engine_out_controls = {s.real(g, "EODCL"), s.real(g, "EODCD")};
   a.takeoff_limits = a.landing_limits = alpha_limits_from(s);
