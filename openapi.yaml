@@ -2303,8 +2303,10 @@ components:
                 steps:
                   headwind_kt: 2.0
                   runway_altitude_ft: 500.0
+                  runway_slope_percent: 0.5
                   temperature_F: 5.0
                   weight_lb: 1000.0
+                  wind_speed_kt: 2.0
     LandingSensitivitiesOk:
       description: The derivatives of the total landing distance, with the inputs echoed (defaults filled in).
       headers:
@@ -2366,8 +2368,10 @@ components:
                 steps:
                   headwind_kt: 2.0
                   runway_altitude_ft: 500.0
+                  runway_slope_percent: 0.5
                   temperature_F: 5.0
                   weight_lb: 1000.0
+                  wind_speed_kt: 2.0
     ChartsOk:
       description: The curves, as JSON or (`?format=csv`, `Accept:` `text/csv`) as CSV.
       headers:
@@ -4231,6 +4235,16 @@ components:
           description: The headwind step (kt). Default 2.
           exclusiveMinimum: 0
           default: 2
+        runway_slope_percent:
+          type: [number, 'null']
+          description: The runway slope step (%), used with a `runway`. Default 0.5.
+          exclusiveMinimum: 0
+          default: 0.5
+        wind_speed_kt:
+          type: [number, 'null']
+          description: The reported wind's speed step (kt), its direction held, used with a `wind`. Default 2.
+          exclusiveMinimum: 0
+          default: 2
 
     # ------------------------------------------------------------- requests
     # A request body is composed (allOf) of where its aircraft comes from,
@@ -5568,7 +5582,7 @@ components:
       description: The steps used, every field present.
       allOf:
         - $ref: '#/components/schemas/SensitivitySteps'
-        - required: [weight_lb, runway_altitude_ft, temperature_F, headwind_kt]
+        - required: [weight_lb, runway_altitude_ft, temperature_F, headwind_kt, runway_slope_percent, wind_speed_kt]
     SensitivityFigure:
       type: object
       description: How a sensitivity was differenced and whether it holds, beside its slope and step.
@@ -5582,8 +5596,10 @@ components:
             bottom of the valid range (looking down, with a negative step, at its top);
             first order, (f(x+h) - f(x)) / h, when a discrete change lies between x-h
             and x. `backward`: first order, (f(x) - f(x-h)) / h, when a discrete change
-            lies between x and x+h.
-          enum: [central, forward, backward]
+            lies between x and x+h. `comparison` (the surface only): not a derivative,
+            the difference between the run on the reported surface and on the same
+            runway dry.
+          enum: [central, forward, backward, comparison]
         valid:
           type: boolean
           description: Every run the difference needed gave a solution, and at most one side of a central difference spans a discrete change.
@@ -5648,11 +5664,54 @@ components:
           type: number
           description: The step (kt); negative when the one-sided difference looks down.
       unevaluatedProperties: false
+    SlopeSensitivity:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/SensitivityFigure'
+      required: [ft_per_percent, step_percent]
+      properties:
+        ft_per_percent:
+          type: [number, 'null']
+          description: The distance's change per percent of runway slope, uphill positive (ft); null when not valid.
+        step_percent:
+          type: number
+          description: The step (%); negative when the one-sided difference looks down.
+      unevaluatedProperties: false
+    WindSpeedSensitivity:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/SensitivityFigure'
+      required: [ft_per_kt, step_kt]
+      properties:
+        ft_per_kt:
+          type: [number, 'null']
+          description: The distance's change per knot of the reported wind's speed, its direction held (ft); null when not valid.
+        step_kt:
+          type: number
+          description: The step (kt); negative when the one-sided difference looks down.
+      unevaluatedProperties: false
+    SurfaceSensitivity:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/SensitivityFigure'
+      required: [ft_against_dry]
+      properties:
+        ft_against_dry:
+          type: [number, 'null']
+          description: The distance on the reported surface minus on the same runway dry (ft); null when either run had no solution.
+      unevaluatedProperties: false
     Sensitivities:
       type: object
       additionalProperties: false
-      required: [weight, runway_altitude, temperature, headwind]
+      description: The 1973 four, `headwind` replaced by `wind_speed` with a reported wind; `runway_slope` with a runway, `surface` with its surface report.
+      required: [weight, runway_altitude, temperature]
       properties:
+        runway_slope:
+          $ref: '#/components/schemas/SlopeSensitivity'
+        wind_speed:
+          $ref: '#/components/schemas/WindSpeedSensitivity'
+        surface:
+          $ref: '#/components/schemas/SurfaceSensitivity'
         weight:
           $ref: '#/components/schemas/WeightSensitivity'
         runway_altitude:

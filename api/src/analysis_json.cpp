@@ -51,13 +51,16 @@ json weight_limit_json(const Limit& w, double available_ft, const LimitNames& na
 struct SensitivityNames {
   const char* variable;  // the core's name, also the key
   const char* value;     // the derivative, in its unit
-  const char* step;      // the step, in the variable's unit
+  const char* step;      // the step, in the variable's unit; none for a comparison
 };
 constexpr SensitivityNames sensitivity_names[] = {
     {"weight", "ft_per_1000_lb", "step_lb"},
     {"runway_altitude", "ft_per_1000_ft", "step_ft"},
     {"temperature", "ft_per_deg_F", "step_deg_F"},
     {"headwind", "ft_per_kt", "step_kt"},
+    {"runway_slope", "ft_per_percent", "step_percent"},
+    {"wind_speed", "ft_per_kt", "step_kt"},
+    {"surface", "ft_against_dry", nullptr},
 };
 
 json takeoff_summary(const TakeoffResult& r) {
@@ -96,13 +99,14 @@ json to_json(const SensitivityReport& s, Phase phase) {
     for (const SensitivityNames& n : sensitivity_names)
       if (x.variable == n.variable) names = &n;
     if (!names) throw std::logic_error("a sensitivity of an unknown variable: " + x.variable);
-    sensitivities[names->variable] = {{names->value, x.valid ? number(x.value) : json(nullptr)},
-                                      {names->step, x.step},
-                                      {"scheme", milstol::to_string(x.scheme)},
-                                      {"valid", x.valid},
-                                      {"spans_jump", x.spans_jump},
-                                      {"jump_ft", number(x.jump_ft)},
-                                      {"note", x.note}};
+    json figure = {{names->value, x.valid ? number(x.value) : json(nullptr)},
+                   {"scheme", milstol::to_string(x.scheme)},
+                   {"valid", x.valid},
+                   {"spans_jump", x.spans_jump},
+                   {"jump_ft", number(x.jump_ft)},
+                   {"note", x.note}};
+    if (names->step) figure[names->step] = x.step;
+    sensitivities[names->variable] = std::move(figure);
   }
   return {{"base",
            {{distance, s.base_valid ? number(s.base_value_ft) : json(nullptr)},

@@ -129,6 +129,8 @@ Response weight_limit_route(ServiceState& state, std::string_view body, const st
 // names (its steps are "steps/altitude_ft" and so on).
 std::string sensitivities_pointer(const std::string& field) {
   if (field == "steps/altitude_ft") return "/steps/runway_altitude_ft";
+  if (field == "steps/slope_percent") return "/steps/runway_slope_percent";
+  if (field == "steps/wind_kt") return "/steps/wind_speed_kt";
   if (field.rfind("steps/", 0) == 0) return "/" + field;
   return query_pointer(field, "", "/conditions");
 }

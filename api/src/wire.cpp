@@ -236,6 +236,8 @@ SensitivitySteps parse_sensitivity_steps(const json& j, const std::string& point
   s.altitude_ft = step("runway_altitude_ft", s.altitude_ft);
   s.temperature_F = step("temperature_F", s.temperature_F);
   s.headwind_kt = step("headwind_kt", s.headwind_kt);
+  s.slope_percent = step("runway_slope_percent", s.slope_percent);
+  s.wind_kt = step("wind_speed_kt", s.wind_kt);
   r.finish();
   return s;
 }
@@ -244,7 +246,9 @@ json to_json(const SensitivitySteps& s) {
   return {{"weight_lb", s.weight_lb},
           {"runway_altitude_ft", s.altitude_ft},
           {"temperature_F", s.temperature_F},
-          {"headwind_kt", s.headwind_kt}};
+          {"headwind_kt", s.headwind_kt},
+          {"runway_slope_percent", s.slope_percent},
+          {"wind_speed_kt", s.wind_kt}};
 }
 
 json to_json(const HistoryOptions& h) {

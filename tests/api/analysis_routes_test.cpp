@@ -102,8 +102,7 @@ TEST(AnalysesWire, ConditionsWithoutWeightAndSteps) {
             "422 invalid-field /conditions/headwind_kt");
 
   const SensitivitySteps defaults = parse_sensitivity_steps(json::object(), "/steps");
-  EXPECT_EQ(to_json(defaults), (json{{"weight_lb", 1000.0}, {"runway_altitude_ft", 500.0}, {"temperature_F", 5.0},
-                                     {"headwind_kt", 2.0}}));
+  EXPECT_EQ(to_json(defaults), (json{{"weight_lb", 1000.0}, {"runway_altitude_ft", 500.0}, {"temperature_F", 5.0}, {"headwind_kt", 2.0}, {"runway_slope_percent", 0.5}, {"wind_speed_kt", 2.0}}));
   EXPECT_EQ(parse_sensitivity_steps(json{{"runway_altitude_ft", 250}}, "/steps").altitude_ft, 250);
   EXPECT_EQ(problem_of([] { parse_sensitivity_steps(json{{"headwind_kt", 0}}, "/steps"); }),
             "422 invalid-field /steps/headwind_kt");
@@ -278,8 +277,7 @@ TEST(Sensitivities, DefaultsEchoedFiguresAndCache) {
   Service s;
   const Response first = s.takeoff_sensitivities(sensitivities_request().dump());
   const json r = json::parse(first.body);
-  EXPECT_EQ(r["steps"], (json{{"weight_lb", 1000.0}, {"runway_altitude_ft", 500.0}, {"temperature_F", 5.0},
-                              {"headwind_kt", 2.0}}));
+  EXPECT_EQ(r["steps"], (json{{"weight_lb", 1000.0}, {"runway_altitude_ft", 500.0}, {"temperature_F", 5.0}, {"headwind_kt", 2.0}, {"runway_slope_percent", 0.5}, {"wind_speed_kt", 2.0}}));
   EXPECT_EQ(r["accuracy"], (json{{"mode", "faithful"}}));
   EXPECT_EQ(r["base"]["status"], "balanced");
   EXPECT_TRUE(r["base"]["valid"].get<bool>());

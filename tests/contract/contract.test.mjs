@@ -562,7 +562,7 @@ describe('analyses', () => {
     assertRequestSchema('/v1/landing/sensitivities', 'post', body, true);
     const r = await main.request('POST', '/v1/landing/sensitivities', { json: body });
     assert.equal(r.status, 200, r.text);
-    assert.deepEqual(r.body.steps, { weight_lb: 2000, runway_altitude_ft: 500, temperature_F: 5, headwind_kt: 1 });
+    assert.deepEqual(r.body.steps, { weight_lb: 2000, runway_altitude_ft: 500, temperature_F: 5, headwind_kt: 1, runway_slope_percent: 0.5, wind_speed_kt: 2 });
     assert.equal(r.body.sensitivities.weight.step_lb, 2000);
     assert.equal(r.body.sensitivities.headwind.step_kt, 1);
   });
@@ -903,6 +903,39 @@ describe('rule sets', () => {
     const w = await main.request('POST', '/v1/landing', { json: wet });
     assert.equal(w.status, 200, w.text);
     assertClose(w.body.result.far25.operating_factor, 1.15 / 0.6, 'wet: 1.15 / 0.6');
+  });
+
+  test('sensitivities on a runway: the slope, the reported wind in place of the headwind, the surface against dry', async () => {
+    const wet = { ...runway, surface: { condition: 'wet' } };
+    const body = { aircraft_id: SAMPLE, conditions: conditions(135000, { runway: wet }), rules: { vmcg_kt: 65, vmca_kt: 85 }, steps: { runway_slope_percent: 0.25 } };
+    assertRequestSchema('/v1/takeoff/sensitivities', 'post', body, true);
+    const r = await main.request('POST', '/v1/takeoff/sensitivities', { json: body });
+    assert.equal(r.status, 200, r.text);
+    const s = r.body.sensitivities;
+    assert.deepEqual(Object.keys(s).sort(), ['runway_altitude', 'runway_slope', 'surface', 'temperature', 'weight', 'wind_speed']);
+    assert.equal(r.body.steps.runway_slope_percent, 0.25);
+    const field = async (change) => {
+      const c = structuredClone(body.conditions);
+      change(c);
+      const t = await main.request('POST', '/v1/takeoff', { json: { aircraft_id: SAMPLE, conditions: c, rules: body.rules } });
+      assert.equal(t.status, 200, t.text);
+      return t.body.result.balanced_field_length_ft;
+    };
+    assert.equal(s.runway_slope.step_percent, 0.25);
+    if (s.runway_slope.scheme === 'central') {
+      const up = await field((c) => (c.runway.slope_percent = 0.75));
+      const down = await field((c) => (c.runway.slope_percent = 0.25));
+      assertClose(s.runway_slope.ft_per_percent, (up - down) / 0.5, 'the central difference of two takeoffs');
+    }
+    assert.ok(s.runway_slope.ft_per_percent > 0, 'uphill lengthens it');
+    assert.ok(s.wind_speed.ft_per_kt < 0, 'a wind 30 deg off the nose shortens it');
+    assert.equal(s.surface.scheme, 'comparison');
+    assert.equal(s.surface.step_percent, undefined);
+    const dry = await field((c) => (c.runway.surface = { condition: 'dry' }));
+    assertClose(s.surface.ft_against_dry, r.body.base.balanced_field_length_ft - dry, 'wet minus dry');
+    const bad = await main.request('POST', '/v1/takeoff/sensitivities', { json: { ...body, steps: { wind_speed_kt: 0 } } });
+    assert.equal(bad.status, 422, bad.text);
+    assert.equal(bad.body.pointer, '/steps/wind_speed_kt');
   });
 });
 

@@ -174,7 +174,8 @@ TEST_F(RunwayAnalyses, SensitivitiesToSlopeWindSpeedAndSurface) {
   c.wind = Wind{200.0, 10.0};
   const TakeoffRules military = reference::sample_takeoff_rules();
   const SensitivityReport r = takeoff_sensitivities(*aircraft, c, military);
-  ASSERT_EQ(r.sensitivities.size(), 7u);
+  ASSERT_EQ(r.sensitivities.size(), 6u);  // the wind's speed in place of the headwind
+  for (const Sensitivity& s : r.sensitivities) EXPECT_NE(s.variable, "headwind");
   auto get = [&](const char* v) {
     for (const Sensitivity& s : r.sensitivities)
       if (s.variable == v) return s;

@@ -123,9 +123,9 @@ struct SensitivitySteps {
 enum class DifferenceScheme { central, forward, backward, comparison };
 
 struct Sensitivity {
-  // "weight", "runway_altitude", "temperature", "headwind"; with a runway
-  // also "runway_slope" and, with a surface report, "surface"; with a
-  // reported wind, "wind_speed".
+  // "weight", "runway_altitude", "temperature", and "headwind" or, with a
+  // reported wind, "wind_speed" in its place; with a runway also
+  // "runway_slope" and, with a surface report, "surface".
   std::string variable;
   std::string unit;                // "ft per 1000 lb", "ft per 1000 ft", "ft per deg F", "ft per kt",
                                    // "ft per percent", "ft against dry"
@@ -156,7 +156,7 @@ struct SensitivityReport {
   double base_value_ft = 0;        // balanced field length, or total landing distance
   bool base_valid = false;
   std::string base_status;
-  std::vector<Sensitivity> sensitivities;  // weight, runway_altitude, temperature, headwind, and those above
+  std::vector<Sensitivity> sensitivities;  // in the order above
   int solver_runs = 0;
 };
 

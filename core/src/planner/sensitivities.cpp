@@ -107,9 +107,12 @@ SensitivityReport sensitivities(const Aircraft& aircraft, const Conditions& give
        conditions.runway_altitude_ft, no_floor, [](Conditions c, double x) { c.runway_altitude_ft = x; return c; }},
       {"temperature", "ft per deg F", "deg F", 1.0, steps.temperature_F, at_t0, user_day, t0_F, no_floor,
        [](Conditions c, double x) { c.atmosphere.temperature_F = x; return c; }},
-      {"headwind", "ft per kt", "kt", 1.0, steps.headwind_kt, conditions, true, conditions.headwind_kt, 0.0,
-       [](Conditions c, double x) { c.headwind_kt = x; return c; }},
   };
+  // A reported wind replaces the headwind (which must then be 0): its speed
+  // is the axis instead.
+  if (!conditions.wind)
+    axes.push_back({"headwind", "ft per kt", "kt", 1.0, steps.headwind_kt, conditions, true, conditions.headwind_kt,
+                    0.0, [](Conditions c, double x) { c.headwind_kt = x; return c; }});
   // The runway's slope and the reported wind's speed (its direction held),
   // when the conditions have them.
   if (conditions.runway)
