@@ -2148,6 +2148,7 @@ components:
                 weight_limit: &takeoff-weight-limit
                   balanced_field_length_ft: 2499.99973404027
                   binding_constraint: field_length
+                  binding_limits: [field_length]
                   distance_jumps: false
                   margin_ft: 0.00026595972985887784
                   next_balanced_field_length_ft: 2500.737507963835
@@ -2232,6 +2233,7 @@ components:
                 rules: *landing-rules-echo
                 weight_limit: &landing-weight-limit
                   binding_constraint: field_length
+                  binding_limits: [field_length]
                   distance_jumps: false
                   landing_distance_available_ft: 1400.0
                   margin_ft: 0.07112803264408285
@@ -2397,6 +2399,7 @@ components:
                     day: hot
                   landing_weight_limit:
                     binding_constraint: field_length
+                    binding_limits: [field_length]
                     distance_jumps: false
                     landing_distance_available_ft: 1400.0
                     margin_ft: 0.15643043590944217
@@ -2441,6 +2444,7 @@ components:
                   takeoff_weight_limit:
                     balanced_field_length_ft: 2499.999802398107
                     binding_constraint: field_length
+                    binding_limits: [field_length]
                     distance_jumps: false
                     margin_ft: 0.00019760189297812758
                     next_balanced_field_length_ft: 2511.0103403484654
@@ -4184,6 +4188,42 @@ components:
             - $ref: '#/components/schemas/Atmosphere'
             - type: 'null'
           description: 'IATM, TEMF. Default `{"day":"standard"}`.'
+        runway:
+          $ref: '#/components/schemas/Conditions/properties/runway'
+        wind:
+          $ref: '#/components/schemas/Conditions/properties/wind'
+        field:
+          $ref: '#/components/schemas/Conditions/properties/field'
+        temperature:
+          $ref: '#/components/schemas/Conditions/properties/temperature'
+    DeclaresTakeoffRun:
+      description: Conditions whose runway declares `takeoff_run_available_ft`.
+      required: [runway]
+      properties:
+        runway:
+          type: object
+          required: [distances]
+          properties:
+            distances:
+              type: object
+              required: [takeoff_run_available_ft]
+              properties:
+                takeoff_run_available_ft:
+                  type: number
+    DeclaresLandingDistance:
+      description: Conditions whose runway declares `landing_distance_available_ft`.
+      required: [runway]
+      properties:
+        runway:
+          type: object
+          required: [distances]
+          properties:
+            distances:
+              type: object
+              required: [landing_distance_available_ft]
+              properties:
+                landing_distance_available_ft:
+                  type: number
     RunwayLengthAvailable:
       type: number
       description: The runway available for the takeoff (ft), > 0; the balanced field length must be within it.
@@ -4388,15 +4428,32 @@ components:
             - type: 'null'
     TakeoffWeightLimitFields:
       type: object
-      description: The conditions without the weight, the takeoff rules and the runway; `options` asks for the history of the takeoff at the weight found.
-      required: [conditions, rules, runway_length_available_ft]
+      description: The conditions without the weight, the takeoff rules and the runway available; `options` asks for the history of the takeoff at the weight found. `runway_length_available_ft` is required unless `conditions.runway.distances.takeoff_run_available_ft` is declared, and must be absent when it is (the declared distances are then the limits).
+      required: [conditions, rules]
+      not:
+        description: Both `runway_length_available_ft` and the runway's declared distance, or neither.
+        anyOf:
+          - required: [runway_length_available_ft, conditions]
+            properties:
+              runway_length_available_ft:
+                type: number
+              conditions:
+                $ref: '#/components/schemas/DeclaresTakeoffRun'
+          - properties:
+              runway_length_available_ft:
+                type: 'null'
+              conditions:
+                not:
+                  $ref: '#/components/schemas/DeclaresTakeoffRun'
       properties:
         conditions:
           $ref: '#/components/schemas/SiteConditions'
         rules:
           $ref: '#/components/schemas/TakeoffRules'
         runway_length_available_ft:
-          $ref: '#/components/schemas/RunwayLengthAvailable'
+          oneOf:
+            - $ref: '#/components/schemas/RunwayLengthAvailable'
+            - type: 'null'
         min_climb_rate_fpm:
           oneOf:
             - $ref: '#/components/schemas/MinClimbRate'
@@ -4407,8 +4464,23 @@ components:
             - type: 'null'
     LandingWeightLimitFields:
       type: object
-      description: The conditions without the weight, the landing rules (optional) and the landing distance available; `options` asks for the history of the landing at the weight found.
-      required: [conditions, landing_distance_available_ft]
+      description: The conditions without the weight, the landing rules (optional) and the landing distance available; `options` asks for the history of the landing at the weight found. `landing_distance_available_ft` is required unless `conditions.runway.distances.landing_distance_available_ft` is declared, and must be absent when it is.
+      required: [conditions]
+      not:
+        description: Both `landing_distance_available_ft` and the runway's declared distance, or neither.
+        anyOf:
+          - required: [landing_distance_available_ft, conditions]
+            properties:
+              landing_distance_available_ft:
+                type: number
+              conditions:
+                $ref: '#/components/schemas/DeclaresLandingDistance'
+          - properties:
+              landing_distance_available_ft:
+                type: 'null'
+              conditions:
+                not:
+                  $ref: '#/components/schemas/DeclaresLandingDistance'
       properties:
         conditions:
           $ref: '#/components/schemas/SiteConditions'
@@ -4418,7 +4490,9 @@ components:
             - type: 'null'
           description: 'Default: every landing rule at its default.'
         landing_distance_available_ft:
-          $ref: '#/components/schemas/LandingDistanceAvailable'
+          oneOf:
+            - $ref: '#/components/schemas/LandingDistanceAvailable'
+            - type: 'null'
         accuracy:
           oneOf:
             - $ref: '#/components/schemas/Accuracy'
@@ -5406,11 +5480,24 @@ components:
       type: string
       description: |
         What stops a heavier weight: `field_length` (the distance reaches the
-        distance available), `climb_rate` (the engine-out climb rate at liftoff
+        distance available given), `climb_rate` (the engine-out climb rate at liftoff
         falls below `min_climb_rate_fpm`), `max_weight` (the top of the range), or
         `solver_status` (the heavier weight has no valid solution: the status that
-        stopped it is `binding_status`).
-      enum: [field_length, climb_rate, max_weight, solver_status]
+        stopped it is `binding_status`). On the runway's declared distances:
+        `takeoff_run_available` (TORA: the takeoff run under far-25, the balanced
+        field length under milstol-1973), `takeoff_distance_available` (TODA,
+        far-25), `accelerate_stop_distance_available` (ASDA, far-25),
+        `climb_gradient` (the second-segment gradient, or no engine-out climb to
+        the screen, far-25), `landing_distance_available` (LDA: the required
+        landing distance under far-25, the landing distance under milstol-1973);
+        `crosswind` (the reported crosswind is beyond the aircraft's
+        `max_crosswind_kt`: no weight fits).
+      enum: [field_length, climb_rate, max_weight, solver_status, takeoff_run_available, takeoff_distance_available, accelerate_stop_distance_available, climb_gradient, landing_distance_available, crosswind]
+    BindingLimits:
+      type: array
+      description: Every limit that binds at `weight_lb`, `binding_constraint` first, then each other declared distance within 1 ft of its available one (a balanced V1 binds TODA and ASDA together).
+      items:
+        $ref: '#/components/schemas/BindingConstraint'
     TakeoffWeightLimit:
       type: object
       description: The field-length-limited takeoff weight and the bracket that found it.
@@ -5419,6 +5506,7 @@ components:
         - status
         - weight_lb
         - binding_constraint
+        - binding_limits
         - runway_length_available_ft
         - balanced_field_length_ft
         - margin_ft
@@ -5437,15 +5525,17 @@ components:
         binding_status:
           type: string
           description: 'Only with `"binding_constraint":"solver_status"`: the status of the heavier run (a TakeoffResult `status`, such as `liftoff_speed_not_found`).'
+        binding_limits:
+          $ref: '#/components/schemas/BindingLimits'
         runway_length_available_ft:
-          type: number
-          description: The runway searched against (ft).
+          type: [number, 'null']
+          description: 'The distance the balanced field length is held against (ft): `runway_length_available_ft` as given or, on declared distances under milstol-1973, TORA; null under far-25 on declared distances, where several bind (the result''s `far25.declared_distance_checks` has each).'
         balanced_field_length_ft:
           type: [number, 'null']
           description: The balanced field length at `weight_lb` (ft); null without a weight.
         margin_ft:
           type: [number, 'null']
-          description: '`runway_length_available_ft` minus `balanced_field_length_ft` (ft), >= 0; null without a weight.'
+          description: '`runway_length_available_ft` minus `balanced_field_length_ft` (ft), >= 0; null without a weight or without `runway_length_available_ft`.'
         next_weight_lb:
           type: [number, 'null']
           description: The lightest weight known not to fit (lb), the bracket's other end; null when every weight of the range fits.
@@ -5467,6 +5557,7 @@ components:
         - status
         - weight_lb
         - binding_constraint
+        - binding_limits
         - landing_distance_available_ft
         - total_distance_ft
         - margin_ft
@@ -5484,15 +5575,17 @@ components:
         binding_status:
           type: string
           description: 'Only with `"binding_constraint":"solver_status"`: the status of the heavier run (a LandingResult `status`, such as `nosewheel_first`).'
+        binding_limits:
+          $ref: '#/components/schemas/BindingLimits'
         landing_distance_available_ft:
-          type: number
-          description: The landing distance searched against (ft).
+          type: [number, 'null']
+          description: 'The distance the total landing distance is held against (ft): `landing_distance_available_ft` as given or, on declared distances under milstol-1973, LDA; null under far-25 on declared distances (the result''s `far25` has the required distance against LDA).'
         total_distance_ft:
           type: [number, 'null']
           description: The total landing distance at `weight_lb` (ft); null without a weight.
         margin_ft:
           type: [number, 'null']
-          description: '`landing_distance_available_ft` minus `total_distance_ft` (ft), >= 0; null without a weight.'
+          description: '`landing_distance_available_ft` minus `total_distance_ft` (ft), >= 0; null without a weight or without `landing_distance_available_ft`.'
         next_weight_lb:
           $ref: '#/components/schemas/TakeoffWeightLimit/properties/next_weight_lb'
         next_total_distance_ft:
@@ -5513,7 +5606,6 @@ components:
         - accuracy
         - conditions
         - rules
-        - runway_length_available_ft
         - min_weight_lb
         - max_weight_lb
         - weight_tolerance_lb
@@ -5529,6 +5621,7 @@ components:
           $ref: '#/components/schemas/TakeoffRulesEcho'
         runway_length_available_ft:
           type: number
+          description: As given; absent on the runway's declared distances.
         min_weight_lb:
           type: number
         max_weight_lb:
@@ -5551,7 +5644,6 @@ components:
         - accuracy
         - conditions
         - rules
-        - landing_distance_available_ft
         - min_weight_lb
         - max_weight_lb
         - weight_tolerance_lb
@@ -5567,6 +5659,7 @@ components:
           $ref: '#/components/schemas/LandingRulesEcho'
         landing_distance_available_ft:
           type: number
+          description: As given; absent on the runway's declared distances.
         min_weight_lb:
           type: number
         max_weight_lb:
@@ -5882,6 +5975,7 @@ components:
           type: number
         landing_distance_available_ft:
           type: number
+          description: As given; absent on the runway's declared distances.
         min_weight_lb:
           type: number
         max_weight_lb:

@@ -13,7 +13,8 @@ std::string query_pointer(const std::string& field, const std::string& available
                           "min_climb_rate_fpm"})
     if (field == own) return "/" + field;
   if (!conditions_pointer.empty() &&
-      (field == "runway_altitude_ft" || field == "headwind_kt" || field.rfind("atmosphere", 0) == 0))
+      (field == "runway_altitude_ft" || field == "headwind_kt" || field.rfind("atmosphere", 0) == 0 ||
+       field.rfind("runway/", 0) == 0 || field.rfind("wind/", 0) == 0 || field == "field" || field.rfind("field/", 0) == 0))
     return conditions_pointer + "/" + field;
   return "/" + field;
 }

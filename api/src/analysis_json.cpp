@@ -29,16 +29,23 @@ double distance_ft(const LandingResult& r) { return r.total_distance_ft; }
 // writes 0: no weight is 0 lb, no run that found a solution is 0 ft long).
 json positive_or_null(double v) { return std::isfinite(v) && v > 0.0 ? json(v) : json(nullptr); }
 
+json binding_names(const std::vector<BindingConstraint>& limits) {
+  json names = json::array();
+  for (BindingConstraint b : limits) names.push_back(milstol::to_string(b));
+  return names;
+}
+
 template <typename Limit>
-json weight_limit_json(const Limit& w, double available_ft, const LimitNames& names) {
+json weight_limit_json(const Limit& w, std::optional<double> compared_ft, const LimitNames& names) {
   const bool has_weight = w.status != WeightLimitStatus::none_fits && w.weight_lb > 0.0;
   const json at_weight = has_weight && w.result ? number(distance_ft(*w.result)) : json(nullptr);
   json j{{"status", milstol::to_string(w.status)},
          {"weight_lb", has_weight ? json(w.weight_lb) : json(nullptr)},
          {"binding_constraint", milstol::to_string(w.binding)},
-         {names.available, available_ft},
+         {"binding_limits", binding_names(w.binding_limits)},
+         {names.available, compared_ft ? json(*compared_ft) : json(nullptr)},
          {names.distance, at_weight},
-         {"margin_ft", at_weight.is_null() ? json(nullptr) : json(available_ft - at_weight.get<double>())},
+         {"margin_ft", at_weight.is_null() || !compared_ft ? json(nullptr) : json(*compared_ft - at_weight.get<double>())},
          {"next_weight_lb", positive_or_null(w.next_weight_lb)},
          {names.next_distance, w.next_weight_lb > 0.0 ? positive_or_null(w.next_distance_ft) : json(nullptr)},
          {"distance_jumps", w.distance_jumps},
@@ -83,12 +90,12 @@ json landing_summary(const LandingResult& r) {
 
 }  // namespace
 
-json to_json(const TakeoffWeightLimit& w, double runway_length_available_ft) {
-  return weight_limit_json(w, runway_length_available_ft, takeoff_limit_names);
+json to_json(const TakeoffWeightLimit& w, std::optional<double> compared_ft) {
+  return weight_limit_json(w, compared_ft, takeoff_limit_names);
 }
 
-json to_json(const LandingWeightLimit& w, double landing_distance_available_ft) {
-  return weight_limit_json(w, landing_distance_available_ft, landing_limit_names);
+json to_json(const LandingWeightLimit& w, std::optional<double> compared_ft) {
+  return weight_limit_json(w, compared_ft, landing_limit_names);
 }
 
 json to_json(const SensitivityReport& s, Phase phase) {

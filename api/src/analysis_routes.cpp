@@ -6,6 +6,7 @@
 #include "milstol/api/service.hpp"
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -26,9 +27,13 @@ struct TakeoffPhase {
   static constexpr const char* weight_limit_kind = "takeoff-weight-limit";
   static constexpr const char* sensitivities_kind = "takeoff-sensitivities";
   static constexpr const char* available_field = "runway_length_available_ft";
+  static constexpr const char* declared_field = "takeoff_run_available_ft";
   static constexpr bool has_climb_rate = true;
   using Rules = TakeoffRules;
   static Rules read_rules(ObjectReader& r) { return read_takeoff_rules(r); }
+  static std::optional<double> declared_ft(const Conditions& c) {
+    return c.runway ? c.runway->distances.takeoff_run_available_ft : std::nullopt;
+  }
   static TakeoffWeightLimit weight_limit(const Aircraft& a, const WeightLimitQuery& q, const Rules& rules,
                                          const SolveOptions& o) {
     return takeoff_weight_limit(a, q, rules, o);
@@ -45,9 +50,13 @@ struct LandingPhase {
   static constexpr const char* weight_limit_kind = "landing-weight-limit";
   static constexpr const char* sensitivities_kind = "landing-sensitivities";
   static constexpr const char* available_field = "landing_distance_available_ft";
+  static constexpr const char* declared_field = "landing_distance_available_ft";
   static constexpr bool has_climb_rate = false;
   using Rules = LandingRules;
   static Rules read_rules(ObjectReader& r) { return read_landing_rules(r); }
+  static std::optional<double> declared_ft(const Conditions& c) {
+    return c.runway ? c.runway->distances.landing_distance_available_ft : std::nullopt;
+  }
   static LandingWeightLimit weight_limit(const Aircraft& a, const WeightLimitQuery& q, const Rules& rules,
                                          const SolveOptions& o) {
     return landing_weight_limit(a, q, rules, o);
@@ -78,7 +87,20 @@ Response weight_limit_route(ServiceState& state, std::string_view body, const st
   q.conditions = parse_conditions_without_weight(r.raw("conditions"), "/conditions",
                                                  "is what this analysis finds; give min_weight_lb and max_weight_lb");
   const typename P::Rules rules = P::read_rules(r);
-  q.distance_available_ft = r.required_number(P::available_field);
+  // The runway's declared distance is the limit when it has one; the
+  // distance available is given only without it.
+  const std::optional<double> declared_ft = P::declared_ft(q.conditions);
+  if (declared_ft && r.has(P::available_field))
+    throw invalid_field(r.pointer_of(P::available_field),
+                        std::string("must be absent with the runway's declared distances (conditions/runway/distances/") +
+                            P::declared_field + " is the limit)");
+  if (!declared_ft) {
+    if (!r.has(P::available_field))
+      throw invalid_field(r.pointer_of(P::available_field),
+                          std::string("is required, unless the runway declares conditions/runway/distances/") +
+                              P::declared_field);
+    q.distance_available_ft = r.required_number(P::available_field);
+  }
   q.min_weight_lb = r.required_number("min_weight_lb");
   q.max_weight_lb = r.required_number("max_weight_lb");
   if constexpr (P::has_climb_rate) {
@@ -94,11 +116,17 @@ Response weight_limit_route(ServiceState& state, std::string_view body, const st
   check_weight(q.max_weight_lb, q.conditions, "/max_weight_lb");
 
   json query{{"conditions", to_json_without_weight(q.conditions)},
-             {P::available_field, q.distance_available_ft},
              {"min_weight_lb", q.min_weight_lb},
              {"max_weight_lb", q.max_weight_lb},
              {"weight_tolerance_lb", q.weight_tolerance_lb}};
+  if (!declared_ft) query[P::available_field] = q.distance_available_ft;
   if (q.min_climb_rate_fpm) query["min_climb_rate_fpm"] = *q.min_climb_rate_fpm;
+  // The one distance the run's own figure is held against: the one given,
+  // or the declared one under milstol-1973; under far-25 several distances
+  // bind (the result's far25 block has each).
+  std::optional<double> compared_ft;
+  if (!declared_ft) compared_ft = q.distance_available_ft;
+  else if (rules.standard == RuleSet::milstol_1973) compared_ft = declared_ft;
   const json rules_json = to_json(rules);
   const RunContext req{*aircraft, history, state.deadline(), accuracy};
   bool hit = false;
@@ -112,7 +140,7 @@ Response weight_limit_route(ServiceState& state, std::string_view body, const st
       }
     }();
     state.counters.count_runs(P::phase, w.solver_runs);
-    SplicedObject text(json{{"weight_limit", to_json(w, q.distance_available_ft)}});
+    SplicedObject text(json{{"weight_limit", to_json(w, compared_ft)}});
     if (w.result) text.add("result", dump_text(to_json(*w.result, history)));
     const bool cut = w.status == WeightLimitStatus::deadline_exceeded || (w.result && P::cut_short(*w.result)) ||
                      req.expired();

@@ -905,6 +905,53 @@ describe('rule sets', () => {
     assertClose(w.body.result.far25.operating_factor, 1.15 / 0.6, 'wet: 1.15 / 0.6');
   });
 
+  test('weight limits on declared distances: far-25 names what binds, and the weight fed back fits every declared distance', async () => {
+    const { weight_lb: _w, ...site } = conditions(0);
+    const body = { aircraft_id: SAMPLE, conditions: site, rules: { vmcg_kt: 65, vmca_kt: 85, standard: 'far-25' }, min_weight_lb: 80000, max_weight_lb: 160000 };
+    assertRequestSchema('/v1/takeoff/weight-limit', 'post', body, true);
+    assertRequestSchema('/v1/takeoff/weight-limit', 'post', { ...body, runway_length_available_ft: 3000 }, false);
+    const r = await main.request('POST', '/v1/takeoff/weight-limit', { json: body });
+    assert.equal(r.status, 200, r.text);
+    const w = r.body.weight_limit;
+    assert.equal(w.status, 'found');
+    assert.equal(r.body.runway_length_available_ft, undefined, 'no distance available is echoed on declared distances');
+    assert.equal(w.runway_length_available_ft, null, 'far-25: several distances bind');
+    assert.equal(w.margin_ft, null);
+    assert.equal(w.binding_limits[0], w.binding_constraint);
+    const declared = ['takeoff_run_available', 'takeoff_distance_available', 'accelerate_stop_distance_available', 'climb_gradient'];
+    for (const b of w.binding_limits) assert.ok(declared.includes(b), b);
+    const fed = await main.request('POST', '/v1/takeoff', { json: { aircraft_id: SAMPLE, conditions: { ...site, weight_lb: w.weight_lb }, rules: body.rules } });
+    assert.equal(fed.status, 200, fed.text);
+    const f = fed.body.result.far25;
+    assert.equal(f.fits_declared_distances, true);
+    assert.equal(f.second_segment.meets, true);
+    const checks = f.declared_distance_checks;
+    for (const [limit, check] of Object.entries(checks)) {
+      assert.ok(check.required_ft <= check.available_ft + 1e-9, limit);
+      if (w.binding_limits.includes(limit)) assert.ok(check.available_ft - check.required_ft <= 1, `${limit} binds within 1 ft`);
+    }
+    if (w.binding_constraint === 'climb_gradient')
+      assert.ok(f.second_segment.gradient_percent - f.second_segment.required_percent < 0.01, 'the gradient binds');
+    // The heavier end of the bracket breaks the binding limit.
+    const heavier = await main.request('POST', '/v1/takeoff', { json: { aircraft_id: SAMPLE, conditions: { ...site, weight_lb: w.next_weight_lb }, rules: body.rules } });
+    const h = heavier.body.result.far25;
+    assert.ok(!h.fits_declared_distances || !h.second_segment.meets, 'the next weight does not fit');
+
+    // milstol-1973 on the same TORA: the balanced field against TORA.
+    const m = { ...body, rules: { vmcg_kt: 65, vmca_kt: 85 } };
+    const old = await main.request('POST', '/v1/takeoff/weight-limit', { json: m });
+    assert.equal(old.status, 200, old.text);
+    assert.equal(old.body.weight_limit.runway_length_available_ft, runway.distances.takeoff_run_available_ft);
+    assertClose(old.body.weight_limit.margin_ft, runway.distances.takeoff_run_available_ft - old.body.weight_limit.balanced_field_length_ft, 'margin against TORA');
+
+    // A landing on a runway that declares only a TORA needs its distance available.
+    const landing = { aircraft_id: SAMPLE, conditions: { ...site, runway: { heading_deg: 270, distances: { takeoff_run_available_ft: 3500 } } }, min_weight_lb: 80000, max_weight_lb: 160000 };
+    assertRequestSchema('/v1/landing/weight-limit', 'post', landing, false);
+    const none = await main.request('POST', '/v1/landing/weight-limit', { json: landing });
+    assert.equal(none.status, 422, none.text);
+    assert.equal(none.body.pointer, '/landing_distance_available_ft');
+  });
+
   test('sensitivities on a runway: the slope, the reported wind in place of the headwind, the surface against dry', async () => {
     const wet = { ...runway, surface: { condition: 'wet' } };
     const body = { aircraft_id: SAMPLE, conditions: conditions(135000, { runway: wet }), rules: { vmcg_kt: 65, vmca_kt: 85 }, steps: { runway_slope_percent: 0.25 } };

@@ -4,6 +4,7 @@
 // program's. Unknown fields are refused, so a misspelling never silently
 // becomes a default.
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "milstol/aircraft.hpp"
@@ -67,8 +68,11 @@ json to_json(const Warning& w);
 // it was searched against; its field names say the phase
 // (runway_length_available_ft, balanced_field_length_ft for a takeoff;
 // landing_distance_available_ft, total_distance_ft for a landing).
-json to_json(const TakeoffWeightLimit& w, double runway_length_available_ft);
-json to_json(const LandingWeightLimit& w, double landing_distance_available_ft);
+// `compared_ft`: the distance the run's own figure (balanced field length,
+// total landing distance) is held against, none when several bind (far-25
+// on declared distances).
+json to_json(const TakeoffWeightLimit& w, std::optional<double> compared_ft);
+json to_json(const LandingWeightLimit& w, std::optional<double> compared_ft);
 enum class Phase { takeoff, landing };
 // {"base", "sensitivities", "solver_runs"}; a value that is not valid is null.
 json to_json(const SensitivityReport& s, Phase phase);
