@@ -4197,33 +4197,39 @@ components:
         temperature:
           $ref: '#/components/schemas/Conditions/properties/temperature'
     DeclaresTakeoffRun:
-      description: Conditions whose runway declares `takeoff_run_available_ft`.
+      description: Conditions (or a grid) whose runway declares `takeoff_run_available_ft`.
       required: [runway]
       properties:
         runway:
+          $ref: '#/components/schemas/RunwayDeclaringTakeoffRun'
+    RunwayDeclaringTakeoffRun:
+      description: A runway that declares `takeoff_run_available_ft`.
+      type: object
+      required: [distances]
+      properties:
+        distances:
           type: object
-          required: [distances]
+          required: [takeoff_run_available_ft]
           properties:
-            distances:
-              type: object
-              required: [takeoff_run_available_ft]
-              properties:
-                takeoff_run_available_ft:
-                  type: number
+            takeoff_run_available_ft:
+              type: number
     DeclaresLandingDistance:
-      description: Conditions whose runway declares `landing_distance_available_ft`.
+      description: Conditions (or a grid) whose runway declares `landing_distance_available_ft`.
       required: [runway]
       properties:
         runway:
+          $ref: '#/components/schemas/RunwayDeclaringLandingDistance'
+    RunwayDeclaringLandingDistance:
+      description: A runway that declares `landing_distance_available_ft`.
+      type: object
+      required: [distances]
+      properties:
+        distances:
           type: object
-          required: [distances]
+          required: [landing_distance_available_ft]
           properties:
-            distances:
-              type: object
-              required: [landing_distance_available_ft]
-              properties:
-                landing_distance_available_ft:
-                  type: number
+            landing_distance_available_ft:
+              type: number
     RunwayLengthAvailable:
       type: number
       description: The runway available for the takeoff (ft), > 0; the balanced field length must be within it.
@@ -4410,10 +4416,24 @@ components:
           oneOf:
             - $ref: '#/components/schemas/AtmospheresAxis'
             - type: 'null'
+        runway:
+          $ref: '#/components/schemas/Conditions/properties/runway'
+          description: Every case's runway (heading, slope, declared distances, surface).
+        wind:
+          $ref: '#/components/schemas/Conditions/properties/wind'
+          description: Every case's reported wind, resolved on the runway's heading, in place of the headwind.
         accuracy:
           oneOf:
             - $ref: '#/components/schemas/Accuracy'
             - type: 'null'
+      not:
+        description: A wind and a headwinds axis (give one or the other).
+        required: [wind, headwinds_kt]
+        properties:
+          wind:
+            type: object
+          headwinds_kt:
+            type: array
     WeightRange:
       description: The weight range a weight limit is searched in.
       required: [min_weight_lb, max_weight_lb]
@@ -4500,9 +4520,13 @@ components:
     ChartsFields:
       type: object
       description: |
-        The axes (`weights_lb` required), one headwind, and optionally a
-        distance available per phase, which needs that phase's rules and the
-        weight range (the weight range only with a distance available).
+        The axes (`weights_lb` required), one headwind (or a reported wind on
+        a runway), and optionally a distance available per phase, which needs
+        that phase's rules and the weight range (the weight range only with a
+        distance available). A runway that declares TORA (LDA) gives every
+        curve its takeoff (landing) weight limit against its declared
+        distances, when the phase's rules are given: the weight range is then
+        required and the distance available must be absent.
       required: [weights_lb]
       properties:
         weights_lb:
@@ -4541,6 +4565,12 @@ components:
             - $ref: '#/components/schemas/MaxWeight'
             - type: 'null'
           description: The heaviest weight the weight limits search (lb), > `min_weight_lb`; only with a distance available.
+        runway:
+          $ref: '#/components/schemas/Conditions/properties/runway'
+          description: Every case's runway (heading, slope, declared distances, surface).
+        wind:
+          $ref: '#/components/schemas/Conditions/properties/wind'
+          description: Every case's reported wind, resolved on the runway's heading, in place of the headwind.
         accuracy:
           oneOf:
             - $ref: '#/components/schemas/Accuracy'
@@ -4548,16 +4578,74 @@ components:
       dependentRequired:
         runway_length_available_ft: [takeoff_rules, min_weight_lb, max_weight_lb]
         landing_distance_available_ft: [landing_rules, min_weight_lb, max_weight_lb]
-      not:
-        description: A weight range without a distance available.
-        properties:
-          runway_length_available_ft: false
-          landing_distance_available_ft: false
-        not:
-          description: No weight range.
-          properties:
-            min_weight_lb: false
-            max_weight_lb: false
+      allOf:
+        - not:
+            description: A weight range without a distance available or a runway that declares one.
+            properties:
+              runway_length_available_ft: false
+              landing_distance_available_ft: false
+            not:
+              anyOf:
+                - $ref: '#/components/schemas/DeclaresTakeoffRun'
+                - $ref: '#/components/schemas/DeclaresLandingDistance'
+                - description: No weight range.
+                  properties:
+                    min_weight_lb: false
+                    max_weight_lb: false
+        - not:
+            description: A runway length available beside a declared TORA.
+            required: [runway_length_available_ft, runway]
+            properties:
+              runway_length_available_ft:
+                type: number
+              runway:
+                $ref: '#/components/schemas/RunwayDeclaringTakeoffRun'
+        - not:
+            description: A landing distance available beside a declared LDA.
+            required: [landing_distance_available_ft, runway]
+            properties:
+              landing_distance_available_ft:
+                type: number
+              runway:
+                $ref: '#/components/schemas/RunwayDeclaringLandingDistance'
+        - not:
+            description: A declared TORA with the takeoff rules but no weight range.
+            required: [takeoff_rules]
+            properties:
+              takeoff_rules:
+                type: object
+            allOf:
+              - $ref: '#/components/schemas/DeclaresTakeoffRun'
+              - not:
+                  required: [min_weight_lb, max_weight_lb]
+                  properties:
+                    min_weight_lb:
+                      type: number
+                    max_weight_lb:
+                      type: number
+        - not:
+            description: A declared LDA with the landing rules but no weight range.
+            required: [landing_rules]
+            properties:
+              landing_rules:
+                type: object
+            allOf:
+              - $ref: '#/components/schemas/DeclaresLandingDistance'
+              - not:
+                  required: [min_weight_lb, max_weight_lb]
+                  properties:
+                    min_weight_lb:
+                      type: number
+                    max_weight_lb:
+                      type: number
+        - not:
+            description: A wind and a headwind (give one or the other).
+            required: [wind, headwind_kt]
+            properties:
+              wind:
+                type: object
+              headwind_kt:
+                type: number
     TakeoffRequest:
       type: object
       allOf:
@@ -5413,6 +5501,10 @@ components:
           description: VWK (kt).
         atmosphere:
           $ref: '#/components/schemas/AtmosphereEcho'
+        runway:
+          $ref: '#/components/schemas/Conditions/properties/runway'
+        wind:
+          $ref: '#/components/schemas/Conditions/properties/wind'
         takeoff:
           $ref: '#/components/schemas/TakeoffResult'
         landing:
@@ -5973,6 +6065,7 @@ components:
           $ref: '#/components/schemas/LandingRulesEcho'
         runway_length_available_ft:
           type: number
+          description: As given; absent on the runway's declared distances.
         landing_distance_available_ft:
           type: number
           description: As given; absent on the runway's declared distances.
@@ -5980,6 +6073,10 @@ components:
           type: number
         max_weight_lb:
           type: number
+        runway:
+          $ref: '#/components/schemas/Conditions/properties/runway'
+        wind:
+          $ref: '#/components/schemas/Conditions/properties/wind'
         curves:
           type: array
           description: Runway altitude outer, atmosphere inner.

@@ -19,6 +19,13 @@ std::string query_pointer(const std::string& field, const std::string& available
   return "/" + field;
 }
 
+std::optional<double> compared_distance_ft(std::optional<double> given_ft, std::optional<double> declared_ft,
+                                           RuleSet rules) {
+  if (given_ft) return given_ft;
+  if (rules == RuleSet::milstol_1973) return declared_ft;
+  return std::nullopt;
+}
+
 void check_weight(double weight_lb, const Conditions& conditions, const std::string& pointer) {
   Conditions c = conditions;
   c.weight_lb = weight_lb;

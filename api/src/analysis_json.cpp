@@ -123,7 +123,8 @@ json to_json(const SensitivityReport& s, Phase phase) {
           {"solver_runs", s.solver_runs}};
 }
 
-json to_json(const ChartCurve& c, const ChartRequest& request) {
+json to_json(const ChartCurve& c, std::optional<double> takeoff_compared_ft,
+             std::optional<double> landing_compared_ft) {
   json points = json::array();
   for (const ChartPoint& p : c.points) {
     json point{{"weight_lb", p.weight_lb}};
@@ -132,10 +133,8 @@ json to_json(const ChartCurve& c, const ChartRequest& request) {
     points.push_back(std::move(point));
   }
   json j{{"runway_altitude_ft", c.runway_altitude_ft}, {"atmosphere", to_json(c.atmosphere)}, {"points", points}};
-  if (c.takeoff_limit && request.takeoff_distance_available_ft)
-    j["takeoff_weight_limit"] = to_json(*c.takeoff_limit, *request.takeoff_distance_available_ft);
-  if (c.landing_limit && request.landing_distance_available_ft)
-    j["landing_weight_limit"] = to_json(*c.landing_limit, *request.landing_distance_available_ft);
+  if (c.takeoff_limit) j["takeoff_weight_limit"] = to_json(*c.takeoff_limit, takeoff_compared_ft);
+  if (c.landing_limit) j["landing_weight_limit"] = to_json(*c.landing_limit, landing_compared_ft);
   return j;
 }
 

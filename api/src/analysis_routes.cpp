@@ -121,12 +121,8 @@ Response weight_limit_route(ServiceState& state, std::string_view body, const st
              {"weight_tolerance_lb", q.weight_tolerance_lb}};
   if (!declared_ft) query[P::available_field] = q.distance_available_ft;
   if (q.min_climb_rate_fpm) query["min_climb_rate_fpm"] = *q.min_climb_rate_fpm;
-  // The one distance the run's own figure is held against: the one given,
-  // or the declared one under milstol-1973; under far-25 several distances
-  // bind (the result's far25 block has each).
-  std::optional<double> compared_ft;
-  if (!declared_ft) compared_ft = q.distance_available_ft;
-  else if (rules.standard == RuleSet::milstol_1973) compared_ft = declared_ft;
+  const std::optional<double> compared_ft = compared_distance_ft(
+      declared_ft ? std::nullopt : std::optional<double>(q.distance_available_ft), declared_ft, rules.standard);
   const json rules_json = to_json(rules);
   const RunContext req{*aircraft, history, state.deadline(), accuracy};
   bool hit = false;

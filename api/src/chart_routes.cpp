@@ -20,11 +20,19 @@
 #include "milstol/errors.hpp"
 #include "milstol/planner.hpp"
 #include "parallel_for.hpp"
+#include "runway_wire.hpp"
 #include "service_state.hpp"
 #include "spliced_json.hpp"
 
 namespace milstol::api {
 namespace {
+
+std::optional<double> declared_tora_ft(const ChartRequest& c) {
+  return c.runway ? c.runway->distances.takeoff_run_available_ft : std::nullopt;
+}
+std::optional<double> declared_lda_ft(const ChartRequest& c) {
+  return c.runway ? c.runway->distances.landing_distance_available_ft : std::nullopt;
+}
 
 // What a chart request asks for, read and checked.
 struct ChartQuery {
@@ -52,19 +60,38 @@ ChartQuery read_chart_query(ServiceState& state, ObjectReader& r, const std::str
   ChartRequest& chart = q.chart;
   chart.weights_lb = g.weights_lb;
   chart.headwind_kt = g.headwinds_kt.front();
+  chart.runway = g.runway;
+  chart.wind = g.wind;
   chart.takeoff_distance_available_ft =
       chart_distance(r, "runway_length_available_ft", g.takeoff.has_value(), "takeoff_rules");
   chart.landing_distance_available_ft =
       chart_distance(r, "landing_distance_available_ft", g.landing.has_value(), "landing_rules");
-  q.limits = (chart.takeoff_distance_available_ft ? 1u : 0u) + (chart.landing_distance_available_ft ? 1u : 0u);
+  const std::optional<double> tora = declared_tora_ft(chart), lda = declared_lda_ft(chart);
+  if (chart.takeoff_distance_available_ft && tora)
+    throw invalid_field("/runway_length_available_ft",
+                        "must be absent with the runway's declared distances (runway/distances/takeoff_run_available_ft "
+                        "is the limit)");
+  if (chart.landing_distance_available_ft && lda)
+    throw invalid_field("/landing_distance_available_ft",
+                        "must be absent with the runway's declared distances (runway/distances/"
+                        "landing_distance_available_ft is the limit)");
+  // A phase has a weight limit per curve when its rules are given with a
+  // distance available or on a runway that declares its distance.
+  const bool takeoff_limit = g.takeoff && (chart.takeoff_distance_available_ft || tora);
+  const bool landing_limit = g.landing && (chart.landing_distance_available_ft || lda);
+  q.limits = (takeoff_limit ? 1u : 0u) + (landing_limit ? 1u : 0u);
   if (q.limits > 0) {
+    for (const char* key : {"min_weight_lb", "max_weight_lb"})
+      if (!r.has(key))
+        throw invalid_field(r.pointer_of(key), "is required for the weight limits (a distance available given, or "
+                                               "the runway's declared distances, asks for them)");
     chart.min_weight_lb = r.required_number("min_weight_lb");
     chart.max_weight_lb = r.required_number("max_weight_lb");
   } else {
     for (const char* key : {"min_weight_lb", "max_weight_lb"})
       if (!std::isnan(r.number(key, absent)))
         throw invalid_field(r.pointer_of(key), "is only for a weight limit: give \"runway_length_available_ft\" or "
-                                               "\"landing_distance_available_ft\"");
+                                               "\"landing_distance_available_ft\", or a runway that declares them");
   }
   q.accuracy = read_accuracy(r);
   r.finish();
@@ -84,7 +111,7 @@ void check_chart_query(const ChartQuery& q, ChartFormat format, size_t max_cases
                   q.limits == 0 ? ""
                                 : " (each weight limit counts as " + std::to_string(chart_weight_limit_cases) + ")");
   validate_grid_axes(q.grid, HeadwindInput::single);
-  const Conditions site{1000, 0, q.chart.headwind_kt, {}};
+  const Conditions site = q.grid.at(1000, 0, q.chart.headwind_kt, {});
   if (q.limits > 0) {
     check_weight(q.chart.min_weight_lb, site, "/min_weight_lb");
     check_weight(q.chart.max_weight_lb, site, "/max_weight_lb");
@@ -112,6 +139,7 @@ json chart_echo(const ChartQuery& q) {
     echo["min_weight_lb"] = chart.min_weight_lb;
     echo["max_weight_lb"] = chart.max_weight_lb;
   }
+  write_runway_and_wind(echo, chart.runway, chart.wind);
   return echo;
 }
 
@@ -161,7 +189,15 @@ std::pair<std::string, bool> solve_curve(ServiceState& state, const ChartQuery& 
     throw std::logic_error("chart_curves gave " + std::to_string(solved.size()) + " curves for one");
   const ChartCurve& c = solved.front();
   const bool cut = count_curve_runs(state.counters, c) || run.expired();
-  return {dump_text(to_json(c, one)), !cut};
+  const json text = to_json(
+      c,
+      q.grid.takeoff ? compared_distance_ft(one.takeoff_distance_available_ft, declared_tora_ft(one),
+                                            q.grid.takeoff->standard)
+                     : std::nullopt,
+      q.grid.landing ? compared_distance_ft(one.landing_distance_available_ft, declared_lda_ft(one),
+                                            q.grid.landing->standard)
+                     : std::nullopt);
+  return {dump_text(text), !cut};
 }
 
 // Every curve, altitude outer as the core's chart_curves, each from the

@@ -2,6 +2,7 @@
 
 #include "milstol/api/wire.hpp"
 #include "milstol/errors.hpp"
+#include "runway_wire.hpp"
 
 namespace milstol::api {
 namespace {
@@ -21,8 +22,19 @@ void validate_axis(const std::vector<double>& values, const std::string& pointer
 
 }  // namespace
 
+Conditions Grid::at(double weight_lb, double altitude_ft, double headwind_kt, const AtmosphereSpec& atmosphere) const {
+  Conditions c{weight_lb, altitude_ft, headwind_kt, atmosphere};
+  c.runway = runway;
+  c.wind = wind;
+  return c;
+}
+
 Grid read_grid_axes(ObjectReader& r, HeadwindInput headwind) {
   Grid g;
+  read_runway_and_wind(r, g.runway, g.wind);
+  const char* headwind_key = headwind == HeadwindInput::single ? "headwind_kt" : "headwinds_kt";
+  if (g.wind && r.has(headwind_key))
+    throw invalid_field(r.pointer_of(headwind_key), "must be absent with a wind (give one or the other)");
   constexpr size_t max_axis = 1000;
   g.weights_lb = r.numbers("weights_lb", true, max_axis);
   g.altitudes_ft = r.has("runway_altitudes_ft") ? r.numbers("runway_altitudes_ft", true, max_axis)
@@ -61,18 +73,24 @@ void check_grid_size(size_t cases, size_t max_cases, const std::string& how) {
 }
 
 void validate_grid_axes(const Grid& g, HeadwindInput headwind) {
-  validate_axis(g.weights_lb, "/weights_lb", [](double w) { return Conditions{w, 0, 0, {}}; });
+  // The runway and the wind first, with the field named as the request names it.
+  try {
+    validate(g.at(1000, 0, 0, {}));
+  } catch (const InvalidInput& e) {
+    if (e.field().rfind("runway", 0) == 0 || e.field().rfind("wind", 0) == 0) throw invalid_field("/" + e.field(), e.rule());
+  }
+  validate_axis(g.weights_lb, "/weights_lb", [&](double w) { return g.at(w, 0, 0, {}); });
   if (headwind == HeadwindInput::single) {
     try {
-      validate(Conditions{1000, 0, g.headwinds_kt.front(), {}});
+      validate(g.at(1000, 0, g.headwinds_kt.front(), {}));
     } catch (const InvalidInput& e) {
       throw invalid_field("/headwind_kt", e.rule());
     }
   } else {
-    validate_axis(g.headwinds_kt, "/headwinds_kt", [](double v) { return Conditions{1000, 0, v, {}}; });
+    validate_axis(g.headwinds_kt, "/headwinds_kt", [&](double v) { return g.at(1000, 0, v, {}); });
   }
   for (const AtmosphereSpec& atm : g.atmospheres)
-    validate_axis(g.altitudes_ft, "/runway_altitudes_ft", [&](double h) { return Conditions{1000, h, 0, atm}; });
+    validate_axis(g.altitudes_ft, "/runway_altitudes_ft", [&](double h) { return g.at(1000, h, 0, atm); });
 }
 
 }  // namespace milstol::api

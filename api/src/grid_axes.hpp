@@ -17,6 +17,10 @@ struct Grid {
   std::vector<AtmosphereSpec> atmospheres;
   std::optional<TakeoffRules> takeoff;
   std::optional<LandingRules> landing;
+  std::optional<Runway> runway;  // every case's
+  std::optional<Wind> wind;      // every case's, in place of the headwinds
+  // A case of the grid, on its runway in its wind.
+  Conditions at(double weight_lb, double altitude_ft, double headwind_kt, const AtmosphereSpec& atmosphere) const;
   size_t size() const { return weights_lb.size() * altitudes_ft.size() * headwinds_kt.size() * atmospheres.size(); }
 };
 

@@ -22,7 +22,7 @@ std::string solve_grid(ServiceState& state, const StoredAircraft& a, const Grid&
   for (const AtmosphereSpec& atm : g.atmospheres)
     for (double wind : g.headwinds_kt)
       for (double h : g.altitudes_ft)
-        for (double w : g.weights_lb) cases.push_back({Conditions{w, h, wind, atm}, nullptr, nullptr});
+        for (double w : g.weights_lb) cases.push_back({g.at(w, h, wind, atm), nullptr, nullptr});
   const std::string takeoff_rules = g.takeoff ? dump_text(to_json(*g.takeoff)) : "";
   const std::string landing_rules = g.landing ? dump_text(to_json(*g.landing)) : "";
   std::atomic<size_t> hit_count{0};

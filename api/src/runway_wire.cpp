@@ -172,8 +172,8 @@ json to_json(const Far25Landing& f) {
 
 }  // namespace
 
-void read_environment(ObjectReader& r, Conditions& c) {
-  c.runway = read_object<Runway>(r, "runway", [](ObjectReader& rr, Runway& runway) {
+void read_runway_and_wind(ObjectReader& r, std::optional<Runway>& runway_out, std::optional<Wind>& wind_out) {
+  runway_out = read_object<Runway>(r, "runway", [](ObjectReader& rr, Runway& runway) {
     read_fields(rr, runway, input::runway_fields());
     if (auto d = read_object<DeclaredDistances>(rr, "distances", [](ObjectReader& rd, DeclaredDistances& dd) {
           read_fields(rd, dd, input::declared_distance_fields());
@@ -184,7 +184,25 @@ void read_environment(ObjectReader& r, Conditions& c) {
       read_fields(rs, s, input::surface_fields());
     });
   });
-  c.wind = read_object<Wind>(r, "wind", [](ObjectReader& rw, Wind& w) { read_fields(rw, w, input::wind_fields()); });
+  wind_out = read_object<Wind>(r, "wind", [](ObjectReader& rw, Wind& w) { read_fields(rw, w, input::wind_fields()); });
+}
+
+void write_runway_and_wind(json& j, const std::optional<Runway>& runway_in, const std::optional<Wind>& wind_in) {
+  if (runway_in) {
+    json runway = fields_json(*runway_in, input::runway_fields());
+    runway["distances"] = fields_json(runway_in->distances, input::declared_distance_fields());
+    if (runway_in->surface) {
+      json surface = fields_json(*runway_in->surface, input::surface_fields());
+      write_choice(surface, *runway_in->surface, input::surface_condition_field());
+      runway["surface"] = std::move(surface);
+    }
+    j["runway"] = std::move(runway);
+  }
+  if (wind_in) j["wind"] = fields_json(*wind_in, input::wind_fields());
+}
+
+void read_environment(ObjectReader& r, Conditions& c) {
+  read_runway_and_wind(r, c.runway, c.wind);
   c.field = read_object<FieldPressure>(r, "field", [](ObjectReader& rf, FieldPressure& f) {
     read_choice(rf, f, input::pressure_unit_field());
     read_fields(rf, f, input::field_pressure_fields());
@@ -196,17 +214,7 @@ void read_environment(ObjectReader& r, Conditions& c) {
 }
 
 void write_environment(json& j, const Conditions& c) {
-  if (c.runway) {
-    json runway = fields_json(*c.runway, input::runway_fields());
-    runway["distances"] = fields_json(c.runway->distances, input::declared_distance_fields());
-    if (c.runway->surface) {
-      json surface = fields_json(*c.runway->surface, input::surface_fields());
-      write_choice(surface, *c.runway->surface, input::surface_condition_field());
-      runway["surface"] = std::move(surface);
-    }
-    j["runway"] = std::move(runway);
-  }
-  if (c.wind) j["wind"] = fields_json(*c.wind, input::wind_fields());
+  write_runway_and_wind(j, c.runway, c.wind);
   if (c.field) {
     json field = fields_json(*c.field, input::field_pressure_fields());
     write_choice(field, *c.field, input::pressure_unit_field());

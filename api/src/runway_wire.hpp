@@ -5,6 +5,7 @@
 // read only when given and written back only when set, so a 1973 request
 // reads and echoes as it always did.
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "json_reader.hpp"
 #include "milstol/aircraft.hpp"
@@ -12,6 +13,10 @@
 #include "milstol/results.hpp"
 
 namespace milstol::api {
+
+// "runway" and "wind", of the conditions or of a grid (every case's).
+void read_runway_and_wind(ObjectReader& r, std::optional<Runway>& runway, std::optional<Wind>& wind);
+void write_runway_and_wind(nlohmann::json& j, const std::optional<Runway>& runway, const std::optional<Wind>& wind);
 
 // "runway", "wind", "field", "temperature" of the conditions.
 void read_environment(ObjectReader& r, Conditions& c);

@@ -952,6 +952,40 @@ describe('rule sets', () => {
     assert.equal(none.body.pointer, '/landing_distance_available_ft');
   });
 
+  test('a matrix and a chart on a runway in a wind: each case as /v1/takeoff solves it, each curve\'s weight limit as the weight-limit route finds it', async () => {
+    const rules = { vmcg_kt: 65, vmca_kt: 85, standard: 'far-25' };
+    const wind = { from_deg: 300, speed_kt: 12 };
+    const matrix = { aircraft_id: SAMPLE, weights_lb: [100000, 110000], runway_altitudes_ft: [2500], atmospheres: [{ day: 'hot' }], runway, wind, takeoff_rules: rules };
+    assertRequestSchema('/v1/performance/matrix', 'post', matrix, true);
+    assertRequestSchema('/v1/performance/matrix', 'post', { ...matrix, headwinds_kt: [0] }, false);
+    const m = await main.request('POST', '/v1/performance/matrix', { json: matrix });
+    assert.equal(m.status, 200, m.text);
+    for (const { takeoff, ...conditions } of m.body.cases) {
+      assert.deepEqual(conditions.runway.distances, { ...runway.distances });
+      const one = await main.request('POST', '/v1/takeoff', { json: { aircraft_id: SAMPLE, conditions, rules } });
+      assert.equal(one.status, 200, one.text);
+      assert.deepEqual(takeoff, one.body.result, `the case at ${conditions.weight_lb} lb`);
+    }
+    const chart = { ...matrix, runway_altitudes_ft: [0, 2500], min_weight_lb: 80000, max_weight_lb: 160000, landing_rules: { flap_deg: 50, max_sink_rate_fps: 12 } };
+    assertRequestSchema('/v1/charts', 'post', chart, true);
+    assertRequestSchema('/v1/charts', 'post', { ...chart, runway_length_available_ft: 3000 }, false);
+    const { min_weight_lb: _a, max_weight_lb: _b, ...noRange } = chart;
+    assertRequestSchema('/v1/charts', 'post', noRange, false);
+    const c = await main.request('POST', '/v1/charts', { json: chart });
+    assert.equal(c.status, 200, c.text);
+    assert.deepEqual(c.body.runway.distances, { ...runway.distances });
+    assert.equal(c.body.runway_length_available_ft, undefined);
+    for (const curve of c.body.curves) {
+      const { weights_lb: _w, runway_altitudes_ft: _h, atmospheres: _t, landing_rules: _l, takeoff_rules: _r, ...rest } = chart;
+      const site = { runway_altitude_ft: curve.runway_altitude_ft, atmosphere: { day: 'hot' }, runway, wind };
+      const w = await main.request('POST', '/v1/takeoff/weight-limit', { json: { aircraft_id: SAMPLE, conditions: site, rules, min_weight_lb: rest.min_weight_lb, max_weight_lb: rest.max_weight_lb } });
+      assert.equal(w.status, 200, w.text);
+      assert.equal(curve.takeoff_weight_limit.weight_lb, w.body.weight_limit.weight_lb, `the weight limit at ${curve.runway_altitude_ft} ft`);
+      assert.deepEqual(curve.takeoff_weight_limit.binding_limits, w.body.weight_limit.binding_limits);
+      assert.equal(curve.landing_weight_limit.landing_distance_available_ft, runway.distances.landing_distance_available_ft, 'milstol-1973 landing against LDA');
+    }
+  });
+
   test('sensitivities on a runway: the slope, the reported wind in place of the headwind, the surface against dry', async () => {
     const wet = { ...runway, surface: { condition: 'wet' } };
     const body = { aircraft_id: SAMPLE, conditions: conditions(135000, { runway: wet }), rules: { vmcg_kt: 65, vmca_kt: 85 }, steps: { runway_slope_percent: 0.25 } };

@@ -78,7 +78,9 @@ enum class Phase { takeoff, landing };
 json to_json(const SensitivityReport& s, Phase phase);
 // One curve: its altitude, atmosphere, a summary per weight and the weight
 // limits that `request` asked for.
-json to_json(const ChartCurve& c, const ChartRequest& request);
+// The weight limits' compared distances as for to_json(TakeoffWeightLimit).
+json to_json(const ChartCurve& c, std::optional<double> takeoff_compared_ft,
+             std::optional<double> landing_compared_ft);
 
 // The charts as RFC 4180 CSV (CRLF, a header row), from the "curves" array
 // of the JSON answer: one row per curve point, or one per curve with its
