@@ -30,6 +30,8 @@ add_library(milstol_core
   src/tables.cpp
   src/takeoff.cpp
   src/takeoff_segments.cpp
+  src/told/brake_energy.cpp
+  src/told/told_runs.cpp
   src/trim.cpp
 )
 add_library(milstol::core ALIAS milstol_core)

@@ -59,6 +59,12 @@ void validate(const AircraftDefinition& d) {
   validate_propulsion(d.propulsion);
   if (d.surface_friction) detail::validate(*d.surface_friction);
   if (d.max_crosswind_kt) check::within(*d.max_crosswind_kt, 1.0, 100.0, "max_crosswind_kt");
+  if (d.brake_energy_limit) {
+    check::within(d.brake_energy_limit->per_brake_ft_lb, 1e4, 1e9, "brake_energy_limit/per_brake_ft_lb");
+    if (d.brake_energy_limit->braked_wheels < 1 || d.brake_energy_limit->braked_wheels > 64)
+      throw InvalidInput("brake_energy_limit/braked_wheels", "must be a whole number from 1 to 64");
+  }
+  if (d.tire_speed_limit_kt) check::within(*d.tire_speed_limit_kt, 50.0, 400.0, "tire_speed_limit_kt");
 }
 
 std::shared_ptr<const Aircraft> Aircraft::build(AircraftDefinition definition) {

@@ -73,7 +73,7 @@ bool TakeoffSegments::accelerate_to(double airspeed_fps, int segment_number) {
   return false;
 }
 
-bool TakeoffSegments::stop(const StopProcedure& p) {
+bool TakeoffSegments::stop(const StopProcedure& p, FlightState* at_brakes) {
   begin(Integrate::speed_distance, stop_step_s);
   s_.pitch_rate_rps = 0.0;
   s_.theta_rad = 0.0;
@@ -95,6 +95,7 @@ bool TakeoffSegments::stop(const StopProcedure& p) {
       const bool reverses = model_.aircraft.definition().propulsion.reverse_mode != ReverseMode::none;
       s_.engine_mode = engines_ == Engines::one_out ? 2 : (reverses ? 1 : 0);
     }
+    if (at_brakes) *at_brakes = s_;
     a = integrate_until(rest, no_time_limit(), segment::stop);
   }
   if (a == Advance::event) return true;

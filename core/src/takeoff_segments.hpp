@@ -44,8 +44,9 @@ class TakeoffSegments : protected PhaseRun<TakeoffResult, TakeoffStatus> {
   void start_from_rest(Engines engines);
   // Full thrust along the runway to `airspeed_fps`.
   bool accelerate_to(double airspeed_fps, int segment_number);
-  // From the current speed to rest.
-  bool stop(const StopProcedure& procedure);
+  // From the current speed to rest; `at_brakes`, when given, receives the
+  // state as the brakes come on (left alone if the aircraft stops before).
+  bool stop(const StopProcedure& procedure, FlightState* at_brakes = nullptr);
   // From VR: the nose comes up at the rotation rate, held at the
   // ground-contact attitude, until the normal load on the wheels vanishes.
   bool rotate_to_liftoff();

@@ -80,6 +80,14 @@ struct SurfaceFrictionData {
   bool operator==(const SurfaceFrictionData&) const = default;
 };
 
+// The wheel brakes' energy rating, for the TOLD card's brake-energy speed:
+// the energy one brake may absorb in a stop, and how many brakes share it.
+struct BrakeEnergyLimit {
+  double per_brake_ft_lb = 0.0;
+  int braked_wheels = 0;
+  bool operator==(const BrakeEnergyLimit&) const = default;
+};
+
 struct AircraftDefinition {
   std::string name;
   Configuration configuration = Configuration::externally_blown_flap;
@@ -97,6 +105,8 @@ struct AircraftDefinition {
   // Beyond the 1973 decks; absent, nothing changes.
   std::optional<SurfaceFrictionData> surface_friction = std::nullopt;
   std::optional<double> max_crosswind_kt = std::nullopt;  // demonstrated crosswind (FAR 25.237)
+  std::optional<BrakeEnergyLimit> brake_energy_limit = std::nullopt;  // TOLD: the brake-energy speed
+  std::optional<double> tire_speed_limit_kt = std::nullopt;  // TOLD: the tires' rated ground speed
   bool operator==(const AircraftDefinition&) const = default;
 };
 
