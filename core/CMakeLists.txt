@@ -31,7 +31,14 @@ add_library(milstol_core
   src/takeoff.cpp
   src/takeoff_segments.cpp
   src/told/brake_energy.cpp
+  src/told/card_rounding.cpp
+  src/told/decision_speed.cpp
+  src/told/told_card.cpp
+  src/told/told_landing.cpp
+  src/told/told_names.cpp
+  src/told/told_rules.cpp
   src/told/told_runs.cpp
+  src/told/told_speeds.cpp
   src/trim.cpp
 )
 add_library(milstol::core ALIAS milstol_core)

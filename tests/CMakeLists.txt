@@ -28,6 +28,9 @@ add_executable(core_tests
   core/far25_takeoff_test.cpp
   core/far25_landing_test.cpp
   core/runway_analyses_test.cpp
+  core/told_card_test.cpp
+  core/told_brake_energy_test.cpp
+  core/told_rules_test.cpp
 )
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(core_tests PRIVATE milstol_test_support GTest::gtest_main)
