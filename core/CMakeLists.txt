@@ -7,6 +7,7 @@ add_library(milstol_core
   src/analyses/chart.cpp
   src/analyses/names.cpp
   src/analyses/sensitivities.cpp
+  src/analyses/told_weight_limit.cpp
   src/analyses/weight_limit.cpp
   src/atmosphere.cpp
   src/conditions.cpp

@@ -31,6 +31,7 @@ add_executable(core_tests
   core/told_card_test.cpp
   core/told_brake_energy_test.cpp
   core/told_rules_test.cpp
+  core/told_weight_limit_test.cpp
 )
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(core_tests PRIVATE milstol_test_support GTest::gtest_main)

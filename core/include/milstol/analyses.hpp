@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "milstol/solver.hpp"
+#include "milstol/told.hpp"
 
 namespace milstol {
 
@@ -54,6 +55,8 @@ enum class BindingConstraint {
   climb_gradient,                      // the second-segment gradient, or no engine-out climb to the screen (far-25)
   landing_distance_available,          // LDA: the required landing distance (far-25), the landing distance (milstol-1973)
   crosswind,                           // beyond the aircraft's crosswind limit, at any weight
+  // The TOLD card.
+  decision_speed,                      // no S1: max(VMCG, minimum go) passes min(refusal, VR, brake energy)
 };
 
 struct TakeoffWeightLimit {
@@ -96,6 +99,32 @@ TakeoffWeightLimit takeoff_weight_limit(const Aircraft& aircraft, const WeightLi
                                         const TakeoffRules& rules, const SolveOptions& options = {});
 LandingWeightLimit landing_weight_limit(const Aircraft& aircraft, const WeightLimitQuery& query,
                                         const LandingRules& rules, const SolveOptions& options = {});
+
+// The heaviest weight for which the TOLD card has a decision speed S1 on the
+// runway of query.conditions (its TORA declared; distance_available_ft 0):
+// binding decision_speed, with the bounds that meet there. The probes and
+// the card at weight_lb carry no landing (rules.landing is not used);
+// next_distance_ft is the critical field length at next_weight_lb. With
+// min_climb_rate_fpm, the card's engine-out climb rate at liftoff must
+// reach it too (climb_rate).
+struct ToldWeightLimit {
+  WeightLimitStatus status = WeightLimitStatus::found;
+  BindingConstraint binding = BindingConstraint::decision_speed;
+  std::vector<BindingConstraint> binding_limits;
+  std::string binding_status;
+  double weight_lb = 0;
+  double next_weight_lb = 0;
+  double next_distance_ft = 0;
+  bool distance_jumps = false;
+  int solver_runs = 0;  // cards computed
+  std::optional<ToldCard> result;
+  // With decision_speed binding: what sets S1's lower and upper bounds at weight_lb.
+  std::optional<LowerBound> lower_bound;
+  std::optional<UpperBound> upper_bound;
+};
+
+ToldWeightLimit told_weight_limit(const Aircraft& aircraft, const WeightLimitQuery& query, const ToldRules& rules,
+                                  const SolveOptions& options = {});
 
 // ---- Sensitivities ---------------------------------------------------------
 

@@ -12,7 +12,7 @@
 
 namespace milstol::detail {
 
-inline constexpr size_t limit_count = static_cast<size_t>(BindingConstraint::crosswind) + 1;
+inline constexpr size_t limit_count = static_cast<size_t>(BindingConstraint::decision_speed) + 1;
 
 struct Verdict {
   Reading reading;

@@ -24,6 +24,7 @@ const char* to_string(BindingConstraint b) {
     case BindingConstraint::climb_gradient: return "climb_gradient";
     case BindingConstraint::landing_distance_available: return "landing_distance_available";
     case BindingConstraint::crosswind: return "crosswind";
+    case BindingConstraint::decision_speed: return "decision_speed";
   }
   return "unknown";
 }
