@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(milstol_test_support STATIC support/test_aircraft.cpp support/summary_figures.cpp)
+add_library(milstol_test_support STATIC support/test_aircraft.cpp support/summary_figures.cpp support/told_sample.cpp)
 target_include_directories(milstol_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(milstol_test_support PUBLIC milstol::core)
 

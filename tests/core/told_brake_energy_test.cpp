@@ -10,6 +10,7 @@
 #include "milstol/reference_case.hpp"
 #include "milstol/told.hpp"
 #include "told/told_runs.hpp"
+#include "told_sample.hpp"
 
 using namespace milstol;
 
@@ -17,16 +18,11 @@ namespace {
 
 constexpr int braked_wheels = 8;
 
-Conditions on_runway(double tora_ft) {
-  Conditions c = reference::sample_conditions();
-  c.runway = Runway{};
-  c.runway->distances.takeoff_run_available_ft = tora_ft;
-  return c;
-}
+using fixtures::sample_on_runway;
 
 ToldRules takeoff_rules() {
-  ToldRules r;
-  r.takeoff = reference::sample_takeoff_rules();
+  ToldRules r = fixtures::sample_told_rules();
+  r.landing.reset();
   return r;
 }
 
@@ -62,7 +58,7 @@ double brake_work_from_history(const std::vector<HistoryRow>& rows, double brake
 TEST(BrakeEnergy, TheQuadratureIsTheWorkOfTheBrakesAlongTheStop) {
   const auto aircraft = Aircraft::build(reference::sample_aircraft());
   const TakeoffRules rules = reference::sample_takeoff_rules();
-  const Conditions c = on_runway(2500.0);
+  const Conditions c = sample_on_runway(2500.0);
   const detail::RunEnvironment env =
       detail::resolve_environment(*aircraft, c, RuleSet::milstol_1973, std::nullopt, rules.braking_friction);
   SolveOptions o;
@@ -90,7 +86,7 @@ TEST(BrakeEnergy, TheQuadratureIsTheWorkOfTheBrakesAlongTheStop) {
 TEST(BrakeEnergy, RaisingTheLimitNeverLowersTheSpeed) {
   double previous_kt = 0;
   for (double limit : {0.5e6, 1.0e6, 1.5e6, 2.0e6, 2.4e6, 3.0e6}) {
-    const ToldCard k = solve_told(*with_brake_limit(limit), on_runway(2500.0), takeoff_rules());
+    const ToldCard k = solve_told(*with_brake_limit(limit), sample_on_runway(2500.0), takeoff_rules());
     const BrakeEnergySpeed& b = k.takeoff.brake_energy;
     ASSERT_NE(b.status, BrakeEnergyStatus::not_given) << limit;
     EXPECT_GE(b.speed.kt, previous_kt) << limit;
@@ -106,7 +102,7 @@ TEST(BrakeEnergy, RaisingTheLimitNeverLowersTheSpeed) {
     previous_kt = b.speed.kt;
   }
   // Measured: 2.0e6 ft-lb per brake gives VB 81.17 kt, below the refusal speed, so it sets S1.
-  const ToldCard k = solve_told(*with_brake_limit(2.0e6), on_runway(2500.0), takeoff_rules());
+  const ToldCard k = solve_told(*with_brake_limit(2.0e6), sample_on_runway(2500.0), takeoff_rules());
   EXPECT_NEAR(k.takeoff.brake_energy.speed.kt, 81.17, 0.01);
   EXPECT_EQ(k.takeoff.decision.upper_set_by, UpperBound::brake_energy_speed);
   EXPECT_EQ(k.takeoff.decision.s1.kt, k.takeoff.brake_energy.speed.kt);
@@ -114,10 +110,10 @@ TEST(BrakeEnergy, RaisingTheLimitNeverLowersTheSpeed) {
 }
 
 TEST(BrakeEnergy, ALimitBelowTheEnergyAtVmcgLeavesNoDecisionSpeed) {
-  const ToldCard generous = solve_told(*with_brake_limit(5e6), on_runway(2500.0), takeoff_rules());
+  const ToldCard generous = solve_told(*with_brake_limit(5e6), sample_on_runway(2500.0), takeoff_rules());
   const double at_vmcg = generous.takeoff.brake_energy.energy_at_vmcg_per_brake_ft_lb;
   EXPECT_NEAR(at_vmcg, 1.377e6, 1e3);
-  const ToldCard k = solve_told(*with_brake_limit(0.95 * at_vmcg), on_runway(2500.0), takeoff_rules());
+  const ToldCard k = solve_told(*with_brake_limit(0.95 * at_vmcg), sample_on_runway(2500.0), takeoff_rules());
   EXPECT_EQ(k.status, ToldStatus::no_decision_speed);
   const DecisionSpeed& d = k.takeoff.decision;
   EXPECT_EQ(d.status, DecisionStatus::none);
@@ -125,13 +121,13 @@ TEST(BrakeEnergy, ALimitBelowTheEnergyAtVmcgLeavesNoDecisionSpeed) {
   EXPECT_LT(k.takeoff.brake_energy.speed.kt, k.takeoff.vmcg.kt);
   EXPECT_DOUBLE_EQ(d.shortfall_kt, d.lower.kt - k.takeoff.brake_energy.speed.kt);
   // Just above it, the energy speed is above VMCG (and below the minimum go speed here).
-  const ToldCard above = solve_told(*with_brake_limit(1.05 * at_vmcg), on_runway(2500.0), takeoff_rules());
+  const ToldCard above = solve_told(*with_brake_limit(1.05 * at_vmcg), sample_on_runway(2500.0), takeoff_rules());
   EXPECT_GT(above.takeoff.brake_energy.speed.kt, above.takeoff.vmcg.kt);
 }
 
 TEST(BrakeEnergy, WithoutTheAircraftsLimitThereIsNoBrakeEnergySpeed) {
   const auto aircraft = Aircraft::build(reference::sample_aircraft());
-  const ToldCard k = solve_told(*aircraft, on_runway(2500.0), takeoff_rules());
+  const ToldCard k = solve_told(*aircraft, sample_on_runway(2500.0), takeoff_rules());
   EXPECT_EQ(k.takeoff.brake_energy.status, BrakeEnergyStatus::not_given);
   EXPECT_NE(k.takeoff.decision.upper_set_by, UpperBound::brake_energy_speed);
 }

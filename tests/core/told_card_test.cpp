@@ -8,31 +8,23 @@
 
 #include "milstol/reference_case.hpp"
 #include "milstol/told.hpp"
+#include "told_sample.hpp"
 
 using namespace milstol;
 
 namespace {
 
+using fixtures::sample_on_runway;
+
 class ToldCard_ : public ::testing::Test {
  protected:
   std::shared_ptr<const Aircraft> aircraft = Aircraft::build(reference::sample_aircraft());
-  ToldRules rules = [] {
-    ToldRules r;
-    r.takeoff = reference::sample_takeoff_rules();
-    r.landing = reference::sample_landing_rules();
-    return r;
-  }();
+  ToldRules rules = fixtures::sample_told_rules();
 
-  static Conditions on_runway(double tora_ft) {
-    Conditions c = reference::sample_conditions();
-    c.runway = Runway{};
-    c.runway->distances.takeoff_run_available_ft = tora_ft;
-    return c;
-  }
   ToldCard card(double tora_ft, Accuracy mode = Accuracy::faithful) const {
     SolveOptions o;
     o.accuracy.mode = mode;
-    return solve_told(*aircraft, on_runway(tora_ft), rules, o);
+    return solve_told(*aircraft, sample_on_runway(tora_ft), rules, o);
   }
 };
 
@@ -128,7 +120,7 @@ TEST_F(ToldCard_, TheSampleOn2500And4000Ft) {
 TEST_F(ToldCard_, TheAccelerationCheckDistanceGivesTheCheckSpeedInATimeHistory) {
   SolveOptions with_history;
   with_history.record_history = true;
-  const TakeoffResult run = solve_takeoff(*aircraft, on_runway(2500.0), rules.takeoff, with_history);
+  const TakeoffResult run = solve_takeoff(*aircraft, sample_on_runway(2500.0), rules.takeoff, with_history);
   for (double tora_ft : {2500.0, 4000.0}) {
     const ToldTakeoff t = card(tora_ft).takeoff;
     ASSERT_TRUE(t.acceleration_check);
@@ -178,12 +170,12 @@ TEST_F(ToldCard_, TheGoToTheScreenNeedsTheClimb) {
   ToldRules to_screen = rules;
   to_screen.go_to_screen = true;
   // At 135,000 lb the sample cannot climb with an engine out.
-  const ToldCard heavy = solve_told(*aircraft, on_runway(3000.0), to_screen);
+  const ToldCard heavy = solve_told(*aircraft, sample_on_runway(3000.0), to_screen);
   EXPECT_EQ(heavy.takeoff.minimum_go.status, GoStatus::screen_not_reached);
   EXPECT_EQ(heavy.takeoff.decision.status, DecisionStatus::no_go_speed);
   EXPECT_EQ(heavy.status, ToldStatus::no_decision_speed);
   // At 110,000 lb it climbs; the go to 50 ft needs a later failure than the go to liftoff.
-  Conditions light = on_runway(3500.0);
+  Conditions light = sample_on_runway(3500.0);
   light.weight_lb = 110000;
   const ToldCard to_liftoff = solve_told(*aircraft, light, rules);
   const ToldCard over_screen = solve_told(*aircraft, light, to_screen);
@@ -200,7 +192,7 @@ TEST_F(ToldCard_, TheLandingAgainstTheLandingDistanceAvailable) {
   const ToldCard k = card(2500.0);
   ASSERT_TRUE(k.landing);
   const ToldLanding& l = *k.landing;
-  const LandingResult run = solve_landing(*aircraft, on_runway(2500.0), *rules.landing);
+  const LandingResult run = solve_landing(*aircraft, sample_on_runway(2500.0), *rules.landing);
   EXPECT_EQ(l.status, LandingStatus::ok);
   EXPECT_EQ(l.total_distance.ft, run.total_distance_ft);  // 1,293.6 ft
   EXPECT_EQ(l.approach_speed.kt, run.approach_speed_kt);
@@ -210,7 +202,7 @@ TEST_F(ToldCard_, TheLandingAgainstTheLandingDistanceAvailable) {
   EXPECT_EQ(l.total_check.available_ft, 2500.0);  // no LDA: the TORA
   EXPECT_TRUE(l.total_check.fits);
 
-  Conditions c = on_runway(2500.0);
+  Conditions c = sample_on_runway(2500.0);
   c.runway->distances.landing_distance_available_ft = 1200.0;
   ToldRules lighter = rules;
   lighter.landing_weight_lb = 100000;
@@ -226,7 +218,7 @@ TEST_F(ToldCard_, TheTireSpeedIsTheHighestLiftoffGroundSpeed) {
   AircraftDefinition d = reference::sample_aircraft();
   d.tire_speed_limit_kt = 95.0;
   const auto limited = Aircraft::build(d);
-  Conditions c = on_runway(2500.0);
+  Conditions c = sample_on_runway(2500.0);
   const ToldTakeoff calm = solve_told(*limited, c, rules).takeoff;
   ASSERT_TRUE(calm.tire_speed);
   EXPECT_GE(calm.tire_speed->ground_speed_kt, calm.liftoff_speed.kt);
@@ -235,7 +227,7 @@ TEST_F(ToldCard_, TheTireSpeedIsTheHighestLiftoffGroundSpeed) {
   const ToldTakeoff headwind = solve_told(*limited, c, rules).takeoff;
   EXPECT_LT(headwind.tire_speed->ground_speed_kt, calm.tire_speed->ground_speed_kt - 9.0);
   EXPECT_TRUE(headwind.tire_speed->within);
-  EXPECT_FALSE(solve_told(*aircraft, on_runway(2500.0), rules).takeoff.tire_speed);
+  EXPECT_FALSE(solve_told(*aircraft, sample_on_runway(2500.0), rules).takeoff.tire_speed);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "milstol/errors.hpp"
 #include "milstol/reference_case.hpp"
 #include "milstol/told.hpp"
+#include "told_sample.hpp"
 
 using namespace milstol;
 
@@ -92,18 +93,8 @@ std::string error_of(const std::function<void()>& f) {
 class ToldInputs : public ::testing::Test {
  protected:
   std::shared_ptr<const Aircraft> aircraft = Aircraft::build(reference::sample_aircraft());
-  Conditions conditions = [] {
-    Conditions c = reference::sample_conditions();
-    c.runway = Runway{};
-    c.runway->distances.takeoff_run_available_ft = 2500.0;
-    return c;
-  }();
-  ToldRules rules = [] {
-    ToldRules r;
-    r.takeoff = reference::sample_takeoff_rules();
-    r.landing = reference::sample_landing_rules();
-    return r;
-  }();
+  Conditions conditions = fixtures::sample_on_runway(2500.0);
+  ToldRules rules = fixtures::sample_told_rules();
   std::string error(const Conditions& c, const ToldRules& r) const {
     return error_of([&] { solve_told(*aircraft, c, r); });
   }

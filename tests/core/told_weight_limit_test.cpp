@@ -5,6 +5,7 @@
 #include "milstol/analyses.hpp"
 #include "milstol/errors.hpp"
 #include "milstol/reference_case.hpp"
+#include "told_sample.hpp"
 
 using namespace milstol;
 
@@ -13,18 +14,11 @@ namespace {
 class ToldWeightLimit_ : public ::testing::Test {
  protected:
   std::shared_ptr<const Aircraft> aircraft = Aircraft::build(reference::sample_aircraft());
-  ToldRules rules = [] {
-    ToldRules r;
-    r.takeoff = reference::sample_takeoff_rules();
-    r.landing = reference::sample_landing_rules();
-    return r;
-  }();
+  ToldRules rules = fixtures::sample_told_rules();
 
   static WeightLimitQuery on_runway(double tora_ft) {
     WeightLimitQuery q;
-    q.conditions = reference::sample_conditions();
-    q.conditions.runway = Runway{};
-    q.conditions.runway->distances.takeoff_run_available_ft = tora_ft;
+    q.conditions = fixtures::sample_on_runway(tora_ft);
     q.min_weight_lb = 90000;
     q.max_weight_lb = 160000;
     return q;

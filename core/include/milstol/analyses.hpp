@@ -59,7 +59,8 @@ enum class BindingConstraint {
   decision_speed,                      // no S1: max(VMCG, minimum go) passes min(refusal, VR, brake energy)
 };
 
-struct TakeoffWeightLimit {
+// What every weight limit answers; each phase adds its run at the weight.
+struct WeightLimitFigures {
   WeightLimitStatus status = WeightLimitStatus::found;
   BindingConstraint binding = BindingConstraint::field_length;
   // Every limit that binds: `binding` first, then each other distance
@@ -76,19 +77,13 @@ struct TakeoffWeightLimit {
   // within a foot of the runway.
   bool distance_jumps = false;
   int solver_runs = 0;
+};
+
+struct TakeoffWeightLimit : WeightLimitFigures {
   std::optional<TakeoffResult> result;  // the run at weight_lb (absent with none_fits)
 };
 
-struct LandingWeightLimit {
-  WeightLimitStatus status = WeightLimitStatus::found;
-  BindingConstraint binding = BindingConstraint::field_length;
-  std::vector<BindingConstraint> binding_limits;
-  std::string binding_status;
-  double weight_lb = 0;
-  double next_weight_lb = 0;
-  double next_distance_ft = 0;
-  bool distance_jumps = false;
-  int solver_runs = 0;
+struct LandingWeightLimit : WeightLimitFigures {
   std::optional<LandingResult> result;
 };
 
@@ -107,17 +102,8 @@ LandingWeightLimit landing_weight_limit(const Aircraft& aircraft, const WeightLi
 // next_distance_ft is the critical field length at next_weight_lb. With
 // min_climb_rate_fpm, the card's engine-out climb rate at liftoff must
 // reach it too (climb_rate).
-struct ToldWeightLimit {
-  WeightLimitStatus status = WeightLimitStatus::found;
-  BindingConstraint binding = BindingConstraint::decision_speed;
-  std::vector<BindingConstraint> binding_limits;
-  std::string binding_status;
-  double weight_lb = 0;
-  double next_weight_lb = 0;
-  double next_distance_ft = 0;
-  bool distance_jumps = false;
-  int solver_runs = 0;  // cards computed
-  std::optional<ToldCard> result;
+struct ToldWeightLimit : WeightLimitFigures {
+  std::optional<ToldCard> result;  // the card at weight_lb (solver_runs counts cards)
   // With decision_speed binding: what sets S1's lower and upper bounds at weight_lb.
   std::optional<LowerBound> lower_bound;
   std::optional<UpperBound> upper_bound;
