@@ -4,11 +4,11 @@ add_library(milstol_core
   src/adaptive.cpp
   src/aerodynamics.cpp
   src/aircraft.cpp
-  src/analyses/chart.cpp
-  src/analyses/names.cpp
-  src/analyses/sensitivities.cpp
-  src/analyses/told_weight_limit.cpp
-  src/analyses/weight_limit.cpp
+  src/planner/chart.cpp
+  src/planner/names.cpp
+  src/planner/sensitivities.cpp
+  src/planner/told_weight_limit.cpp
+  src/planner/weight_limit.cpp
   src/atmosphere.cpp
   src/conditions.cpp
   src/environment.cpp
@@ -20,7 +20,6 @@ add_library(milstol_core
   src/input_fields.cpp
   src/integration.cpp
   src/landing.cpp
-  src/matrix.cpp
   src/propulsion.cpp
   src/reference_case.cpp
   src/results.cpp

@@ -2,6 +2,7 @@
 // The field lists (milstol/input_fields.hpp) on the JSON wire: each listed
 // number read (its default when absent, "is required" when it must be given)
 // and written back, each choice read by its name.
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <span>
 #include <string>
@@ -11,15 +12,26 @@
 
 namespace milstol::api {
 
+// A whole number is checked before it is stored: an integer member would
+// truncate 2.5 to 2.
+template <class Struct>
+void read_field(ObjectReader& r, Struct& s, const input::NumberField<Struct>& f) {
+  const bool required = f.presence == input::Presence::required;
+  if (!required && !r.has(f.name)) return;
+  const double v = required ? r.required_number(f.name) : r.number(f.name, 0.0);
+  if (f.range.whole && v != std::floor(v)) throw invalid_field(r.pointer_of(f.name), input::rule_text(f.range));
+  input::assign(s, f.member, v);
+}
+
 template <class Struct>
 void read_fields(ObjectReader& r, Struct& s, std::span<const input::NumberField<Struct>> fields) {
-  for (const input::NumberField<Struct>& f : fields)
-    s.*f.member = f.presence == input::Presence::required ? r.required_number(f.name) : r.number(f.name, s.*f.member);
+  for (const input::NumberField<Struct>& f : fields) read_field(r, s, f);
 }
 
 template <class Struct>
 void write_fields(nlohmann::json& j, const Struct& s, std::span<const input::NumberField<Struct>> fields) {
-  for (const input::NumberField<Struct>& f : fields) j[f.name] = s.*f.member;
+  for (const input::NumberField<Struct>& f : fields)
+    if (input::echoed(s, f)) j[f.name] = *input::value_of(s, f.member);
 }
 
 // The choice named by `text`, or a 422 naming the field and the choices.
@@ -36,12 +48,12 @@ Enum choice_named(const std::string& text, std::span<const input::Choice<Enum>> 
 // Reads the choice field (its current value when absent).
 template <class Struct, class Enum>
 void read_choice(ObjectReader& r, Struct& s, const input::ChoiceField<Struct, Enum>& f) {
-  if (r.has(f.name)) s.*f.member = choice_named(r.string(f.name, "", 60), f.choices, r.pointer_of(f.name));
+  if (r.has(f.name)) input::assign(s, f.member, choice_named(r.string(f.name, "", 60), f.choices, r.pointer_of(f.name)));
 }
 
 template <class Struct, class Enum>
 void write_choice(nlohmann::json& j, const Struct& s, const input::ChoiceField<Struct, Enum>& f) {
-  j[f.name] = input::choice_name(f.choices, s.*f.member);
+  if (input::echoed(s, f)) j[f.name] = input::choice_name(f.choices, *input::value_of(s, f.member));
 }
 
 }  // namespace milstol::api

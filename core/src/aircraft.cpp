@@ -58,7 +58,6 @@ void validate(const AircraftDefinition& d) {
   validate_aero_tables(d.aero_tables);
   validate_propulsion(d.propulsion);
   if (d.surface_friction) detail::validate(*d.surface_friction);
-  if (d.max_crosswind_kt) check::within(*d.max_crosswind_kt, 1.0, 100.0, "max_crosswind_kt");
   if (d.brake_energy_limit) {
     check::within(d.brake_energy_limit->per_brake_ft_lb, 1e4, 1e9, "brake_energy_limit/per_brake_ft_lb");
     if (d.brake_energy_limit->braked_wheels < 1 || d.brake_energy_limit->braked_wheels > 64)

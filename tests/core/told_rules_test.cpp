@@ -108,7 +108,7 @@ TEST_F(ToldInputs, TheCardNeedsTheRunwayAvailable) {
   EXPECT_EQ(error(c, rules), "runway/distances/takeoff_run_available_ft: is needed for a TOLD card (the runway it is for)");
   c = conditions;
   c.runway->distances.takeoff_run_available_ft = -10.0;
-  EXPECT_EQ(error(c, rules), "runway/distances/takeoff_run_available_ft: must be > 0");
+  EXPECT_EQ(error(c, rules), "runway/distances/takeoff_run_available_ft: must be > 0 and at most 50000");
 }
 
 TEST_F(ToldInputs, TheRulesMustBeTheMilitarySet) {

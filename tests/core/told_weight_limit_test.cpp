@@ -2,7 +2,7 @@
 // has a decision speed S1 on the runway, and the bounds that meet there.
 #include <gtest/gtest.h>
 
-#include "milstol/analyses.hpp"
+#include "milstol/planner.hpp"
 #include "milstol/errors.hpp"
 #include "milstol/reference_case.hpp"
 #include "told_sample.hpp"

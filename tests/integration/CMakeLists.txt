@@ -1,5 +1,6 @@
 # Integration tests: the real server binary, started on a free port, over HTTP.
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_library(milstol_server_process STATIC server_process.cpp raw_connection.cpp)
@@ -9,7 +10,7 @@ target_compile_definitions(milstol_server_process PUBLIC MILSTOL_SERVER_BINARY="
 add_dependencies(milstol_server_process milstol-server)
 
 add_executable(integration_tests http_test.cpp errors_test.cpp shutdown_test.cpp concurrency_test.cpp
-  limits_test.cpp bad_input_catalogue_test.cpp analyses_test.cpp attacks_test.cpp compression_test.cpp)
+  limits_test.cpp bad_input_catalogue_test.cpp analysis_http_test.cpp attacks_test.cpp compression_test.cpp)
 find_package(ZLIB REQUIRED)
 pkg_check_modules(BROTLIDEC REQUIRED IMPORTED_TARGET libbrotlidec)
 target_link_libraries(integration_tests PRIVATE milstol_server_process milstol::api GTest::gtest_main ZLIB::ZLIB
