@@ -40,6 +40,15 @@ void validate_propulsion(const PropulsionData& p) {
   validate_optional_table(p.windmill_drag_lb, n, "propulsion/windmill_drag_lb");
 }
 
+// The ranges are the field list's; the energy limit and the brakes that share it go together.
+void validate_brakes_and_tires(const BrakesAndTires& b) {
+  input::check_fields(b, input::brakes_and_tires_fields(), "brakes_and_tires/");
+  if (b.brake_energy_limit_ft_lb && !b.braked_wheels)
+    throw InvalidInput("brakes_and_tires/braked_wheels", "is needed with brake_energy_limit_ft_lb (the brakes sharing it)");
+  if (b.braked_wheels && !b.brake_energy_limit_ft_lb)
+    throw InvalidInput("brakes_and_tires/brake_energy_limit_ft_lb", "is needed with braked_wheels");
+}
+
 Table1D table_or_zero(const std::vector<double>& x, const std::vector<double>& y, const char* name) {
   return Table1D(x, y.empty() ? std::vector<double>(x.size(), 0.0) : y, name);
 }
@@ -58,12 +67,7 @@ void validate(const AircraftDefinition& d) {
   validate_aero_tables(d.aero_tables);
   validate_propulsion(d.propulsion);
   if (d.surface_friction) detail::validate(*d.surface_friction);
-  if (d.brake_energy_limit) {
-    check::within(d.brake_energy_limit->per_brake_ft_lb, 1e4, 1e9, "brake_energy_limit/per_brake_ft_lb");
-    if (d.brake_energy_limit->braked_wheels < 1 || d.brake_energy_limit->braked_wheels > 64)
-      throw InvalidInput("brake_energy_limit/braked_wheels", "must be a whole number from 1 to 64");
-  }
-  if (d.tire_speed_limit_kt) check::within(*d.tire_speed_limit_kt, 50.0, 400.0, "tire_speed_limit_kt");
+  if (d.brakes_and_tires) validate_brakes_and_tires(*d.brakes_and_tires);
 }
 
 std::shared_ptr<const Aircraft> Aircraft::build(AircraftDefinition definition) {

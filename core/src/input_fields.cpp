@@ -243,6 +243,14 @@ constexpr Choice<AntiskidSystem> antiskid_systems[] = {{AntiskidSystem::on_off, 
 constexpr ChoiceField<SurfaceFrictionData, AntiskidSystem> antiskid = {"antiskid", &SurfaceFrictionData::antiskid, "",
                                                                        antiskid_systems, "Anti-skid system"};
 
+constexpr NumberField<BrakesAndTires> brakes_and_tires_numbers[] = {
+    {"brake_energy_limit_ft_lb", &BrakesAndTires::brake_energy_limit_ft_lb, "ft-lb", "", from_to(1e4, 1e9),
+     P::optional, "Brake energy limit, per brake"},
+    {"braked_wheels", &BrakesAndTires::braked_wheels, "", "", whole_from_to(1, 64), P::optional, "Braked wheels"},
+    {"tire_speed_limit_kt", &BrakesAndTires::tire_speed_limit_kt, "kt", "", from_to(50, 400), P::optional,
+     "Tire speed limit (ground speed)"},
+};
+
 // A bound as the messages print it: 400, 0.1, 1e-12, 5000000.
 std::string number_text(double v) {
   char text[32];
@@ -284,6 +292,7 @@ const ChoiceField<Temperature, TemperatureUnit>& temperature_unit_field() { retu
 std::span<const NumberField<Temperature>> temperature_fields() { return temperature_numbers; }
 std::span<const NumberField<SurfaceFrictionData>> surface_friction_fields() { return surface_friction_numbers; }
 const ChoiceField<SurfaceFrictionData, AntiskidSystem>& antiskid_field() { return antiskid; }
+std::span<const NumberField<BrakesAndTires>> brakes_and_tires_fields() { return brakes_and_tires_numbers; }
 
 std::string rule_text(const Range& r) {
   const std::string lo = number_text(r.min), hi = number_text(r.max);
@@ -339,5 +348,6 @@ template void check_fields(const FieldPressure&, std::span<const NumberField<Fie
 template void check_fields(const Temperature&, std::span<const NumberField<Temperature>>, const std::string&);
 template void check_fields(const SurfaceFrictionData&, std::span<const NumberField<SurfaceFrictionData>>,
                            const std::string&);
+template void check_fields(const BrakesAndTires&, std::span<const NumberField<BrakesAndTires>>, const std::string&);
 
 }  // namespace milstol::input

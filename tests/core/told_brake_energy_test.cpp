@@ -28,7 +28,7 @@ ToldRules takeoff_rules() {
 
 std::shared_ptr<const Aircraft> with_brake_limit(double per_brake_ft_lb) {
   AircraftDefinition d = reference::sample_aircraft();
-  d.brake_energy_limit = BrakeEnergyLimit{per_brake_ft_lb, braked_wheels};
+  d.brakes_and_tires = BrakesAndTires{per_brake_ft_lb, braked_wheels, std::nullopt};
   return Aircraft::build(d);
 }
 

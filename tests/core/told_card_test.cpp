@@ -216,7 +216,7 @@ TEST_F(ToldCard_, TheLandingAgainstTheLandingDistanceAvailable) {
 
 TEST_F(ToldCard_, TheTireSpeedIsTheHighestLiftoffGroundSpeed) {
   AircraftDefinition d = reference::sample_aircraft();
-  d.tire_speed_limit_kt = 95.0;
+  d.brakes_and_tires = BrakesAndTires{std::nullopt, std::nullopt, 95.0};
   const auto limited = Aircraft::build(d);
   Conditions c = sample_on_runway(2500.0);
   const ToldTakeoff calm = solve_told(*limited, c, rules).takeoff;

@@ -142,18 +142,24 @@ TEST_F(ToldInputs, TheLandingWeightIsAWeightOfTheLanding) {
 
 TEST_F(ToldInputs, TheAircraftsBrakeAndTireLimits) {
   AircraftDefinition d = reference::sample_aircraft();
-  d.brake_energy_limit = BrakeEnergyLimit{0.0, 8};
-  EXPECT_EQ(error_of([&] { Aircraft::build(d); }), "brake_energy_limit/per_brake_ft_lb: must be between 10000 and 1000000000");
-  d.brake_energy_limit = BrakeEnergyLimit{2e6, 0};
-  EXPECT_EQ(error_of([&] { Aircraft::build(d); }), "brake_energy_limit/braked_wheels: must be a whole number from 1 to 64");
-  d.brake_energy_limit = BrakeEnergyLimit{std::numeric_limits<double>::infinity(), 8};
-  EXPECT_EQ(error_of([&] { Aircraft::build(d); }), "brake_energy_limit/per_brake_ft_lb: must be a finite number");
-  d.brake_energy_limit.reset();
-  d.tire_speed_limit_kt = 20.0;
-  EXPECT_EQ(error_of([&] { Aircraft::build(d); }), "tire_speed_limit_kt: must be between 50 and 400");
-  // Absent, they leave the aircraft as the 1973 deck defines it.
-  EXPECT_EQ(AircraftDefinition{}.brake_energy_limit, std::nullopt);
-  EXPECT_EQ(AircraftDefinition{}.tire_speed_limit_kt, std::nullopt);
+  const auto build_with = [&](BrakesAndTires b) {
+    d.brakes_and_tires = b;
+    return error_of([&] { Aircraft::build(d); });
+  };
+  EXPECT_EQ(build_with({0.0, 8, std::nullopt}),
+            "brakes_and_tires/brake_energy_limit_ft_lb: must be between 10000 and 1000000000");
+  EXPECT_EQ(build_with({std::numeric_limits<double>::infinity(), 8, std::nullopt}),
+            "brakes_and_tires/brake_energy_limit_ft_lb: must be a finite number");
+  EXPECT_EQ(build_with({2e6, 0, std::nullopt}), "brakes_and_tires/braked_wheels: must be a whole number from 1 to 64");
+  EXPECT_EQ(build_with({2e6, std::nullopt, std::nullopt}),
+            "brakes_and_tires/braked_wheels: is needed with brake_energy_limit_ft_lb (the brakes sharing it)");
+  EXPECT_EQ(build_with({std::nullopt, 8, std::nullopt}),
+            "brakes_and_tires/brake_energy_limit_ft_lb: is needed with braked_wheels");
+  EXPECT_EQ(build_with({std::nullopt, std::nullopt, 20.0}), "brakes_and_tires/tire_speed_limit_kt: must be between 50 and 400");
+  EXPECT_EQ(build_with({2e6, 8, 180.0}), "no error");
+  EXPECT_EQ(build_with({}), "no error");  // each figure optional
+  // Absent, the aircraft is as the 1973 deck defines it.
+  EXPECT_EQ(AircraftDefinition{}.brakes_and_tires, std::nullopt);
 }
 
 }  // namespace

@@ -80,12 +80,15 @@ struct SurfaceFrictionData {
   bool operator==(const SurfaceFrictionData&) const = default;
 };
 
-// The wheel brakes' energy rating, for the TOLD card's brake-energy speed:
-// the energy one brake may absorb in a stop, and how many brakes share it.
-struct BrakeEnergyLimit {
-  double per_brake_ft_lb = 0.0;
-  int braked_wheels = 0;
-  bool operator==(const BrakeEnergyLimit&) const = default;
+// The wheels' ratings the TOLD card checks (docs/method.md, "TOLD"): the
+// energy one brake may absorb in a stop and the number of brakes sharing it
+// (given together: the brake-energy speed), and the tires' rated ground
+// speed (the tire speed check). Each absent: that figure is not on the card.
+struct BrakesAndTires {
+  std::optional<double> brake_energy_limit_ft_lb = std::nullopt;  // per brake
+  std::optional<int> braked_wheels = std::nullopt;
+  std::optional<double> tire_speed_limit_kt = std::nullopt;  // ground speed
+  bool operator==(const BrakesAndTires&) const = default;
 };
 
 struct AircraftDefinition {
@@ -105,8 +108,7 @@ struct AircraftDefinition {
   // Beyond the 1973 decks; absent, nothing changes.
   std::optional<SurfaceFrictionData> surface_friction = std::nullopt;
   std::optional<double> max_crosswind_kt = std::nullopt;  // demonstrated crosswind (FAR 25.237)
-  std::optional<BrakeEnergyLimit> brake_energy_limit = std::nullopt;  // TOLD: the brake-energy speed
-  std::optional<double> tire_speed_limit_kt = std::nullopt;  // TOLD: the tires' rated ground speed
+  std::optional<BrakesAndTires> brakes_and_tires = std::nullopt;  // the TOLD card's brake and tire limits
   bool operator==(const AircraftDefinition&) const = default;
 };
 

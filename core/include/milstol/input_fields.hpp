@@ -157,6 +157,7 @@ std::span<const NumberField<PropulsionData>> propulsion_fields();
 const ChoiceField<PropulsionData, ReverseMode>& reverse_mode_field();
 std::span<const NumberField<SurfaceFrictionData>> surface_friction_fields();
 const ChoiceField<SurfaceFrictionData, AntiskidSystem>& antiskid_field();
+std::span<const NumberField<BrakesAndTires>> brakes_and_tires_fields();
 
 // Beyond the 1973 program: the rule set and its choices, the runway and its
 // environment (docs/method.md, "Rule sets", "Runway and environment").

@@ -64,9 +64,9 @@ std::optional<double> brake_energy_kt(const BrakeEnergySpeed& b) {
 
 class TakeoffCard {
  public:
-  TakeoffCard(ToldRuns& runs, const TakeoffResult& cfl, const ToldRules& rules, const AircraftDefinition& aircraft,
+  TakeoffCard(ToldRuns& runs, const TakeoffResult& cfl, const ToldRules& rules, const BrakesAndTires& limits,
               const Declared& runway)
-      : runs_(runs), cfl_(cfl), rules_(rules), aircraft_(aircraft), runway_(runway) {}
+      : runs_(runs), cfl_(cfl), rules_(rules), limits_(limits), runway_(runway) {}
 
   // False when a run failed (the runs' result says why).
   bool fill(ToldTakeoff& t) {
@@ -75,8 +75,9 @@ class TakeoffCard {
     const std::optional<double> go_screen = rules_.go_to_screen ? std::optional(t.screen_height_ft) : std::nullopt;
     t.refusal = refusal_speed(runs_, runway_.asda_ft, vlof_fps);
     t.minimum_go = minimum_go_speed(runs_, go_screen ? runway_.toda_ft : runway_.tora_ft, vr_fps, go_screen);
-    if (aircraft_.brake_energy_limit)
-      t.brake_energy = brake_energy_speed(runs_, *aircraft_.brake_energy_limit, vlof_fps, cfl_.vmcg_kt * fps_per_knot);
+    if (limits_.brake_energy_limit_ft_lb)
+      t.brake_energy = brake_energy_speed(runs_, *limits_.brake_energy_limit_ft_lb, *limits_.braked_wheels, vlof_fps,
+                                          cfl_.vmcg_kt * fps_per_knot);
     if (runs_.failed()) return false;
     t.decision = decision_speed(cfl_.vmcg_kt, go_speed_kt(t.minimum_go), t.refusal.speed.kt, cfl_.vr_kt,
                                 brake_energy_kt(t.brake_energy));
@@ -118,15 +119,15 @@ class TakeoffCard {
 
   // The tires against the highest liftoff ground speed of the card's takeoffs.
   void tire_speed(ToldTakeoff& t) const {
-    if (!aircraft_.tire_speed_limit_kt) return;
+    if (!limits_.tire_speed_limit_kt) return;
     const double ground_kt = std::max(highest_liftoff_kt_, cfl_.vlof_kt) - runs_.headwind_fps() * knots_per_fps;
-    t.tire_speed = TireSpeedCheck{ground_kt, *aircraft_.tire_speed_limit_kt, ground_kt <= *aircraft_.tire_speed_limit_kt};
+    t.tire_speed = TireSpeedCheck{ground_kt, *limits_.tire_speed_limit_kt, ground_kt <= *limits_.tire_speed_limit_kt};
   }
 
   ToldRuns& runs_;
   const TakeoffResult& cfl_;
   const ToldRules& rules_;
-  const AircraftDefinition& aircraft_;
+  const BrakesAndTires& limits_;
   const Declared& runway_;
   double highest_liftoff_kt_ = 0;  // the highest liftoff airspeed so far (the headwind is taken off last)
 };
@@ -182,7 +183,8 @@ ToldCard solve_told(const Aircraft& aircraft, const Conditions& conditions, cons
   const RunEnvironment env =
       resolve_environment(aircraft, conditions, RuleSet::milstol_1973, takeoff.wind_factors, takeoff.braking_friction);
   ToldRuns runs(aircraft, env, takeoff, quiet);
-  const bool filled = TakeoffCard(runs, cfl, rules, aircraft.definition(), runway).fill(card.takeoff);
+  const BrakesAndTires limits = aircraft.definition().brakes_and_tires.value_or(BrakesAndTires{});
+  const bool filled = TakeoffCard(runs, cfl, rules, limits, runway).fill(card.takeoff);
   const TakeoffResult& r = runs.result();
   card.equation_evaluations += r.equation_evaluations;
   keep_warnings(r.warnings, card.warnings);

@@ -97,19 +97,19 @@ MinimumGoSpeed minimum_go_speed(ToldRuns& runs, double available_ft, double vr_f
   return out;
 }
 
-BrakeEnergySpeed brake_energy_speed(ToldRuns& runs, const BrakeEnergyLimit& limit, double vlof_fps,
+BrakeEnergySpeed brake_energy_speed(ToldRuns& runs, double limit_ft_lb, int braked_wheels, double vlof_fps,
                                     double vmcg_fps) {
   BrakeEnergySpeed out;
-  out.limit_per_brake_ft_lb = limit.per_brake_ft_lb;
-  out.braked_wheels = limit.braked_wheels;
+  out.limit_per_brake_ft_lb = limit_ft_lb;
+  out.braked_wheels = braked_wheels;
   auto per_brake = [&](double v) {
     const std::optional<Abort> a = runs.abort_from(v);
-    return a ? a->brake_energy_ft_lb / limit.braked_wheels : not_a_number;
+    return a ? a->brake_energy_ft_lb / braked_wheels : not_a_number;
   };
   out.energy_at_vmcg_per_brake_ft_lb = per_brake(vmcg_fps);
   if (std::isnan(out.energy_at_vmcg_per_brake_ft_lb)) return out;
-  const Crossing c = crossing([&](double v) { return per_brake(v) - limit.per_brake_ft_lb; },
-                              runs.start_airspeed_fps(), vlof_fps, energy_tolerance * limit.per_brake_ft_lb);
+  const Crossing c = crossing([&](double v) { return per_brake(v) - limit_ft_lb; }, runs.start_airspeed_fps(),
+                              vlof_fps, energy_tolerance * limit_ft_lb);
   if (c.where == Crossing::Where::failed) return out;
   out.status = c.where == Crossing::Where::at_high_end ? BrakeEnergyStatus::above_liftoff_speed
                                                        : BrakeEnergyStatus::found;

@@ -15,9 +15,9 @@ RefusalSpeed refusal_speed(ToldRuns& runs, double asda_ft, double vlof_fps);
 // within `available_ft`: at liftoff, or at `screen_ft` when given.
 MinimumGoSpeed minimum_go_speed(ToldRuns& runs, double available_ft, double vr_fps, std::optional<double> screen_ft);
 
-// The highest abort speed, up to `vlof_fps`, whose energy per brake is
-// within the aircraft's limit.
-BrakeEnergySpeed brake_energy_speed(ToldRuns& runs, const BrakeEnergyLimit& limit, double vlof_fps,
+// The highest abort speed, up to `vlof_fps`, whose energy per brake, the
+// brakes' energy shared among `braked_wheels`, is within `limit_ft_lb`.
+BrakeEnergySpeed brake_energy_speed(ToldRuns& runs, double limit_ft_lb, int braked_wheels, double vlof_fps,
                                     double vmcg_fps);
 
 }  // namespace milstol::detail
