@@ -213,7 +213,9 @@ void validate(const ToldRules& rules);
 
 // The card for `conditions` (which must declare the runway's TORA:
 // "runway/distances/takeoff_run_available_ft"). Bad inputs throw
-// InvalidInput; a run that fails says so in the status.
+// InvalidInput; a run that fails says so in the status. The card carries
+// no time history (options.record_history is not used); the deadline and
+// the accuracy mode apply to every run of it.
 ToldCard solve_told(const Aircraft& aircraft, const Conditions& conditions, const ToldRules& rules,
                     const SolveOptions& options = {});
 
