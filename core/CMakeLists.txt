@@ -7,6 +7,7 @@ add_library(milstol_core
   src/planner/chart.cpp
   src/planner/names.cpp
   src/planner/sensitivities.cpp
+  src/planner/told_weight_limit.cpp
   src/planner/weight_limit.cpp
   src/atmosphere.cpp
   src/conditions.cpp
@@ -29,6 +30,15 @@ add_library(milstol_core
   src/tables.cpp
   src/takeoff.cpp
   src/takeoff_segments.cpp
+  src/told/brake_energy.cpp
+  src/told/card_rounding.cpp
+  src/told/decision_speed.cpp
+  src/told/told_card.cpp
+  src/told/told_landing.cpp
+  src/told/told_names.cpp
+  src/told/told_rules.cpp
+  src/told/told_runs.cpp
+  src/told/told_speeds.cpp
   src/trim.cpp
 )
 add_library(milstol::core ALIAS milstol_core)

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(milstol_test_support STATIC support/test_aircraft.cpp support/summary_figures.cpp)
+add_library(milstol_test_support STATIC support/test_aircraft.cpp support/summary_figures.cpp support/told_sample.cpp)
 target_include_directories(milstol_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(milstol_test_support PUBLIC milstol::core)
 
@@ -28,6 +28,10 @@ add_executable(core_tests
   core/far25_takeoff_test.cpp
   core/far25_landing_test.cpp
   core/runway_analyses_test.cpp
+  core/told_card_test.cpp
+  core/told_brake_energy_test.cpp
+  core/told_rules_test.cpp
+  core/told_weight_limit_test.cpp
 )
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(core_tests PRIVATE milstol_test_support GTest::gtest_main)
