@@ -4,8 +4,9 @@
 # ("Solver floor") are printed by solver_figures.sh, which also compares two
 # builds side by side. The benchmarks use the public headers only.
 find_package(benchmark REQUIRED)
-add_executable(milstol_bench solver_bench.cpp service_bench.cpp)
-target_link_libraries(milstol_bench PRIVATE milstol::api benchmark::benchmark_main)
+add_executable(milstol_bench solver_bench.cpp service_bench.cpp deck_bench.cpp)
+target_link_libraries(milstol_bench PRIVATE milstol::api milstol::deck benchmark::benchmark_main)
+target_compile_definitions(milstol_bench PRIVATE MILSTOL_BENCH_DECKS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/decks")
 
 # The discretization error table of docs/method.md ("Converged accuracy").
 add_executable(milstol_accuracy_report accuracy_report.cpp)
