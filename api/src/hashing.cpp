@@ -10,10 +10,23 @@
 
 namespace milstol::api {
 
+namespace {
+
+// The digest fetched from OpenSSL's provider once: EVP_sha256() is fetched
+// again by every EVP_Digest, which cost several times the hash of a result's
+// cache key. Never changed after it is made.
+const EVP_MD* sha256() {
+  static const EVP_MD* const md = EVP_MD_fetch(nullptr, "SHA256", nullptr);
+  if (!md) throw std::runtime_error("SHA-256 is not available");
+  return md;
+}
+
+}  // namespace
+
 std::string sha256_hex(std::string_view data) {
   std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
   unsigned int length = 0;
-  if (EVP_Digest(data.data(), data.size(), digest.data(), &length, EVP_sha256(), nullptr) != 1)
+  if (EVP_Digest(data.data(), data.size(), digest.data(), &length, sha256(), nullptr) != 1)
     throw std::runtime_error("SHA-256 failed");
   static const char* hex = "0123456789abcdef";
   std::string out;
