@@ -28,8 +28,11 @@ add_library(milstol_api
   src/field_schema.cpp
   src/hashing.cpp
   src/history_wire.cpp
+  src/indented_json.cpp
   src/json_reader.cpp
+  src/json_text.cpp
   src/request_body.cpp
+  src/result_text.cpp
   src/runway_wire.cpp
   src/text.cpp
   src/wire.cpp

@@ -10,6 +10,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "milstol/api/indented_json.hpp"
 #include "milstol/api/service.hpp"
 #include "summary.hpp"
 
@@ -64,6 +65,12 @@ int main(int argc, char** argv) {
       response = service.deck(body);
     } else {
       return usage();
+    }
+    if (raw_json && command == "deck") {
+      // The deck's answer has every object's members in key order: indented
+      // as it is, it reads as the parsed document written with dump(2).
+      std::cout << milstol::api::indented_json(response.body) << "\n";
+      return 0;
     }
     const json out = json::parse(response.body);
     if (raw_json) {

@@ -17,6 +17,7 @@
 #include "milstol/errors.hpp"
 #include "milstol/planner.hpp"
 #include "service_state.hpp"
+#include "result_text.hpp"
 #include "spliced_json.hpp"
 
 namespace milstol::api {
@@ -137,7 +138,7 @@ Response weight_limit_route(ServiceState& state, std::string_view body, const st
     }();
     state.counters.count_runs(P::phase, w.solver_runs);
     SplicedObject text(json{{"weight_limit", to_json(w, compared_ft)}});
-    if (w.result) text.add("result", dump_text(to_json(*w.result, history)));
+    if (w.result) text.add("result", result_text(*w.result, history));
     const bool cut = w.status == WeightLimitStatus::deadline_exceeded || (w.result && P::cut_short(*w.result)) ||
                      req.expired();
     return std::pair(text.finish(), !cut);

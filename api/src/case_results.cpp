@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "milstol/api/text.hpp"
+#include "result_text.hpp"
 
 namespace milstol::api {
 
@@ -18,9 +19,13 @@ SolveOptions RunContext::options() const {
   return o;
 }
 
-std::string RunContext::options_key() const {
-  return dump_text(to_json(history)) + "\n" + dump_text(to_json(accuracy));
-}
+RunContext::RunContext(const StoredAircraft& a, const HistoryOptions& h, std::chrono::steady_clock::time_point d,
+                       AccuracyOptions acc)
+    : aircraft(a),
+      history(h),
+      deadline(d),
+      accuracy(acc),
+      options_key_(dump_text(to_json(h)) + "\n" + dump_text(to_json(acc))) {}
 
 namespace {
 
@@ -35,12 +40,12 @@ bool cut_short(const LandingResult& r) { return r.status == LandingStatus::deadl
 
 template <typename Rules>
 std::shared_ptr<const std::string> cached_case(ServiceState& state, const char* phase, const RunContext& q,
-                                               const Conditions& c, const Rules& rules, const std::string& rules_json,
-                                               bool* hit) {
-  return state.results.cached(phase, q.aircraft.id, dump_text(to_json(c)), rules_json, q.options_key(), hit, [&] {
+                                               const Conditions& c, const std::string& conditions_json,
+                                               const Rules& rules, const std::string& rules_json, bool* hit) {
+  return state.results.cached(phase, q.aircraft.id, conditions_json, rules_json, q.options_key(), hit, [&] {
     const auto r = solve(*q.aircraft.aircraft, c, rules, q.options());
     state.counters.count(r);
-    return std::pair(dump_text(to_json(r, q.history)), !cut_short(r));
+    return std::pair(result_text(r, q.history), !cut_short(r));
   });
 }
 
@@ -56,13 +61,15 @@ LandingRules read_landing_rules(ObjectReader& r) {
 }
 
 std::shared_ptr<const std::string> case_result(ServiceState& state, const RunContext& q, const Conditions& c,
-                                               const TakeoffRules& rules, const std::string& rules_json, bool* hit) {
-  return cached_case(state, "takeoff", q, c, rules, rules_json, hit);
+                                               const std::string& conditions_json, const TakeoffRules& rules,
+                                               const std::string& rules_json, bool* hit) {
+  return cached_case(state, "takeoff", q, c, conditions_json, rules, rules_json, hit);
 }
 
 std::shared_ptr<const std::string> case_result(ServiceState& state, const RunContext& q, const Conditions& c,
-                                               const LandingRules& rules, const std::string& rules_json, bool* hit) {
-  return cached_case(state, "landing", q, c, rules, rules_json, hit);
+                                               const std::string& conditions_json, const LandingRules& rules,
+                                               const std::string& rules_json, bool* hit) {
+  return cached_case(state, "landing", q, c, conditions_json, rules, rules_json, hit);
 }
 
 }  // namespace milstol::api

@@ -21,17 +21,24 @@ AccuracyOptions read_accuracy(ObjectReader& r);
 
 // What every run of one request shares.
 struct RunContext {
+  RunContext(const StoredAircraft& a, const HistoryOptions& h, std::chrono::steady_clock::time_point d,
+             AccuracyOptions acc);
+
   const StoredAircraft& aircraft;
   const HistoryOptions& history;
   std::chrono::steady_clock::time_point deadline;
   AccuracyOptions accuracy;
 
   SolveOptions options() const;
-  // The options a result depends on, for its cache key.
-  std::string options_key() const;
+  // The options a result depends on, for its cache key (written once for
+  // all the runs of a request).
+  const std::string& options_key() const { return options_key_; }
   // Past the deadline some run may have been cut short: nothing computed
   // for this request is cached then.
   bool expired() const { return std::chrono::steady_clock::now() >= deadline; }
+
+ private:
+  std::string options_key_;
 };
 
 // "rules" of a one-phase request: a takeoff's are required (at least
@@ -39,11 +46,15 @@ struct RunContext {
 TakeoffRules read_takeoff_rules(ObjectReader& r);
 LandingRules read_landing_rules(ObjectReader& r);
 
-// The takeoff or landing result JSON of one case. `rules_json` is
-// dump_text(to_json(rules)); `hit` says whether the result was cached.
+// The takeoff or landing result JSON of one case. `conditions_json` is
+// dump_text(to_json(c)) and `rules_json` dump_text(to_json(rules)), written
+// once by the caller, which writes them into its answer too; `hit` says
+// whether the result was cached.
 std::shared_ptr<const std::string> case_result(ServiceState& state, const RunContext& q, const Conditions& c,
-                                               const TakeoffRules& rules, const std::string& rules_json, bool* hit);
+                                               const std::string& conditions_json, const TakeoffRules& rules,
+                                               const std::string& rules_json, bool* hit);
 std::shared_ptr<const std::string> case_result(ServiceState& state, const RunContext& q, const Conditions& c,
-                                               const LandingRules& rules, const std::string& rules_json, bool* hit);
+                                               const std::string& conditions_json, const LandingRules& rules,
+                                               const std::string& rules_json, bool* hit);
 
 }  // namespace milstol::api

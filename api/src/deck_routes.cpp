@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "grid_axes.hpp"
 #include "grid_cases.hpp"
@@ -12,8 +13,8 @@
 #include "milstol/api/wire.hpp"
 #include "milstol/deck/deck_reader.hpp"
 #include "milstol/errors.hpp"
-#include "responses.hpp"
 #include "service_state.hpp"
+#include "spliced_json.hpp"
 
 namespace milstol::api {
 namespace {
@@ -82,6 +83,21 @@ void validate_run(const deck::DeckRun& run, const Grid& g, const std::string& wh
   }
 }
 
+// A run's cases, each object's members in key order (the conditions', then
+// "takeoff" or "landing"), each result spliced in as it is.
+std::string deck_cases_json(const std::vector<GridCase>& cases) {
+  std::string out = "[";
+  for (const GridCase& c : cases) {
+    if (out.size() > 1) out += ',';
+    KeyOrderedObject item;
+    item.add_members_of(c.conditions_json);
+    if (c.takeoff) item.add("takeoff", *c.takeoff);
+    if (c.landing) item.add("landing", *c.landing);
+    out += item.finish();
+  }
+  return out + "]";
+}
+
 }  // namespace
 
 Response Service::deck(std::string_view body) {
@@ -90,7 +106,9 @@ Response Service::deck(std::string_view body) {
   const auto deadline = state_->deadline();
   const deck::Deck d = read_deck_text(body);
   check_deck_size(d, state_->config.max_grid_cases);
-  json runs = json::array();
+  // The answer is one JSON document with every object's members in key
+  // order, the cases' results spliced in without being parsed again.
+  std::string runs = "[";
   size_t hits = 0;
   for (size_t i = 0; i < d.runs.size(); ++i) {
     const deck::DeckRun& run = d.runs[i];
@@ -104,17 +122,21 @@ Response Service::deck(std::string_view body) {
     const Grid g = run_grid(run);
     validate_run(run, g, where);
     const bool is_takeoff = run.kind == deck::DeckRun::Kind::takeoff;
-    json item{{"kind", is_takeoff ? "takeoff" : "landing"}, {"line", run.line}, {"aircraft_id", stored->id}};
-    item[is_takeoff ? "takeoff_rules" : "landing_rules"] =
+    json head{{"kind", is_takeoff ? "takeoff" : "landing"}, {"line", run.line}, {"aircraft_id", stored->id}};
+    head[is_takeoff ? "takeoff_rules" : "landing_rules"] =
         is_takeoff ? to_json(run.takeoff_rules) : to_json(run.landing_rules);
-    // Parsed back rather than spliced: the answer is one JSON document, its
-    // members (each case's included) written in key order.
-    item["cases"] = json::parse(solve_grid(*state_, *stored, g, AccuracyOptions{}, deadline, 1, &hits));
-    runs.push_back(std::move(item));
+    const std::string cases =
+        deck_cases_json(solve_grid_cases(*state_, *stored, g, AccuracyOptions{}, deadline, 1, &hits));
+    if (i > 0) runs += ',';
+    runs += KeyOrderedObject().add_members(head).add("cases", cases).finish();
   }
-  return json_response(200, json{{"engine_id", d.engine_id},
-                                 {"titles", {d.title1, d.title2}},
-                                 {"runs", runs}});
+  runs += ']';
+  Response r;
+  r.body = KeyOrderedObject()
+               .add_members(json{{"engine_id", d.engine_id}, {"titles", {d.title1, d.title2}}})
+               .add("runs", runs)
+               .finish();
+  return r;
 }
 
 }  // namespace milstol::api

@@ -1,8 +1,6 @@
 #include "grid_cases.hpp"
 
 #include <atomic>
-#include <memory>
-#include <vector>
 
 #include "case_results.hpp"
 #include "milstol/api/text.hpp"
@@ -11,39 +9,44 @@
 
 namespace milstol::api {
 
-std::string solve_grid(ServiceState& state, const StoredAircraft& a, const Grid& g, const AccuracyOptions& accuracy,
-                       std::chrono::steady_clock::time_point deadline, unsigned threads, size_t* hits) {
-  struct Case {
-    Conditions conditions;
-    std::shared_ptr<const std::string> takeoff, landing;
-  };
-  std::vector<Case> cases;
+std::vector<GridCase> solve_grid_cases(ServiceState& state, const StoredAircraft& a, const Grid& g,
+                                       const AccuracyOptions& accuracy,
+                                       std::chrono::steady_clock::time_point deadline, unsigned threads,
+                                       size_t* hits) {
+  std::vector<GridCase> cases;
   cases.reserve(g.size());
   for (const AtmosphereSpec& atm : g.atmospheres)
     for (double wind : g.headwinds_kt)
       for (double h : g.altitudes_ft)
-        for (double w : g.weights_lb) cases.push_back({g.at(w, h, wind, atm), nullptr, nullptr});
+        for (double w : g.weights_lb) cases.push_back({g.at(w, h, wind, atm), {}, nullptr, nullptr});
   const std::string takeoff_rules = g.takeoff ? dump_text(to_json(*g.takeoff)) : "";
   const std::string landing_rules = g.landing ? dump_text(to_json(*g.landing)) : "";
   std::atomic<size_t> hit_count{0};
   const HistoryOptions no_history;
   const RunContext q{a, no_history, deadline, accuracy};
   parallel_for(cases.size(), threads, [&](size_t i) {
+    GridCase& c = cases[i];
+    c.conditions_json = dump_text(to_json(c.conditions));
     bool hit = false;
     if (g.takeoff) {
-      cases[i].takeoff = case_result(state, q, cases[i].conditions, *g.takeoff, takeoff_rules, &hit);
+      c.takeoff = case_result(state, q, c.conditions, c.conditions_json, *g.takeoff, takeoff_rules, &hit);
       hit_count += hit;
     }
     if (g.landing) {
-      cases[i].landing = case_result(state, q, cases[i].conditions, *g.landing, landing_rules, &hit);
+      c.landing = case_result(state, q, c.conditions, c.conditions_json, *g.landing, landing_rules, &hit);
       hit_count += hit;
     }
   });
   *hits += hit_count;
+  return cases;
+}
+
+std::string solve_grid(ServiceState& state, const StoredAircraft& a, const Grid& g, const AccuracyOptions& accuracy,
+                       std::chrono::steady_clock::time_point deadline, unsigned threads, size_t* hits) {
   std::string out = "[";
-  for (const Case& c : cases) {
+  for (const GridCase& c : solve_grid_cases(state, a, g, accuracy, deadline, threads, hits)) {
     if (out.size() > 1) out += ',';
-    SplicedObject item(to_json(c.conditions));
+    SplicedObject item = SplicedObject::of_text(c.conditions_json);
     if (c.takeoff) item.add("takeoff", *c.takeoff);
     if (c.landing) item.add("landing", *c.landing);
     out += item.finish();

@@ -30,13 +30,16 @@ PhaseRequest read_common(ServiceState& state, ObjectReader& r, const std::string
   return p;
 }
 
-Response phase_response(const PhaseRequest& p, const json& rules, const std::string& result, bool hit) {
-  const json head{{"aircraft_id", p.aircraft->id},
-                  {"accuracy", to_json(p.accuracy)},
-                  {"conditions", to_json(p.conditions)},
-                  {"rules", rules}};
+// The head's members in key order, as a json object of them wrote them,
+// then the result.
+Response phase_response(const PhaseRequest& p, const std::string& conditions_json, const std::string& rules_json,
+                        const std::string& result, bool hit) {
   Response r;
-  r.body = SplicedObject(head).add("result", result).finish();
+  r.body = SplicedObject(json{{"accuracy", to_json(p.accuracy)}, {"aircraft_id", p.aircraft->id}})
+               .add("conditions", conditions_json)
+               .add("rules", rules_json)
+               .add("result", result)
+               .finish();
   r.headers.emplace_back("X-Cache", hit ? "hit" : "miss");
   return r;
 }
@@ -50,10 +53,11 @@ Response solve_route(ServiceState& state, std::string_view body, const std::stri
   const Rules rules = read_rules(r);
   r.finish();
   bool hit = false;
-  const json rules_json = to_json(rules);
+  const std::string conditions_json = dump_text(to_json(p.conditions));
+  const std::string rules_json = dump_text(to_json(rules));
   const RunContext q{*p.aircraft, p.history, state.deadline(), p.accuracy};
-  const auto result = case_result(state, q, p.conditions, rules, dump_text(rules_json), &hit);
-  return phase_response(p, rules_json, *result, hit);
+  const auto result = case_result(state, q, p.conditions, conditions_json, rules, rules_json, &hit);
+  return phase_response(p, conditions_json, rules_json, *result, hit);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "spliced_json.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "milstol/api/text.hpp"
@@ -11,6 +12,15 @@ SplicedObject::SplicedObject(const nlohmann::json& head) {
   text_ = dump_text(head);
   text_.pop_back();  // its closing brace, written again by finish()
   empty_ = head.empty();
+}
+
+SplicedObject SplicedObject::of_text(std::string_view head_text) {
+  if (head_text.size() < 2 || head_text.front() != '{' || head_text.back() != '}')
+    throw std::logic_error("SplicedObject: the head is not a JSON object's text");
+  SplicedObject o;
+  o.text_ = head_text.substr(0, head_text.size() - 1);
+  o.empty_ = head_text.size() == 2;
+  return o;
 }
 
 void SplicedObject::separate() {
@@ -39,6 +49,87 @@ SplicedObject& SplicedObject::add_members_of(std::string_view raw_object) {
 std::string SplicedObject::finish() {
   text_ += '}';
   return std::move(text_);
+}
+
+KeyOrderedObject& KeyOrderedObject::add_members(const nlohmann::json& object) {
+  if (!object.is_object()) throw std::logic_error("KeyOrderedObject: the members to add are not a JSON object");
+  for (const auto& [key, value] : object.items()) {
+    written_.push_back(std::make_unique<std::string>(dump_text(value)));
+    members_.emplace_back(key, *written_.back());
+  }
+  return *this;
+}
+
+namespace {
+
+// The end of the JSON string that starts at text[i] (its opening quote): the
+// offset of its closing quote.
+size_t string_end(std::string_view text, size_t i) {
+  for (++i; i < text.size() && text[i] != '"'; ++i)
+    if (text[i] == '\\') ++i;
+  if (i >= text.size()) throw std::logic_error("KeyOrderedObject: a string without its closing quote");
+  return i;
+}
+
+// The end of the value that starts at text[i]: the offset of the ',' or '}'
+// after it at the object's own depth.
+size_t value_end(std::string_view text, size_t i) {
+  int depth = 0;
+  for (; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '"') i = string_end(text, i);
+    else if (c == '{' || c == '[') ++depth;
+    else if (c == '}' || c == ']') {
+      if (depth == 0) return i;
+      --depth;
+    } else if (c == ',' && depth == 0) {
+      return i;
+    }
+  }
+  throw std::logic_error("KeyOrderedObject: an object's text without its closing brace");
+}
+
+}  // namespace
+
+KeyOrderedObject& KeyOrderedObject::add_members_of(std::string_view text) {
+  if (text.size() < 2 || text.front() != '{' || text.back() != '}')
+    throw std::logic_error("KeyOrderedObject: the members to add are not a JSON object's text");
+  for (size_t i = 1; i + 1 < text.size();) {
+    if (text[i] != '"') throw std::logic_error("KeyOrderedObject: a member without a key");
+    const size_t key_end = string_end(text, i);
+    if (key_end + 1 >= text.size() || text[key_end + 1] != ':')
+      throw std::logic_error("KeyOrderedObject: a key without its colon");
+    const std::string_view quoted = text.substr(i, key_end - i + 1);
+    std::string key = quoted.find('\\') == std::string_view::npos
+                          ? std::string(quoted.substr(1, quoted.size() - 2))
+                          : nlohmann::json::parse(quoted).get<std::string>();
+    const size_t end = value_end(text, key_end + 2);
+    members_.emplace_back(std::move(key), text.substr(key_end + 2, end - key_end - 2));
+    i = end + 1;
+  }
+  return *this;
+}
+
+KeyOrderedObject& KeyOrderedObject::add(std::string_view key, std::string_view raw_value) {
+  members_.emplace_back(std::string(key), raw_value);
+  return *this;
+}
+
+std::string KeyOrderedObject::finish() {
+  std::sort(members_.begin(), members_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  size_t size = 2;
+  for (const auto& [key, value] : members_) size += key.size() + value.size() + 4;
+  std::string out;
+  out.reserve(size);
+  out += '{';
+  for (const auto& [key, value] : members_) {
+    if (out.size() > 1) out += ',';
+    out += dump_text(nlohmann::json(key));
+    out += ':';
+    out += value;
+  }
+  out += '}';
+  return out;
 }
 
 }  // namespace milstol::api

@@ -56,3 +56,41 @@ TEST(SplicedObject, RefusesWhatIsNotAnObject) {
 }
 
 }  // namespace
+
+// KeyOrderedObject: members in key order, whichever way they were added, the
+// same bytes as the object parsed and written whole.
+TEST(KeyOrderedObject, MembersInKeyOrderAsTheWholeObjectIsWritten) {
+  using milstol::api::KeyOrderedObject;
+  const json conditions{{"weight_lb", 135000.0}, {"atmosphere", {{"day", "hot"}}}, {"runway_altitude_ft", 2500.0}};
+  const std::string raw = "{\"v1_kt\":82.49332030621737,\"warnings\":[]}";
+  const std::string text = KeyOrderedObject().add_members(conditions).add("takeoff", raw).add("landing", "{}").finish();
+  EXPECT_EQ(text, "{\"atmosphere\":{\"day\":\"hot\"},\"landing\":{},\"runway_altitude_ft\":2500.0,"
+                  "\"takeoff\":{\"v1_kt\":82.49332030621737,\"warnings\":[]},\"weight_lb\":135000.0}");
+  json whole = conditions;
+  whole["takeoff"] = json::parse(raw);
+  whole["landing"] = json::object();
+  EXPECT_EQ(text, dump_text(whole));
+  EXPECT_EQ(KeyOrderedObject().finish(), "{}");
+  EXPECT_EQ(KeyOrderedObject().add("say \"hi\"", "1").finish(), "{\"say \\\"hi\\\"\":1}");
+  EXPECT_THROW(KeyOrderedObject().add_members(json::array()), std::logic_error);
+}
+
+TEST(KeyOrderedObject, TheMembersOfAnObjectsText) {
+  using milstol::api::KeyOrderedObject;
+  const json conditions{{"atmosphere", {{"day", "hot"}, {"list", {1, "a,}"}}}},
+                        {"esc\"aped", "x"},
+                        {"weight_lb", 135000.0}};
+  const std::string text = KeyOrderedObject().add_members_of(dump_text(conditions)).add("landing", "{}").finish();
+  json whole = conditions;
+  whole["landing"] = json::object();
+  EXPECT_EQ(text, dump_text(whole));
+  EXPECT_EQ(KeyOrderedObject().add_members_of("{}").finish(), "{}");
+  EXPECT_THROW(KeyOrderedObject().add_members_of("[1]"), std::logic_error);
+  EXPECT_THROW(KeyOrderedObject().add_members_of("{\"a\":{}"), std::logic_error);
+}
+
+TEST(SplicedObject, AHeadGivenAsText) {
+  EXPECT_EQ(SplicedObject::of_text("{\"a\":1}").add("b", "2").finish(), "{\"a\":1,\"b\":2}");
+  EXPECT_EQ(SplicedObject::of_text("{}").add("b", "2").finish(), "{\"b\":2}");
+  EXPECT_THROW(SplicedObject::of_text("[]"), std::logic_error);
+}

@@ -1,0 +1,65 @@
+// indented_json: compact JSON text indented without parsing it, byte for byte
+// what nlohmann's dump(2) writes of the same document.
+#include "milstol/api/indented_json.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "milstol/api/service.hpp"
+#include "milstol/api/text.hpp"
+
+using milstol::api::dump_text;
+using milstol::api::indented_json;
+using nlohmann::json;
+
+namespace {
+
+void expect_as_dump_indents(const json& j) { EXPECT_EQ(indented_json(dump_text(j)), j.dump(2)) << dump_text(j); }
+
+TEST(IndentedJson, ScalarsAndEmptyContainers) {
+  expect_as_dump_indents(json(1.5));
+  expect_as_dump_indents(json("text"));
+  expect_as_dump_indents(json(nullptr));
+  expect_as_dump_indents(json::object());
+  expect_as_dump_indents(json::array());
+  expect_as_dump_indents(json{{"a", json::array()}, {"b", json::object()}, {"c", {json::array(), json::object()}}});
+  EXPECT_EQ(indented_json("{\"a\":[]}"), "{\n  \"a\": []\n}");
+}
+
+TEST(IndentedJson, NestedObjectsAndArrays) {
+  expect_as_dump_indents(json{{"runs", {{{"cases", {{{"weight_lb", 135000.0}, {"v1_kt", 82.49332030621737}}}}},
+                                        {{"line", 56}, {"kind", "landing"}}}},
+                              {"titles", {"one", "two"}},
+                              {"n", -1e-300},
+                              {"ok", true}});
+}
+
+TEST(IndentedJson, StringsAreCopiedAsTheyAreWhateverTheyHold) {
+  // Brackets, commas, colons and escaped quotes inside strings, control
+  // characters written as escapes, UTF-8 as it is.
+  expect_as_dump_indents(json{{"a{b", "x:[1,2],\"y\"}"},
+                              {"back\\slash", "ends with \\"},
+                              {"tab", "\t\n\x01"},
+                              {"utf8", "\xC3\xA9\xE2\x82\xAC"},
+                              {"list", {"]", "[", "", "\\\""}}});
+}
+
+// The deck's answer: every object's members in key order, so indenting its
+// text is what parsing and writing it was (the CLI did that before).
+TEST(IndentedJson, TheServiceDeckAnswerAsTheParsedDocumentIndents) {
+  std::ifstream in(std::string(MILSTOL_TEST_DATA_DIR) + "/sample-deck.txt", std::ios::binary);
+  const std::string deck((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_FALSE(deck.empty());
+  milstol::api::Service service;
+  const std::string body = service.deck(deck).body;
+  const json parsed = json::parse(body);
+  ASSERT_EQ(parsed.at("runs").size(), 2u);
+  EXPECT_EQ(dump_text(parsed), body);
+  EXPECT_EQ(indented_json(body), parsed.dump(2));
+}
+
+}  // namespace
