@@ -25,7 +25,8 @@ RunContext::RunContext(const StoredAircraft& a, const HistoryOptions& h, std::ch
       history(h),
       deadline(d),
       accuracy(acc),
-      options_key_(dump_text(to_json(h)) + "\n" + dump_text(to_json(acc))) {}
+      accuracy_json_(dump_text(to_json(acc))),
+      options_key_(dump_text(to_json(h)) + "\n" + accuracy_json_) {}
 
 namespace {
 

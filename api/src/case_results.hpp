@@ -33,12 +33,14 @@ struct RunContext {
   // The options a result depends on, for its cache key (written once for
   // all the runs of a request).
   const std::string& options_key() const { return options_key_; }
+  // dump_text(to_json(accuracy)), for an answer that echoes it.
+  const std::string& accuracy_json() const { return accuracy_json_; }
   // Past the deadline some run may have been cut short: nothing computed
   // for this request is cached then.
   bool expired() const { return std::chrono::steady_clock::now() >= deadline; }
 
  private:
-  std::string options_key_;
+  std::string accuracy_json_, options_key_;
 };
 
 // "rules" of a one-phase request: a takeoff's are required (at least

@@ -1,4 +1,4 @@
-#include "json_text.hpp"
+#include "milstol/api/json_text.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -17,7 +17,9 @@ bool plain(std::string_view text) {
   return true;
 }
 
-void append_string(std::string& out, std::string_view text) {
+}  // namespace
+
+void append_json_string(std::string& out, std::string_view text) {
   if (plain(text)) {
     out += '"';
     out += text;
@@ -26,8 +28,6 @@ void append_string(std::string& out, std::string_view text) {
     out += dump_text(nlohmann::json(std::string(text)));  // escapes, and U+FFFD for bad UTF-8
   }
 }
-
-}  // namespace
 
 void JsonText::before_value() {
   if (levels_.empty()) {
@@ -82,7 +82,7 @@ JsonText& JsonText::key(std::string_view name) {
   if (!level.empty) out_ += ',';
   level.empty = false;
   level.last_key = name;
-  append_string(out_, name);
+  append_json_string(out_, name);
   out_ += ':';
   after_key_ = true;
   return *this;
@@ -118,7 +118,7 @@ JsonText& JsonText::value(bool v) {
 
 JsonText& JsonText::value(std::string_view text) {
   before_value();
-  append_string(out_, text);
+  append_json_string(out_, text);
   return *this;
 }
 

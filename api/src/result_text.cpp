@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "history_wire.hpp"
-#include "json_text.hpp"
+#include "milstol/api/json_text.hpp"
 #include "milstol/api/text.hpp"
 #include "runway_wire.hpp"
 

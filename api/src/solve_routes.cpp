@@ -5,6 +5,7 @@
 #include <string>
 
 #include "case_results.hpp"
+#include "milstol/api/json_text.hpp"
 #include "milstol/api/text.hpp"
 #include "milstol/api/wire.hpp"
 #include "service_state.hpp"
@@ -32,10 +33,14 @@ PhaseRequest read_common(ServiceState& state, ObjectReader& r, const std::string
 
 // The head's members in key order, as a json object of them wrote them,
 // then the result.
-Response phase_response(const PhaseRequest& p, const std::string& conditions_json, const std::string& rules_json,
+Response phase_response(const RunContext& q, const std::string& conditions_json, const std::string& rules_json,
                         const std::string& result, bool hit) {
+  std::string aircraft_id;
+  append_json_string(aircraft_id, q.aircraft.id);
   Response r;
-  r.body = SplicedObject(json{{"accuracy", to_json(p.accuracy)}, {"aircraft_id", p.aircraft->id}})
+  r.body = SplicedObject::of_text("{}")
+               .add("accuracy", q.accuracy_json())
+               .add("aircraft_id", aircraft_id)
                .add("conditions", conditions_json)
                .add("rules", rules_json)
                .add("result", result)
@@ -57,7 +62,7 @@ Response solve_route(ServiceState& state, std::string_view body, const std::stri
   const std::string rules_json = dump_text(to_json(rules));
   const RunContext q{*p.aircraft, p.history, state.deadline(), p.accuracy};
   const auto result = case_result(state, q, p.conditions, conditions_json, rules, rules_json, &hit);
-  return phase_response(p, conditions_json, rules_json, *result, hit);
+  return phase_response(q, conditions_json, rules_json, *result, hit);
 }
 
 }  // namespace

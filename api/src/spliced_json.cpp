@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "milstol/api/json_text.hpp"
 #include "milstol/api/text.hpp"
 
 namespace milstol::api {
@@ -30,7 +31,7 @@ void SplicedObject::separate() {
 
 SplicedObject& SplicedObject::add(std::string_view key, std::string_view raw_value) {
   separate();
-  text_ += dump_text(nlohmann::json(std::string(key)));
+  append_json_string(text_, key);
   text_ += ':';
   text_ += raw_value;
   return *this;
@@ -124,7 +125,7 @@ std::string KeyOrderedObject::finish() {
   out += '{';
   for (const auto& [key, value] : members_) {
     if (out.size() > 1) out += ',';
-    out += dump_text(nlohmann::json(key));
+    append_json_string(out, key);
     out += ':';
     out += value;
   }

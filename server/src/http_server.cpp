@@ -43,6 +43,7 @@ struct RequestContext {
   bool counted = false;
   bool response_closes = false;
   PathMatch match;  // what the pre-routing hook found for the path
+  std::string request_id;  // the X-Request-Id answered
   ContentCoding coding = ContentCoding::identity;  // what the client accepts
 };
 thread_local RequestContext current;
@@ -265,7 +266,8 @@ void HttpServer::install_hooks() {
     ++in_flight_;
     try {
       const std::string given = req.get_header_value("X-Request-Id");
-      res.set_header("X-Request-Id", valid_request_id(given) ? given : new_request_id());
+      current.request_id = valid_request_id(given) ? given : new_request_id();
+      res.set_header("X-Request-Id", current.request_id);
       if (const std::string where = invalid_text(req); !where.empty()) {
         set_problem(res, api::Problem(400, "invalid-utf8", "The request holds text that is not UTF-8",
                                       where + " is not valid UTF-8"));
@@ -341,8 +343,8 @@ void HttpServer::install_hooks() {
         current.counted = false;
       }
       metrics_.record(current.route, req.method, res.status, seconds);
-      log_request(*log_, req.method, req.path, res.status, seconds, res.get_header_value("X-Request-Id"),
-                  current.route);
+      log_request(*log_, req.method, req.path, res.status, seconds, current.request_id, current.route);
+      current.request_id.clear();  // a request refused before routing has none
     } catch (...) {
     }
   });

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 
+#include "milstol/api/json_text.hpp"
+
 namespace milstol::server {
 namespace {
 
@@ -25,10 +27,20 @@ std::string timestamp() {
 void log_request(spdlog::logger& log, const std::string& method, const std::string& path, int status,
                  double seconds, const std::string& request_id, const std::string& route) {
   if (!log.should_log(spdlog::level::info)) return;
-  const nlohmann::json line{{"time", timestamp()},      {"event", "request"}, {"method", method},
-                            {"path", path},             {"route", route},     {"status", status},
-                            {"duration_ms", seconds * 1000.0}, {"request_id", request_id}};
-  log.info(line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  // Written straight, in the key order a json object writes (the same line
+  // as building one and dumping it, at a fraction of the cost per request).
+  api::JsonText line(256);
+  line.begin_object()
+      .member("duration_ms", seconds * 1000.0)
+      .member("event", "request")
+      .member("method", method)
+      .member("path", path)
+      .member("request_id", request_id)
+      .member("route", route)
+      .member("status", status)
+      .member("time", timestamp())
+      .end_object();
+  log.info(line.finish());
 }
 
 void log_event(spdlog::logger& log, const std::string& event, const std::string& fields_json) {

@@ -1,7 +1,7 @@
 // JsonText: JSON written straight from values, the bytes dump_text() writes
 // of the same document; and the results written with it, in the canonical
 // form (every object's keys in order) for the runs a request can ask for.
-#include "json_text.hpp"
+#include "milstol/api/json_text.hpp"
 
 #include <gtest/gtest.h>
 

@@ -10,6 +10,9 @@
 
 namespace milstol::api {
 
+// `text` as a JSON string, as dump_text() writes it, appended to `out`.
+void append_json_string(std::string& out, std::string_view text);
+
 class JsonText {
  public:
   // `expected_bytes`: room made at once for the text (a result's is 2-4 KB).
