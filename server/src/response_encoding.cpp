@@ -18,11 +18,13 @@ std::string lower_trimmed(std::string_view s) {
   return out;
 }
 
-// The levels, by size (measured on this service's answers: docs/performance.md,
-// "Compression"): brotli's quality 1 and gzip's level 1 are the fast ends of
-// each; a small answer takes a higher level for little time.
-int brotli_quality(size_t bytes) { return bytes <= 64 * 1024 ? 4 : 1; }
-int gzip_level(size_t bytes) { return bytes <= 64 * 1024 ? 6 : 1; }
+// The fast end of each coding, at every size (measured on this service's
+// answers, docs/performance.md "Compression"): brotli's quality 4 and gzip's
+// level 6 took 3-5x and 2x the time of quality 1 and level 1 on answers of
+// 2 to 93 KB for 8-20 % fewer bytes, and compressing is to add little to a
+// request the service answers in a millisecond or two.
+int brotli_quality(size_t) { return 1; }
+int gzip_level(size_t) { return 1; }
 
 std::string brotli(std::string_view in) {
   size_t size = BrotliEncoderMaxCompressedSize(in.size());

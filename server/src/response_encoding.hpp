@@ -1,9 +1,9 @@
 #pragma once
 // Compression of answers: the content coding a client accepts (RFC 9110
-// section 12.5.3, q-values honoured), a level chosen by the answer's size so
-// that compressing costs less than it saves, and a bounded cache of what was
+// section 12.5.3, q-values honoured), at the fast end of each coding so that
+// compressing adds little to a request, and a bounded cache of what was
 // compressed, so that an answer served again (a cached result) is compressed
-// once. docs/performance.md has the figures the levels come from.
+// once. docs/performance.md ("Compression") has the figures the levels come from.
 #include <memory>
 #include <mutex>
 #include <string>
@@ -23,7 +23,7 @@ const char* coding_name(ContentCoding coding);  // "br", "gzip", ""
 // Below this an answer goes as it is: the coding's header would eat the gain.
 inline constexpr size_t min_compressed_bytes = 1024;
 
-// `body` in `coding` at the level its size calls for.
+// `body` in `coding` (brotli quality 1, gzip level 1).
 std::string compress(std::string_view body, ContentCoding coding);
 
 class CompressionCache {
