@@ -114,6 +114,8 @@ tags:
     description: Takeoff, landing and matrix runs.
   - name: analyses
     description: Planner analyses built on the solver runs - the field-length-limited weight, sensitivities, chart curves.
+  - name: told
+    description: The military takeoff and landing data (TOLD) card and its weight limit.
   - name: decks
     description: Original 1973 namelist input decks.
   - name: operations
@@ -1047,6 +1049,118 @@ paths:
         '503':
           $ref: '#/components/responses/Overloaded'
 
+  /v1/aircraft/{id}/told:
+    parameters:
+      - $ref: '#/components/parameters/AircraftId'
+      - $ref: '#/components/parameters/RequestId'
+      - $ref: '#/components/parameters/ToldFormat'
+      - $ref: '#/components/parameters/ToldAccept'
+    post:
+      tags: [told]
+      operationId: toldById
+      summary: The TOLD card for a stored aircraft, as JSON or text
+      description: As `POST /v1/told`, with the aircraft named by the path.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/ToldByIdRequest'
+            examples:
+              sample:
+                summary: POST /v1/aircraft/milstol-1973-sample/told
+                x-source: docs/examples/sample-told.json
+                value:
+                  conditions:
+                    weight_lb: 135000
+                    runway_altitude_ft: 2500
+                    atmosphere:
+                      day: hot
+                    runway:
+                      distances:
+                        takeoff_run_available_ft: 2500
+                  takeoff_rules:
+                    vmcg_kt: 65
+                    vmca_kt: 85
+                  landing_rules:
+                    flap_deg: 50
+                    max_sink_rate_fps: 12
+      responses: &told-responses
+        '200':
+          $ref: '#/components/responses/ToldOk'
+        '400':
+          $ref: '#/components/responses/BadRequestTold'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/UnprocessableJson'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
+  /v1/aircraft/{id}/told/weight-limit:
+    parameters:
+      - $ref: '#/components/parameters/AircraftId'
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      tags: [told]
+      operationId: toldWeightLimitById
+      summary: The heaviest weight whose TOLD card has a decision speed, for a stored aircraft
+      description: As `POST /v1/told/weight-limit`, with the aircraft named by the path.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/ToldWeightLimitByIdRequest'
+            examples:
+              sample:
+                summary: POST /v1/aircraft/milstol-1973-sample/told/weight-limit
+                x-source: docs/examples/sample-told-weight-limit.json
+                value:
+                  conditions:
+                    runway_altitude_ft: 2500
+                    atmosphere:
+                      day: hot
+                    runway:
+                      distances:
+                        takeoff_run_available_ft: 2500
+                  takeoff_rules:
+                    vmcg_kt: 65
+                    vmca_kt: 85
+                  min_weight_lb: 100000
+                  max_weight_lb: 200000
+      responses: &told-weight-limit-responses
+        '200':
+          $ref: '#/components/responses/ToldWeightLimitOk'
+        '400':
+          $ref: '#/components/responses/BadRequestJson'
+        '404':
+          $ref: '#/components/responses/UnknownAircraft'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/UnprocessableJson'
+        '500':
+          $ref: '#/components/responses/InternalError'
+        default:
+          $ref: '#/components/responses/Refused'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+
   /v1/takeoff:
     parameters:
       - $ref: '#/components/parameters/RequestId'
@@ -1336,6 +1450,104 @@ paths:
                   max_weight_lb: 200000
       responses: *charts-responses
 
+  /v1/told:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+      - $ref: '#/components/parameters/ToldFormat'
+      - $ref: '#/components/parameters/ToldAccept'
+    post:
+      tags: [told]
+      operationId: told
+      summary: The military TOLD card for one weight on a declared runway, as JSON or text
+      description: |
+        The takeoff and landing data card (docs/method.md, "TOLD"; docs/user-guide.md,
+        "TOLD card"): the critical field length against TORA; the refusal speed
+        (the highest speed from which the 1973 abort stops within ASDA), the
+        minimum go speed (the lowest engine failure speed from which the engine-out
+        takeoff reaches liftoff within TORA, or the screen within TODA with
+        `go_to_screen`), the brake-energy speed (with the aircraft's
+        `brakes_and_tires`), the decision speed S1 between max(VMCG, minimum go
+        speed) and min(refusal speed, VR, brake-energy speed) or, when those cross,
+        `no_decision_speed` with the shortfall; the acceleration check; rotation,
+        liftoff and climb-out speeds; the engine-out climb; the all-engines
+        distances and reference zero (the screen height, 50 ft by default); the
+        tire speed check; with `landing_rules`, the landing against LDA. Every speed
+        and distance is given as computed (`kt`, `ft`) and as the card prints it
+        (`card_kt`, `card_ft`: limit speeds rounded to their safe side, distances up
+        to 10 ft). The rules are the military set (milstol-1973): far-25 is `422`.
+        A card is cached like a run.
+
+        `?format=text` (or `Accept: text/plain`, unless outweighed by
+        `application/json`) answers the card as 72-column text a crew can print.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/ToldRequest'
+            examples:
+              sample:
+                summary: The sample at 135,000 lb on a 2,500 ft runway, 2,500 ft, hot day, with the landing
+                x-source: docs/examples/sample-told.json
+                value:
+                  aircraft_id: milstol-1973-sample
+                  conditions:
+                    weight_lb: 135000
+                    runway_altitude_ft: 2500
+                    atmosphere:
+                      day: hot
+                    runway:
+                      distances:
+                        takeoff_run_available_ft: 2500
+                  takeoff_rules:
+                    vmcg_kt: 65
+                    vmca_kt: 85
+                  landing_rules:
+                    flap_deg: 50
+                    max_sink_rate_fps: 12
+      responses: *told-responses
+
+  /v1/told/weight-limit:
+    parameters:
+      - $ref: '#/components/parameters/RequestId'
+    post:
+      tags: [told]
+      operationId: toldWeightLimit
+      summary: The heaviest weight whose TOLD card has a decision speed on a declared runway
+      description: |
+        Searches `min_weight_lb` to `max_weight_lb` for the heaviest weight whose
+        card (as `POST /v1/told` gives it, without the landing) has a decision speed
+        S1 on the runway of `conditions` (its TORA declared), and, with
+        `min_climb_rate_fpm`, whose engine-out climb rate at liftoff reaches it.
+        `binding_constraint` is `decision_speed` when the bounds of S1 meet there
+        (`lower_bound` and `upper_bound` say which speeds), `climb_rate`,
+        `max_weight`, or `solver_status`. The card at the weight found is `card`.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/ToldWeightLimitRequest'
+            examples:
+              sample:
+                summary: The sample on a 2,500 ft runway at 2,500 ft on a hot day
+                x-source: docs/examples/sample-told-weight-limit.json
+                value:
+                  aircraft_id: milstol-1973-sample
+                  conditions:
+                    runway_altitude_ft: 2500
+                    atmosphere:
+                      day: hot
+                    runway:
+                      distances:
+                        takeoff_run_available_ft: 2500
+                  takeoff_rules:
+                    vmcg_kt: 65
+                    vmca_kt: 85
+                  min_weight_lb: 100000
+                  max_weight_lb: 200000
+      responses: *told-weight-limit-responses
+
   /v1/decks:
     parameters:
       - $ref: '#/components/parameters/RequestId'
@@ -1505,6 +1717,22 @@ components:
       schema:
         type: string
       example: text/csv
+    ToldFormat:
+      name: format
+      in: query
+      required: false
+      description: '`json` or `text`. Without it the `Accept` header decides (JSON unless it asks for `text/plain`). Any other value is `400 invalid-query`.'
+      schema:
+        type: string
+        enum: [json, text]
+    ToldAccept:
+      name: Accept
+      in: header
+      required: false
+      description: '`text/plain` asks for the text card (unless `application/json` has a higher q value); anything else gets JSON (never a 406). `?format` overrides it.'
+      schema:
+        type: string
+      example: text/plain
   examples:
     # Request examples that more than one operation shows. Every request
     # example names the file it is (x-source; on a /v1/aircraft/{id}/... route
@@ -2568,6 +2796,440 @@ components:
                   landing_rules: *landing-rules-echo
                   line: 56
                 titles: [SAMPLE CASE, FOR AN EXTERNALLY BLOWN FLAP CONFIGURATION]
+    ToldOk:
+      description: The card with the inputs echoed (defaults filled in), as JSON or (`?format=text`, `Accept:` `text/plain`) as text. A card whose runs failed, or that has no decision speed, is still a 200 that says so in `card.status`.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        X-Cache:
+          $ref: '#/components/headers/X-Cache'
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/ToldResponse'
+          examples:
+            sample:
+              summary: docs/examples/sample-told.json
+              value:
+                accuracy:
+                  mode: faithful
+                aircraft_id: milstol-1973-sample
+                card:
+                  equation_evaluations: 6233
+                  landing:
+                    against_declared_lda: false
+                    air_distance:
+                      card_ft: 550.0
+                      ft: 546.6477330452831
+                    approach_speed:
+                      card_kt: 79.0
+                      kt: 78.04686751771374
+                    go_around_climb_rate_obstacle_fpm: -1563.918137932239
+                    go_around_climb_rate_touchdown_fpm: -1562.3964717866647
+                    ground_distance:
+                      card_ft: 750.0
+                      ft: 746.9708775534718
+                    status: ok
+                    total_check:
+                      available_ft: 2500.0
+                      fits: true
+                      required_ft: 1293.618610598755
+                    total_distance:
+                      card_ft: 1300.0
+                      ft: 1293.618610598755
+                    touchdown_speed:
+                      card_kt: 78.0
+                      kt: 78.04686751771374
+                    weight_lb: 135000.0
+                  runway:
+                    braking_friction: 0.3
+                    braking_source: rules
+                    declared_distances:
+                      accelerate_stop_distance_available_ft: 2500.0
+                      takeoff_distance_available_ft: 2500.0
+                      takeoff_run_available_ft: 2500.0
+                    headwind_is_true: false
+                    headwind_used_kt: 0.0
+                    pressure_altitude_ft: 2500.0
+                    slope_percent: 0.0
+                    temperature_F: 93.2487961857309
+                    wet: false
+                    wet_braking_curve: false
+                  status: ok
+                  takeoff:
+                    acceleration_check:
+                      distance:
+                        card_ft: 1070.0
+                        ft: 1067.5778808968955
+                      speed_kt: 70.0
+                      time_s: 18.841737761828217
+                    all_engines_ground_run:
+                      card_ft: 1960.0
+                      ft: 1954.5919550960632
+                    all_engines_to_screen:
+                      card_ft: 2710.0
+                      ft: 2701.963347923319
+                    brake_energy:
+                      speed: null
+                      status: not_given
+                    climb_out_speed:
+                      card_kt: 98.0
+                      kt: 97.7355766566726
+                    critical_engine_failure_speed:
+                      card_kt: 82.0
+                      kt: 82.49332030621737
+                    critical_field_length:
+                      card_ft: 2410.0
+                      ft: 2405.411716563509
+                    critical_field_length_check:
+                      available_ft: 2500.0
+                      fits: true
+                      required_ft: 2405.411716563509
+                    decision:
+                      lower:
+                        card_kt: 80.0
+                        kt: 79.93365319100943
+                      lower_set_by: minimum_go_speed
+                      s1:
+                        card_kt: 84.0
+                        kt: 84.39658404396438
+                      shortfall_kt: 0.0
+                      status: exists
+                      upper:
+                        card_kt: 84.0
+                        kt: 84.39658404396438
+                      upper_set_by: refusal_speed
+                    engine_out_climb:
+                      climb_rate_fpm: -439.84633927369043
+                      climbs: false
+                      gradient_percent: -4.736102994899884
+                      speed_kt: 91.80000000000001
+                    engine_out_to_liftoff:
+                      card_ft: 2330.0
+                      ft: 2328.2501286392844
+                    liftoff_speed:
+                      card_kt: 92.0
+                      kt: 91.80000000000001
+                    minimum_go:
+                      available_ft: 2500.0
+                      go_distance_ft: 2500.0000382809926
+                      speed:
+                        card_kt: 80.0
+                        kt: 79.93365319100943
+                      status: found
+                      to_screen: false
+                    reference_zero: null
+                    refusal:
+                      accelerate_stop_distance_ft: 2499.996679849774
+                      available_ft: 2500.0
+                      speed:
+                        card_kt: 84.0
+                        kt: 84.39658404396438
+                      status: found
+                      stop_time_s: 12.746112612012308
+                    rotation_speed:
+                      card_kt: 90.0
+                      kt: 89.6621996033228
+                    screen_height_ft: 50.0
+                    status: balanced
+                    tire_speed: null
+                    vmca:
+                      card_kt: 85.0
+                      kt: 85.0
+                    vmcg:
+                      card_kt: 65.0
+                      kt: 65.0
+                  warnings:
+                  - code: SCREEN_NOT_REACHED
+                    message: the climb did not reach 50.0 FT (it sank back to the runway)
+                    severity: warning
+                  weight_lb: 135000.0
+                conditions:
+                  atmosphere:
+                    day: hot
+                  headwind_kt: 0.0
+                  runway:
+                    distances:
+                      clearway_ft: 0.0
+                      stopway_ft: 0.0
+                      takeoff_run_available_ft: 2500.0
+                    slope_percent: 0.0
+                  runway_altitude_ft: 2500.0
+                  weight_lb: 135000.0
+                go_to_screen: false
+                landing_rules:
+                  approach_speed_ratio: 1.1
+                  brake_delay_s: 2.0
+                  braking_friction: 0.3
+                  dumper_delay_s: 2.0
+                  flap_deg: 50.0
+                  glide_slope_deg: -7.5
+                  max_sink_rate_fps: 12.0
+                  obstacle_height_ft: 50.0
+                  obstacle_load_factor_increment: 0.3
+                  reverse_delay_s: 2.0
+                  rolling_friction: 0.1
+                  rotation_rate_dps: 8.0
+                  touchdown_load_factor_increment: 0.15
+                  vmca_kt: 0.0
+                  vmcg_kt: 0.0
+                takeoff_rules:
+                  braking_delay_s: 2.0
+                  braking_friction: 0.3
+                  flap_deg: 25.0
+                  liftoff_load_factor_increment: 0.1
+                  liftoff_speed_ratio: 1.05
+                  reaction_time_s: 1.0
+                  rolling_friction: 0.1
+                  rotation_rate_dps: 8.0
+                  screen_height_ft: 50.0
+                  vmca_kt: 85.0
+                  vmcg_kt: 65.0
+        text/plain:
+          schema:
+            type: string
+            description: |
+              The card in 72 columns (`text/plain; charset=utf-8`), plain ASCII but
+              for the aircraft's name: the inputs it is for (weight, pressure
+              altitude, temperature, declared distances, slope, braking, wind), the
+              takeoff (S1 and its window, refusal, minimum go and brake-energy
+              speeds, critical field length against TORA, VMCG/VMCA, VR, VLOF,
+              climb-out speed, acceleration check, engine-out climb, the
+              all-engines distances, reference zero, tire speed), the landing,
+              the warnings, and a footnote on units and rounding. Each figure is
+              the JSON's `card_kt` or `card_ft`; a figure the card does not have is
+              `--`.
+          examples:
+            sample:
+              summary: docs/examples/sample-told.json as text
+              value: |
+                MILSTOL TOLD CARD                          military rules (milstol-1973)
+                AIRCRAFT  GE 13-F28 engine sample case, externally blown flap
+                          id milstol-1973-sample
+                WEIGHT    135,000 lb    PRESSURE ALT 2,500 ft    OAT 93 F (hot day)
+                RUNWAY    TORA 2,500 ft   TODA 2,500 ft   ASDA 2,500 ft   LDA --
+                          slope +0.0 %   braking 0.30 (rules)
+                WIND      headwind used +0.0 kt
+                ========================================================================
+                TAKEOFF                                         card: OK   run: BALANCED
+                  S1 DECISION SPEED           84 KT  by refusal speed; window 80-84
+                  REFUSAL SPEED               84 KT  stop 2,500 / ASDA 2,500 ft
+                  MINIMUM GO SPEED            80 KT  go 2,500 / TORA 2,500 ft
+                  BRAKE ENERGY SPEED (VB)        --  no brake limit given
+                  CRITICAL FIELD LENGTH    2,410 FT  fits TORA 2,500 ft
+                  CRIT ENG FAILURE SPEED      82 KT  V1 of the CFL
+                  VMCG / VMCA            65 / 85 KT
+                  ROTATION (VR)               90 KT
+                  LIFTOFF (VLOF)              92 KT  engine out
+                  CLIMB-OUT SPEED             98 KT  all engines at 50 ft
+                  ACCELERATION CHECK          70 KT  at 1,070 FT, 18.8 s
+                  ENGINE-OUT CLIMB          -4.74 %  -440 ft/min; DOES NOT CLIMB
+                  ALL ENGINES GROUND RUN   1,960 FT
+                  ALL ENGINES TO 50 ft     2,710 FT
+                  ENGINE OUT AT S1 TO LOF  2,330 FT
+                  REFERENCE ZERO (50 ft)         --  not reached, engine out at S1
+                  TIRE SPEED                     --  no tire limit given
+                ------------------------------------------------------------------------
+                LANDING  135,000 lb                                           status: OK
+                  APPROACH SPEED              79 KT
+                  TOUCHDOWN SPEED             78 KT  no flare
+                  AIR DISTANCE               550 FT  from 50 ft
+                  GROUND ROLL                750 FT
+                  TOTAL DISTANCE           1,300 FT  fits TORA 2,500 ft
+                  GO-AROUND, ENGINE OUT  -1,564 FPM  at 50 ft; -1,562 at touchdown
+                ------------------------------------------------------------------------
+                WARNINGS
+                  SCREEN_NOT_REACHED: the climb did not reach 50.0 FT (it sank back to
+                  the runway)
+                ------------------------------------------------------------------------
+                Speeds: knots true airspeed. Limit speeds are rounded to their safe side
+                (refusal, S1, VB down; minimum go, approach up), distances up to 10 ft.
+                Method: AFFDL-TR-73-21 Vol III Book 2; definitions in docs/method.md.
+                Accuracy mode: faithful.
+    ToldWeightLimitOk:
+      description: The heaviest weight whose card has a decision speed, with the inputs echoed and the card at that weight. A search that ends without a weight (`none_fits`) is still a 200, without `card`.
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id'
+        X-Cache:
+          $ref: '#/components/headers/X-Cache'
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/ToldWeightLimitResponse'
+          examples:
+            sample:
+              summary: docs/examples/sample-told-weight-limit.json
+              value:
+                accuracy:
+                  mode: faithful
+                aircraft_id: milstol-1973-sample
+                card:
+                  equation_evaluations: 5831
+                  runway:
+                    braking_friction: 0.3
+                    braking_source: rules
+                    declared_distances:
+                      accelerate_stop_distance_available_ft: 2500.0
+                      takeoff_distance_available_ft: 2500.0
+                      takeoff_run_available_ft: 2500.0
+                    headwind_is_true: false
+                    headwind_used_kt: 0.0
+                    pressure_altitude_ft: 2500.0
+                    slope_percent: 0.0
+                    temperature_F: 93.2487961857309
+                    wet: false
+                    wet_braking_curve: false
+                  status: ok
+                  takeoff:
+                    acceleration_check:
+                      distance:
+                        card_ft: 1090.0
+                        ft: 1086.3609303373592
+                      speed_kt: 70.0
+                      time_s: 19.181377114188834
+                    all_engines_ground_run:
+                      card_ft: 2030.0
+                      ft: 2026.8434274955193
+                    all_engines_to_screen:
+                      card_ft: 2790.0
+                      ft: 2780.1795806966693
+                    brake_energy:
+                      speed: null
+                      status: not_given
+                    climb_out_speed:
+                      card_kt: 98.0
+                      kt: 98.21808574513362
+                    critical_engine_failure_speed:
+                      card_kt: 84.0
+                      kt: 83.81654483419366
+                    critical_field_length:
+                      card_ft: 2500.0
+                      ft: 2498.593147944188
+                    critical_field_length_check:
+                      available_ft: 2500.0
+                      fits: true
+                      required_ft: 2498.593147944188
+                    decision:
+                      lower:
+                        card_kt: 84.0
+                        kt: 83.82044512502921
+                      lower_set_by: minimum_go_speed
+                      s1:
+                        card_kt: 83.0
+                        kt: 83.8210340569112
+                      shortfall_kt: 0.0
+                      status: exists
+                      upper:
+                        card_kt: 83.0
+                        kt: 83.8210340569112
+                      upper_set_by: refusal_speed
+                    engine_out_climb:
+                      climb_rate_fpm: -475.57999593682246
+                      climbs: false
+                      gradient_percent: -5.074730232028806
+                      speed_kt: 92.65
+                    engine_out_to_liftoff:
+                      card_ft: 2500.0
+                      ft: 2499.9741106671504
+                    liftoff_speed:
+                      card_kt: 93.0
+                      kt: 92.65
+                    minimum_go:
+                      available_ft: 2500.0
+                      go_distance_ft: 2500.000175546802
+                      speed:
+                        card_kt: 84.0
+                        kt: 83.82044512502921
+                      status: found
+                      to_screen: false
+                    reference_zero: null
+                    refusal:
+                      accelerate_stop_distance_ft: 2499.9934537482095
+                      available_ft: 2500.0
+                      speed:
+                        card_kt: 83.0
+                        kt: 83.8210340569112
+                      status: found
+                      stop_time_s: 12.730650074084199
+                    rotation_speed:
+                      card_kt: 91.0
+                      kt: 90.71595094488671
+                    screen_height_ft: 50.0
+                    status: balanced
+                    tire_speed: null
+                    vmca:
+                      card_kt: 85.0
+                      kt: 85.0
+                    vmcg:
+                      card_kt: 65.0
+                      kt: 65.0
+                  warnings:
+                  - code: SCREEN_NOT_REACHED
+                    message: the climb did not reach 50.0 FT (it sank back to the runway)
+                    severity: warning
+                  weight_lb: 136586.6743287776
+                conditions:
+                  atmosphere:
+                    day: hot
+                  headwind_kt: 0.0
+                  runway:
+                    distances:
+                      clearway_ft: 0.0
+                      stopway_ft: 0.0
+                      takeoff_run_available_ft: 2500.0
+                    slope_percent: 0.0
+                  runway_altitude_ft: 2500.0
+                go_to_screen: false
+                max_weight_lb: 200000.0
+                min_weight_lb: 100000.0
+                takeoff_rules:
+                  braking_delay_s: 2.0
+                  braking_friction: 0.3
+                  flap_deg: 25.0
+                  liftoff_load_factor_increment: 0.1
+                  liftoff_speed_ratio: 1.05
+                  reaction_time_s: 1.0
+                  rolling_friction: 0.1
+                  rotation_rate_dps: 8.0
+                  screen_height_ft: 50.0
+                  vmca_kt: 85.0
+                  vmcg_kt: 65.0
+                weight_limit:
+                  binding_constraint: decision_speed
+                  binding_limits:
+                  - decision_speed
+                  lower_bound: minimum_go_speed
+                  next_critical_field_length_ft: 2498.6074182971674
+                  next_weight_lb: 136587.1743287776
+                  solver_runs: 25
+                  status: found
+                  upper_bound: refusal_speed
+                  weight_lb: 136586.6743287776
+                weight_tolerance_lb: 1.0
+    BadRequestTold:
+      description: As for the other JSON routes (`malformed-json`, `too-deep`, `incomplete-body`, `http-400`), or `?format` other than `json`/`text` (`invalid-query`).
+      headers:
+        X-Request-Id:
+          $ref: '#/components/headers/X-Request-Id-Mostly'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+            properties:
+              type:
+                anyOf:
+                  - $ref: '#/components/schemas/BodyProblemType'
+                  - const: urn:milstol:problem:invalid-query
+              status:
+                const: 400
+          examples:
+            invalid-query:
+              value:
+                detail: '?format=pdf: must be json or text'
+                status: 400
+                title: A query parameter has a value this route does not take
+                type: urn:milstol:problem:invalid-query
     BadRequestCharts:
       description: As for the other JSON routes (`malformed-json`, `too-deep`, `incomplete-body`, `http-400`), or a query parameter with a value the route does not take (`invalid-query`, `?format` other than `json`/`csv`, `?table` other than `points`/`weight-limits`, or `?table=weight-limits` without CSV).
       headers:
@@ -3050,7 +3712,7 @@ components:
       type: object
       description: The server's field lists, one array per input object.
       additionalProperties: false
-      required: [conditions, atmosphere, takeoff_rules, landing_rules, accuracy, aircraft, alpha_limits, coefficient_increment, propulsion, surface_friction, wind_factors, v1, rotation_speed, flare, runway, declared_distances, surface, wind, field, temperature]
+      required: [conditions, atmosphere, takeoff_rules, landing_rules, accuracy, aircraft, alpha_limits, coefficient_increment, propulsion, surface_friction, brakes_and_tires, wind_factors, v1, rotation_speed, flare, runway, declared_distances, surface, wind, field, temperature]
       properties:
         conditions: {$ref: '#/components/schemas/FieldList'}
         atmosphere: {$ref: '#/components/schemas/FieldList'}
@@ -3062,6 +3724,7 @@ components:
         coefficient_increment: {$ref: '#/components/schemas/FieldList'}
         propulsion: {$ref: '#/components/schemas/FieldList'}
         surface_friction: {$ref: '#/components/schemas/FieldList'}
+        brakes_and_tires: {$ref: '#/components/schemas/FieldList'}
         wind_factors: {$ref: '#/components/schemas/FieldList'}
         v1: {$ref: '#/components/schemas/FieldList'}
         rotation_speed: {$ref: '#/components/schemas/FieldList'}
@@ -3257,6 +3920,11 @@ components:
             - $ref: '#/components/schemas/SurfaceFriction'
             - type: 'null'
           description: This aircraft's braking on reported surfaces (RCR, RCAM, the FAR 25.109(c) wet curve's tire pressure and anti-skid). Absent, the defaults of docs/method.md, "Surface".
+        brakes_and_tires:
+          oneOf:
+            - $ref: '#/components/schemas/BrakesAndTires'
+            - type: 'null'
+          description: The brake energy and tire speed limits the TOLD card checks. Absent, the card has no brake-energy speed and no tire check.
     CanonicalAircraftDefinition:
       description: 'The canonical definition, as stored and hashed: every field present, defaults filled in, empty optional tables as `[]`.'
       allOf:
@@ -4765,6 +5433,93 @@ components:
         - $ref: '#/components/schemas/PhaseRules'
       unevaluatedProperties: false
 
+    ToldFields:
+      type: object
+      description: One card's inputs. The conditions' runway must declare TORA; both rule sets are the military set (milstol-1973; far-25 is `422` at `standard`).
+      required: [conditions, takeoff_rules]
+      properties:
+        conditions:
+          $ref: '#/components/schemas/Conditions'
+          description: One case's conditions on the runway the card is for (its TORA declared).
+        takeoff_rules:
+          $ref: '#/components/schemas/TakeoffRules'
+          description: The takeoff rules (`screen_height_ft` is the card's screen, 50 ft by default).
+        landing_rules:
+          oneOf:
+            - $ref: '#/components/schemas/LandingRules'
+            - type: 'null'
+          description: With them, the card has its landing.
+        landing_weight_lb:
+          type: [number, 'null']
+          description: The landing's weight (lb), > 0 and at most 5,000,000; needs `landing_rules`. Default the takeoff's.
+          exclusiveMinimum: 0
+          maximum: 5000000
+        go_to_screen:
+          type: [boolean, 'null']
+          description: The minimum go speed to the screen height within TODA instead of to liftoff within TORA. Default false.
+          default: false
+        accuracy:
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
+      dependentRequired:
+        landing_weight_lb: [landing_rules]
+      not:
+        $ref: '#/components/schemas/NoDeclaredTakeoffRun'
+    NoDeclaredTakeoffRun:
+      description: A request whose conditions' runway declares no TORA.
+      properties:
+        conditions:
+          not:
+            $ref: '#/components/schemas/DeclaresTakeoffRun'
+    ToldRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftChoice'
+        - $ref: '#/components/schemas/ToldFields'
+      unevaluatedProperties: false
+    ToldByIdRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftInPath'
+        - $ref: '#/components/schemas/ToldFields'
+      unevaluatedProperties: false
+    ToldWeightLimitFields:
+      type: object
+      description: The conditions without the weight on a runway that declares TORA, the takeoff rules (milstol-1973) and the search range; no landing (the limit is the takeoff's).
+      required: [conditions, takeoff_rules]
+      properties:
+        conditions:
+          $ref: '#/components/schemas/SiteConditions'
+          description: The conditions without the weight, on a runway that declares TORA.
+        takeoff_rules:
+          $ref: '#/components/schemas/TakeoffRules'
+        go_to_screen:
+          $ref: '#/components/schemas/ToldFields/properties/go_to_screen'
+        min_climb_rate_fpm:
+          oneOf:
+            - $ref: '#/components/schemas/MinClimbRate'
+            - type: 'null'
+        accuracy:
+          oneOf:
+            - $ref: '#/components/schemas/Accuracy'
+            - type: 'null'
+      not:
+        $ref: '#/components/schemas/NoDeclaredTakeoffRun'
+    ToldWeightLimitRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftChoice'
+        - $ref: '#/components/schemas/ToldWeightLimitFields'
+        - $ref: '#/components/schemas/WeightRange'
+      unevaluatedProperties: false
+    ToldWeightLimitByIdRequest:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/AircraftInPath'
+        - $ref: '#/components/schemas/ToldWeightLimitFields'
+        - $ref: '#/components/schemas/WeightRange'
+      unevaluatedProperties: false
     # ------------------------------------------------------------- outputs
     AtmosphereEcho:
       description: The atmosphere solved, its day present.
@@ -4825,7 +5580,12 @@ components:
         NOSEWHEEL_FIRST, APPROACH_SPEED_NOT_FOUND, LIFT_DUMPERS_DEPLOYED,
         BRAKES_ON, REVERSE_THRUST_ON, STALL_SPEED_NOT_CONVERGED, TRIM_SINGULAR,
         TRIM_NOT_CONVERGED, THROTTLE_ABOVE_MAX, THROTTLE_BELOW_IDLE, TAILWIND,
-        INTEGRATION_LIMIT, DEADLINE_EXCEEDED.
+        INTEGRATION_LIMIT, DEADLINE_EXCEEDED, HISTORY_TRUNCATED, NON_FINITE_STATE;
+        past liftoff and under far-25: SCREEN_NOT_REACHED, LIFTOFF_NOT_REACHED,
+        TAIL_STRIKE, NO_FAR25_TAKEOFF, DRY_LANDING_FAILED,
+        BRAKED_STOP_NOT_DECELERATING, V1_AT_VR, V1_BELOW_VMCG, V1_LIMITED,
+        V1_OUTSIDE_RANGE, V1_RANGE_EMPTY, V1_RANGE_UNDEFINED, VR_FROM_FORMULA,
+        VR_RAISED.
       additionalProperties: false
       required: [code, severity, message]
       properties:
@@ -5558,6 +6318,331 @@ components:
           properties:
             atmosphere:
               $ref: '#/components/schemas/AtmosphereEcho'
+    CardSpeed:
+      type: object
+      description: A speed as computed (`kt`, knots true airspeed) and as the card prints it (`card_kt`, whole knots rounded to the figure's safe side, docs/method.md "TOLD").
+      additionalProperties: false
+      required: [kt, card_kt]
+      properties:
+        kt: {type: [number, 'null']}
+        card_kt: {type: [number, 'null']}
+    CardDistance:
+      type: object
+      description: A distance as computed (`ft`) and as the card prints it (`card_ft`, up to the next 10 ft).
+      additionalProperties: false
+      required: [ft, card_ft]
+      properties:
+        ft: {type: [number, 'null']}
+        card_ft: {type: [number, 'null']}
+    ToldTakeoff:
+      type: object
+      description: The takeoff half of the card (docs/method.md, "TOLD", defines each figure).
+      additionalProperties: false
+      required: [status, vmcg, vmca, critical_engine_failure_speed, rotation_speed, liftoff_speed, climb_out_speed, critical_field_length, critical_field_length_check, refusal, minimum_go, brake_energy, decision, acceleration_check, tire_speed, engine_out_climb, screen_height_ft, all_engines_ground_run, all_engines_to_screen, engine_out_to_liftoff, reference_zero]
+      properties:
+        status:
+          $ref: '#/components/schemas/TakeoffResult/properties/status'
+          description: The 1973 balanced-field run's status.
+        vmcg: {$ref: '#/components/schemas/CardSpeed'}
+        vmca: {$ref: '#/components/schemas/CardSpeed'}
+        critical_engine_failure_speed:
+          $ref: '#/components/schemas/CardSpeed'
+          description: The critical field length's V1 (the balanced engine failure speed), nearest knot.
+        rotation_speed: {$ref: '#/components/schemas/CardSpeed'}
+        liftoff_speed:
+          $ref: '#/components/schemas/CardSpeed'
+          description: VLOF, engine out.
+        climb_out_speed:
+          $ref: '#/components/schemas/CardSpeed'
+          description: At the screen height, all engines.
+        critical_field_length:
+          $ref: '#/components/schemas/CardDistance'
+          description: The 1973 balanced field length (the military critical field length).
+        critical_field_length_check:
+          $ref: '#/components/schemas/DistanceCheck'
+          description: Against TORA.
+        refusal:
+          type: object
+          additionalProperties: false
+          required: [status, speed, accelerate_stop_distance_ft, available_ft, stop_time_s]
+          properties:
+            status:
+              type: string
+              description: '`found`: the highest speed from which the abort stops within ASDA; `above_liftoff_speed`: it stops even from VLOF, the speed given is VLOF.'
+              enum: [found, above_liftoff_speed]
+            speed:
+              $ref: '#/components/schemas/CardSpeed'
+              description: Rounded down.
+            accelerate_stop_distance_ft: {type: [number, 'null'], description: 'From brake release to rest, aborting at the speed (ft).'}
+            available_ft: {type: [number, 'null'], description: ASDA (ft).}
+            stop_time_s: {type: [number, 'null'], description: 'From the speed to rest (s).'}
+        minimum_go:
+          type: object
+          additionalProperties: false
+          required: [status, speed, go_distance_ft, available_ft, to_screen]
+          properties:
+            status:
+              type: string
+              description: '`found`; `from_brake_release` (the go fits with the engine failed at brake release: the speed is the airspeed there); `above_rotation_speed` (no failure speed up to VR fits: no speed); `screen_not_reached` (to the screen, the engine-out climb does not get there: no speed).'
+              enum: [found, from_brake_release, above_rotation_speed, screen_not_reached]
+            speed:
+              oneOf:
+                - $ref: '#/components/schemas/CardSpeed'
+                - type: 'null'
+              description: Rounded up; null without a speed.
+            go_distance_ft: {type: [number, 'null'], description: 'Brake release to liftoff (or to the screen), the engine failing at the speed (ft); null without a speed.'}
+            available_ft: {type: [number, 'null'], description: 'TORA, or TODA to the screen (ft).'}
+            to_screen: {type: boolean}
+        brake_energy:
+          type: object
+          additionalProperties: false
+          required: [status, speed]
+          properties:
+            status:
+              type: string
+              description: '`found`; `above_liftoff_speed` (within the limit even from VLOF: the speed is VLOF); `not_given` (the aircraft has no `brakes_and_tires` energy limit: no speed, and no other field).'
+              enum: [found, above_liftoff_speed, not_given]
+            speed:
+              oneOf:
+                - $ref: '#/components/schemas/CardSpeed'
+                - type: 'null'
+              description: VB, rounded down; null when `not_given`.
+            energy_per_brake_ft_lb: {type: [number, 'null'], description: 'Absorbed by each brake aborting from VB (ft-lb).'}
+            limit_per_brake_ft_lb: {type: [number, 'null']}
+            braked_wheels: {type: integer}
+            energy_at_vmcg_per_brake_ft_lb: {type: [number, 'null'], description: 'The same aborting from VMCG (ft-lb): a limit below it leaves no S1.'}
+        decision:
+          type: object
+          additionalProperties: false
+          required: [status, s1, lower, upper, lower_set_by, upper_set_by, shortfall_kt]
+          properties:
+            status:
+              type: string
+              description: '`exists`: max(VMCG, minimum go speed) <= min(refusal, VR, brake-energy speed); `none`: the lower bound exceeds the upper by `shortfall_kt`; `no_go_speed`: no failure speed up to VR lets the go fit (the lower bound is at least VR, `shortfall_kt` a least value).'
+              enum: [exists, none, no_go_speed]
+            s1:
+              oneOf:
+                - $ref: '#/components/schemas/CardSpeed'
+                - type: 'null'
+              description: The decision speed, the top of its window (rounded down); null without one.
+            lower:
+              $ref: '#/components/schemas/CardSpeed'
+              description: max(VMCG, minimum go speed), rounded up.
+            upper:
+              $ref: '#/components/schemas/CardSpeed'
+              description: min(refusal speed, VR, brake-energy speed), rounded down.
+            lower_set_by: {type: string, enum: [vmcg, minimum_go_speed]}
+            upper_set_by: {type: string, enum: [refusal_speed, rotation_speed, brake_energy_speed]}
+            shortfall_kt: {type: [number, 'null'], description: 'lower - upper without an S1 (kt), else 0.'}
+        acceleration_check:
+          description: With an S1; null without.
+          oneOf:
+            - type: 'null'
+            - type: object
+              additionalProperties: false
+              required: [speed_kt, distance, time_s]
+              properties:
+                speed_kt: {type: number, description: 'The check speed: 5 kt x floor((card S1 - 10) / 5).'}
+                distance:
+                  $ref: '#/components/schemas/CardDistance'
+                  description: From brake release, all engines, to the check speed; rounded up.
+                time_s: {type: [number, 'null']}
+        tire_speed:
+          description: With the aircraft's tire speed limit; null without.
+          oneOf:
+            - type: 'null'
+            - type: object
+              additionalProperties: false
+              required: [ground_speed_kt, limit_kt, within]
+              properties:
+                ground_speed_kt: {type: [number, 'null'], description: 'The highest liftoff ground speed, engine out and all engines (kt).'}
+                limit_kt: {type: [number, 'null']}
+                within: {type: boolean}
+        engine_out_climb:
+          type: object
+          additionalProperties: false
+          required: [speed_kt, gradient_percent, climb_rate_fpm, climbs]
+          properties:
+            speed_kt: {type: [number, 'null'], description: VLOF (kt).}
+            gradient_percent: {type: [number, 'null'], description: 'Steady, critical engine out, takeoff thrust and flaps (%).'}
+            climb_rate_fpm: {type: [number, 'null']}
+            climbs: {type: boolean, description: The gradient is positive.}
+        screen_height_ft: {type: [number, 'null']}
+        all_engines_ground_run:
+          $ref: '#/components/schemas/CardDistance'
+          description: Brake release to liftoff, all engines.
+        all_engines_to_screen:
+          description: Brake release to the screen height, all engines; null when the climb does not get there.
+          oneOf:
+            - $ref: '#/components/schemas/CardDistance'
+            - type: 'null'
+        engine_out_to_liftoff:
+          description: Brake release to liftoff, the engine failing at S1; null without an S1.
+          oneOf:
+            - $ref: '#/components/schemas/CardDistance'
+            - type: 'null'
+        reference_zero:
+          description: The point below the aircraft at the screen height, the engine failing at S1; null when the climb does not get there.
+          oneOf:
+            - $ref: '#/components/schemas/CardDistance'
+            - type: 'null'
+    ToldLanding:
+      type: object
+      description: The landing half of the card (the 1973 no-flare landing).
+      additionalProperties: false
+      required: [status, weight_lb, approach_speed, touchdown_speed, air_distance, ground_distance, total_distance, total_check, against_declared_lda, go_around_climb_rate_obstacle_fpm, go_around_climb_rate_touchdown_fpm]
+      properties:
+        status:
+          $ref: '#/components/schemas/LandingResult/properties/status'
+        weight_lb: {type: [number, 'null']}
+        approach_speed:
+          $ref: '#/components/schemas/CardSpeed'
+          description: Rounded up.
+        touchdown_speed:
+          $ref: '#/components/schemas/CardSpeed'
+          description: The 1973 landing has no flare; the approach speed, nearest.
+        air_distance: {$ref: '#/components/schemas/CardDistance'}
+        ground_distance: {$ref: '#/components/schemas/CardDistance'}
+        total_distance:
+          $ref: '#/components/schemas/CardDistance'
+          description: From the obstacle height of the rules (50 ft) to the stop.
+        total_check:
+          $ref: '#/components/schemas/DistanceCheck'
+          description: Against LDA, or TORA when no LDA is declared.
+        against_declared_lda: {type: boolean}
+        go_around_climb_rate_obstacle_fpm: {type: [number, 'null'], description: 'Engine-out climb rate available at the obstacle (ft/min): the go-around reference (the rules define no landing refusal speed).'}
+        go_around_climb_rate_touchdown_fpm: {type: [number, 'null']}
+    ToldCard:
+      type: object
+      additionalProperties: false
+      required: [status, weight_lb, takeoff, warnings, equation_evaluations]
+      properties:
+        status:
+          type: string
+          description: '`ok`: every takeoff figure computed and an S1 exists; `no_decision_speed`: computed, without an S1 (`takeoff.decision.shortfall_kt`); `takeoff_not_solved`: the balanced-field run or a card run failed (the warnings say why; the figures are not to be read); `deadline_exceeded`.'
+          enum: [ok, no_decision_speed, takeoff_not_solved, deadline_exceeded]
+        weight_lb: {type: [number, 'null']}
+        takeoff: {$ref: '#/components/schemas/ToldTakeoff'}
+        landing: {$ref: '#/components/schemas/ToldLanding'}
+        runway: {$ref: '#/components/schemas/RunwayReport'}
+        warnings:
+          type: array
+          items:
+            $ref: '#/components/schemas/Warning'
+        equation_evaluations:
+          type: integer
+          description: The equations of motion evaluated for the card, every run included.
+    ToldRulesEcho:
+      description: The rules echoed, defaults filled in.
+      properties:
+        takeoff_rules:
+          allOf:
+            - $ref: '#/components/schemas/TakeoffRulesEcho'
+            - required: [screen_height_ft]
+        landing_rules:
+          $ref: '#/components/schemas/LandingRulesEcho'
+        landing_weight_lb:
+          type: number
+        go_to_screen:
+          type: boolean
+      required: [takeoff_rules, go_to_screen]
+    ToldResponse:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/ToldRulesEcho'
+      required: [aircraft_id, accuracy, conditions, card]
+      properties:
+        aircraft_id:
+          $ref: '#/components/schemas/AircraftIdEcho'
+        accuracy:
+          $ref: '#/components/schemas/AccuracyEcho'
+        conditions:
+          $ref: '#/components/schemas/ConditionsEcho'
+        card:
+          $ref: '#/components/schemas/ToldCard'
+      unevaluatedProperties: false
+    ToldWeightLimit:
+      type: object
+      description: The heaviest weight whose card has a decision speed, and the bracket that found it.
+      additionalProperties: false
+      required: [status, weight_lb, binding_constraint, binding_limits, lower_bound, upper_bound, next_weight_lb, next_critical_field_length_ft, solver_runs]
+      properties:
+        status:
+          $ref: '#/components/schemas/WeightLimitStatus'
+        weight_lb:
+          $ref: '#/components/schemas/TakeoffWeightLimit/properties/weight_lb'
+        binding_constraint:
+          $ref: '#/components/schemas/BindingConstraint'
+        binding_limits:
+          $ref: '#/components/schemas/BindingLimits'
+        binding_status:
+          type: string
+          description: 'Only with `"binding_constraint":"solver_status"`: the status of the heavier card''s takeoff.'
+        lower_bound:
+          type: [string, 'null']
+          description: With `decision_speed`, what sets S1's lower bound at `weight_lb`.
+          enum: [vmcg, minimum_go_speed, null]
+        upper_bound:
+          type: [string, 'null']
+          description: With `decision_speed`, what sets S1's upper bound at `weight_lb`.
+          enum: [refusal_speed, rotation_speed, brake_energy_speed, null]
+        next_weight_lb:
+          $ref: '#/components/schemas/TakeoffWeightLimit/properties/next_weight_lb'
+        next_critical_field_length_ft:
+          type: [number, 'null']
+          description: The critical field length at `next_weight_lb` (ft).
+        solver_runs:
+          type: integer
+          description: The cards the search computed.
+          minimum: 0
+    ToldWeightLimitResponse:
+      type: object
+      allOf:
+        - $ref: '#/components/schemas/ToldRulesEcho'
+      required: [aircraft_id, accuracy, conditions, min_weight_lb, max_weight_lb, weight_tolerance_lb, weight_limit]
+      properties:
+        aircraft_id:
+          $ref: '#/components/schemas/AircraftIdEcho'
+        accuracy:
+          $ref: '#/components/schemas/AccuracyEcho'
+        conditions:
+          $ref: '#/components/schemas/SiteConditionsEcho'
+        min_weight_lb: {type: number}
+        max_weight_lb: {type: number}
+        weight_tolerance_lb: {type: number}
+        min_climb_rate_fpm:
+          type: number
+          description: As given; absent when not.
+        weight_limit:
+          $ref: '#/components/schemas/ToldWeightLimit'
+        card:
+          $ref: '#/components/schemas/ToldCard'
+          description: The card at `weight_limit.weight_lb`; absent without a weight.
+      unevaluatedProperties: false
+    BrakesAndTires:
+      type: object
+      description: The wheels' ratings the TOLD card checks (docs/method.md, "TOLD"). The energy limit and the braked wheels go together (the brake-energy speed); the tire limit alone gives the tire speed check.
+      additionalProperties: false
+      properties:
+        brake_energy_limit_ft_lb:
+          type: [number, 'null']
+          description: The energy one brake may absorb in a stop (ft-lb), 10,000 to 1,000,000,000.
+          minimum: 10000
+          maximum: 1000000000
+        braked_wheels:
+          type: [number, 'null']
+          description: The brakes sharing the stop's energy, a whole number 1 to 64.
+          minimum: 1
+          maximum: 64
+          multipleOf: 1
+        tire_speed_limit_kt:
+          type: [number, 'null']
+          description: The tires' rated ground speed (kt), 50 to 400.
+          minimum: 50
+          maximum: 400
+      dependentRequired:
+        brake_energy_limit_ft_lb: [braked_wheels]
+        braked_wheels: [brake_energy_limit_ft_lb]
     WeightLimitStatus:
       type: string
       description: |
@@ -5583,8 +6668,10 @@ components:
         the screen, far-25), `landing_distance_available` (LDA: the required
         landing distance under far-25, the landing distance under milstol-1973);
         `crosswind` (the reported crosswind is beyond the aircraft's
-        `max_crosswind_kt`: no weight fits).
-      enum: [field_length, climb_rate, max_weight, solver_status, takeoff_run_available, takeoff_distance_available, accelerate_stop_distance_available, climb_gradient, landing_distance_available, crosswind]
+        `max_crosswind_kt`: no weight fits). The TOLD weight limit:
+        `decision_speed` (S1's bounds meet: max(VMCG, minimum go speed) reaches
+        min(refusal speed, VR, brake-energy speed)).
+      enum: [field_length, climb_rate, max_weight, solver_status, takeoff_run_available, takeoff_distance_available, accelerate_stop_distance_available, climb_gradient, landing_distance_available, crosswind, decision_speed]
     BindingLimits:
       type: array
       description: Every limit that binds at `weight_lb`, `binding_constraint` first, then each other declared distance within 1 ft of its available one (a balanced V1 binds TODA and ASDA together).

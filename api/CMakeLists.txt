@@ -11,6 +11,7 @@ add_library(milstol_api
   src/deck_routes.cpp
   src/analysis_routes.cpp
   src/chart_routes.cpp
+  src/told_routes.cpp
   # what the routes share
   src/aircraft_store.cpp
   src/analysis_fields.cpp
@@ -32,6 +33,8 @@ add_library(milstol_api
   src/request_body.cpp
   src/runway_wire.cpp
   src/text.cpp
+  src/told_text.cpp
+  src/told_wire.cpp
   src/wire.cpp
 )
 add_library(milstol::api ALIAS milstol_api)

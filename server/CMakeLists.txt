@@ -26,7 +26,7 @@ add_custom_command(
 # Everything but main(): the server binary, the HTTP fuzz target and the
 # framing tests link it.
 add_library(milstol_http STATIC
-  src/chart_format.cpp
+  src/response_format.cpp
   src/config.cpp
   src/connection_front.cpp
   src/http_server.cpp

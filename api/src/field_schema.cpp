@@ -65,6 +65,7 @@ json field_schema() {
   add_choice(s["propulsion"], input::reverse_mode_field(), false);
   add_numbers(s["surface_friction"], input::surface_friction_fields());
   add_choice(s["surface_friction"], input::antiskid_field(), false);
+  add_numbers(s["brakes_and_tires"], input::brakes_and_tires_fields());
   // Beyond the 1973 program.
   add_choice(s["takeoff_rules"], input::takeoff_standard_field(), false);
   add_choice(s["landing_rules"], input::landing_standard_field(), false);

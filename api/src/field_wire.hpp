@@ -4,6 +4,7 @@
 // and written back, each choice read by its name.
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -54,6 +55,24 @@ void read_choice(ObjectReader& r, Struct& s, const input::ChoiceField<Struct, En
 template <class Struct, class Enum>
 void write_choice(nlohmann::json& j, const Struct& s, const input::ChoiceField<Struct, Enum>& f) {
   if (input::echoed(s, f)) j[f.name] = input::choice_name(f.choices, *input::value_of(s, f.member));
+}
+
+// The object under `key` when given (not null), read by `fill` and closed.
+template <class Sub, class Fill>
+std::optional<Sub> read_object(ObjectReader& parent, const char* key, Fill&& fill) {
+  if (!parent.has(key)) return std::nullopt;
+  ObjectReader r(parent.raw(key), parent.pointer_of(key));
+  Sub sub;
+  fill(r, sub);
+  r.finish();
+  return sub;
+}
+
+template <class Struct>
+nlohmann::json fields_json(const Struct& s, std::span<const input::NumberField<Struct>> fields) {
+  nlohmann::json j = nlohmann::json::object();
+  write_fields(j, s, fields);
+  return j;
 }
 
 }  // namespace milstol::api

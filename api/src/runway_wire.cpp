@@ -12,24 +12,6 @@ using detail::number;
 
 constexpr size_t max_friction_points = 64;
 
-// The object under `key` when given (not null), read by `fill` and closed.
-template <class Sub, class Fill>
-std::optional<Sub> read_object(ObjectReader& parent, const char* key, Fill&& fill) {
-  if (!parent.has(key)) return std::nullopt;
-  ObjectReader r(parent.raw(key), parent.pointer_of(key));
-  Sub sub;
-  fill(r, sub);
-  r.finish();
-  return sub;
-}
-
-template <class Struct>
-json fields_json(const Struct& s, std::span<const input::NumberField<Struct>> fields) {
-  json j = json::object();
-  write_fields(j, s, fields);
-  return j;
-}
-
 WindFactors read_wind_factors(ObjectReader& r, WindFactors f) {
   read_fields(r, f, input::wind_factor_fields());
   return f;
@@ -171,6 +153,9 @@ json to_json(const Far25Landing& f) {
 }
 
 }  // namespace
+
+json runway_report_json(const RunwayReport& r) { return to_json(r); }
+json distance_check_json(const DistanceCheck& d) { return to_json(d); }
 
 void read_runway_and_wind(ObjectReader& r, std::optional<Runway>& runway_out, std::optional<Wind>& wind_out) {
   runway_out = read_object<Runway>(r, "runway", [](ObjectReader& rr, Runway& runway) {

@@ -34,6 +34,10 @@ void write_rule_set(nlohmann::json& j, const LandingRules& l);
 void read_surface_friction(ObjectReader& r, AircraftDefinition& a);
 void write_surface_friction(nlohmann::json& j, const AircraftDefinition& a);
 
+// A run's runway report, and a distance against its available one.
+nlohmann::json runway_report_json(const RunwayReport& r);
+nlohmann::json distance_check_json(const DistanceCheck& d);
+
 // What a takeoff or landing adds to its summary with these inputs:
 // "runway", "engine_out_path", "all_engines_path", "far25".
 void write_runway_results(nlohmann::json& j, const TakeoffResult& r);

@@ -6,6 +6,7 @@
 #include "field_wire.hpp"
 #include "history_wire.hpp"
 #include "runway_wire.hpp"
+#include "told_wire.hpp"
 #include "json_reader.hpp"
 #include "milstol/errors.hpp"
 #include "milstol/input_fields.hpp"
@@ -115,6 +116,7 @@ AircraftDefinition parse_aircraft(const json& j, const std::string& pointer) {
   read_choice(r, a, input::configuration_field());
   read_fields(r, a, input::aircraft_fields());
   read_surface_friction(r, a);
+  read_brakes_and_tires(r, a);
   a.lift_dumpers = optional_increment(r, "lift_dumpers");
   a.engine_out_controls = optional_increment(r, "engine_out_controls");
   a.takeoff_limits = parse_limits(r, "takeoff_limits");
@@ -297,6 +299,7 @@ json to_json(const AircraftDefinition& a) {
   write_choice(j, a, input::configuration_field());
   write_fields(j, a, input::aircraft_fields());
   write_surface_friction(j, a);
+  write_brakes_and_tires(j, a);
   return j;
 }
 

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "chart_format.hpp"
+#include "response_format.hpp"
 #include "milstol/api/field_schema.hpp"
 #include "milstol/api/text.hpp"
 
@@ -52,6 +52,8 @@ Response landing_sensitivities(RouteContext& x, const Call& c) {
   return x.service.landing_sensitivities(c.body, c.id);
 }
 Response charts(RouteContext& x, const Call& c) { return x.service.charts(c.body, c.id, chart_format(c.request)); }
+Response told(RouteContext& x, const Call& c) { return x.service.told(c.body, c.id, told_format(c.request)); }
+Response told_weight_limit(RouteContext& x, const Call& c) { return x.service.told_weight_limit(c.body, c.id); }
 
 }  // namespace
 
@@ -79,6 +81,8 @@ const std::vector<Route>& route_table() {
       {"POST", "/v1/landing/sensitivities", BodyKind::json, landing_sensitivities,
        "/v1/aircraft/{id}/landing/sensitivities"},
       {"POST", "/v1/charts", BodyKind::json, charts, "/v1/aircraft/{id}/charts"},
+      {"POST", "/v1/told", BodyKind::json, told, "/v1/aircraft/{id}/told"},
+      {"POST", "/v1/told/weight-limit", BodyKind::json, told_weight_limit, "/v1/aircraft/{id}/told/weight-limit"},
       {"POST", "/v1/decks", BodyKind::deck, deck},
   };
   return table;

@@ -44,6 +44,8 @@ const examples = {
   takeoffWeightLimit: readJson('docs/examples/sample-takeoff-weight-limit.json'),
   landingWeightLimit: readJson('docs/examples/sample-landing-weight-limit.json'),
   charts: readJson('docs/examples/sample-charts.json'),
+  told: readJson('docs/examples/sample-told.json'),
+  toldWeightLimit: readJson('docs/examples/sample-told-weight-limit.json'),
   deck: readRepo('tests/data/sample-deck.txt'),
 };
 const clone = (x) => structuredClone(x);
@@ -110,6 +112,8 @@ const analysisRoutes = [
   ['/v1/takeoff/sensitivities', examples.takeoff],
   ['/v1/landing/sensitivities', examples.landing],
   ['/v1/charts', examples.charts],
+  ['/v1/told', examples.told],
+  ['/v1/told/weight-limit', examples.toldWeightLimit],
 ];
 
 let main; // default options
@@ -682,6 +686,14 @@ const errorCases = [
   { name: 'charts: an axis over its limit', path: '/v1/charts', json: { ...examples.charts, weights_lb: Array.from({ length: 1001 }, (_, i) => 100000 + i) }, status: 413, slug: 'too-large', pointer: '/weights_lb', schema: true },
   { name: 'charts: the weight-limits table without a distance', path: '/v1/charts?format=csv&table=weight-limits', json: { aircraft_id: SAMPLE, weights_lb: [120000], takeoff_rules: { vmcg_kt: 65 } }, status: 422, slug: 'invalid-field', pointer: '/runway_length_available_ft', schema: false },
   { name: 'charts: an unknown format', path: '/v1/charts?format=xlsx', json: examples.charts, status: 400, slug: 'invalid-query', example: ['BadRequestCharts', 'invalid-query'] },
+  { name: 'told: an unknown format', path: '/v1/told?format=pdf', json: examples.told, status: 400, slug: 'invalid-query', example: ['BadRequestTold', 'invalid-query'] },
+  { name: 'told: no declared TORA', path: '/v1/told', json: { ...examples.told, conditions: { ...examples.told.conditions, runway: { slope_percent: 1 } } }, status: 422, slug: 'invalid-field', pointer: '/conditions/runway/distances/takeoff_run_available_ft', schema: true },
+  { name: 'told: no runway', path: '/v1/aircraft/milstol-1973-sample/told', json: { ...examples.told, aircraft_id: undefined, conditions: examples.takeoff.conditions }, status: 422, slug: 'invalid-field', pointer: '/conditions/runway/distances/takeoff_run_available_ft', schema: true },
+  { name: 'told: the civil rules', path: '/v1/told', json: { ...examples.told, takeoff_rules: { vmcg_kt: 65, standard: 'far-25' } }, status: 422, slug: 'invalid-field', pointer: '/takeoff_rules/standard', schema: false },
+  { name: 'told: a landing weight without landing rules', path: '/v1/told', json: { ...examples.told, landing_rules: undefined, landing_weight_lb: 120000 }, status: 422, slug: 'invalid-field', pointer: '/landing_weight_lb', schema: true },
+  { name: 'told: no takeoff rules', path: '/v1/told', json: { ...examples.told, takeoff_rules: undefined }, status: 422, slug: 'invalid-field', pointer: '/takeoff_rules', schema: true },
+  { name: 'told weight limit: a weight given', path: '/v1/told/weight-limit', json: { ...examples.toldWeightLimit, conditions: { ...examples.toldWeightLimit.conditions, weight_lb: 1 } }, status: 422, slug: 'invalid-field', pointer: '/conditions/weight_lb', schema: true },
+  { name: 'told weight limit: landing rules', path: '/v1/told/weight-limit', json: { ...examples.toldWeightLimit, landing_rules: {} }, status: 422, slug: 'invalid-field', pointer: '/landing_rules', schema: true },
   { name: 'charts: an unknown table', path: '/v1/aircraft/milstol-1973-sample/charts?format=csv&table=all', json: { ...examples.charts, aircraft_id: undefined }, status: 400, slug: 'invalid-query' },
   { name: 'accuracy: a tolerance with faithful', path: '/v1/takeoff', json: { ...examples.takeoff, accuracy: { tolerance: 1e-8 } }, status: 422, slug: 'invalid-field', pointer: '/accuracy/tolerance', schema: true },
   { name: 'accuracy: a tolerance out of range', path: '/v1/performance/matrix', json: { ...examples.matrix, accuracy: { mode: 'converged', tolerance: 0.01 } }, status: 422, slug: 'invalid-field', pointer: '/accuracy/tolerance', schema: true },
@@ -803,6 +815,7 @@ const fieldListSchemas = {
   coefficient_increment: '#/components/schemas/CoefficientIncrement',
   propulsion: '#/components/schemas/Propulsion',
   surface_friction: '#/components/schemas/SurfaceFriction',
+  brakes_and_tires: '#/components/schemas/BrakesAndTires',
   wind_factors: '#/components/schemas/WindFactors',
   v1: '#/components/schemas/V1Selection',
   rotation_speed: '#/components/schemas/RotationSpeed',
@@ -1017,6 +1030,120 @@ describe('rule sets', () => {
     const bad = await main.request('POST', '/v1/takeoff/sensitivities', { json: { ...body, steps: { wind_speed_kt: 0 } } });
     assert.equal(bad.status, 422, bad.text);
     assert.equal(bad.body.pointer, '/steps/wind_speed_kt');
+  });
+});
+
+// ------------------------------------------------------------------ TOLD
+
+describe('told', () => {
+  const card = async (tora_ft, extra = {}) => {
+    const body = structuredClone(examples.told);
+    body.conditions.runway.distances.takeoff_run_available_ft = tora_ft;
+    Object.assign(body, extra);
+    assertRequestSchema('/v1/told', 'post', body, true);
+    const r = await main.request('POST', '/v1/told', { json: body });
+    assert.equal(r.status, 200, r.text);
+    return r.body.card;
+  };
+
+  test('the text card: ?format=text and Accept: text/plain answer the example, 72 columns', async () => {
+    const text = await main.request('POST', '/v1/told?format=text', { json: examples.told });
+    assert.equal(text.status, 200, text.text);
+    assert.equal(text.headers.get('content-type'), 'text/plain; charset=utf-8');
+    assert.equal(text.text, opExample('/v1/told', 'post', 200, 'sample', 'text/plain'));
+    for (const line of text.text.split('\n')) assert.ok(line.length <= 72, `over 72 columns: ${line}`);
+    const accepted = await main.request('POST', `/v1/aircraft/${SAMPLE}/told`, {
+      json: { ...examples.told, aircraft_id: undefined }, headers: { Accept: 'text/plain' },
+    });
+    assert.equal(accepted.text, text.text);
+    const json = await main.request('POST', '/v1/told', { json: examples.told, headers: { Accept: 'text/plain;q=0.5, application/json' } });
+    assert.equal(json.headers.get('content-type'), 'application/json');
+    // Each speed printed is the JSON's card figure.
+    const c = json.body.card.takeoff;
+    assert.match(text.text, new RegExp(`S1 DECISION SPEED +${c.decision.s1.card_kt} KT`));
+    assert.match(text.text, new RegExp(`REFUSAL SPEED +${c.refusal.speed.card_kt} KT`));
+    assert.match(text.text, new RegExp(`MINIMUM GO SPEED +${c.minimum_go.speed.card_kt} KT`));
+  });
+
+  test('2,500 ft and 4,000 ft of runway: VMCG <= S1 <= refusal, the refusal speed rises and the minimum go speed falls with the runway', async () => {
+    const short = await card(2500);
+    const long = await card(4000);
+    for (const c of [short, long]) {
+      const t = c.takeoff;
+      assert.equal(c.status, 'ok');
+      assert.equal(t.decision.status, 'exists');
+      assert.ok(t.vmcg.kt <= t.decision.s1.kt + 1e-9 && t.decision.s1.kt <= t.refusal.speed.kt + 1e-9);
+      assert.ok(t.decision.s1.kt <= t.rotation_speed.kt + 1e-9);
+      assert.ok(t.acceleration_check.speed_kt <= t.decision.s1.card_kt - 10);
+      assert.equal(t.acceleration_check.speed_kt % 5, 0);
+      assert.ok(t.critical_field_length_check.fits);
+    }
+    assert.ok(long.takeoff.refusal.speed.kt >= short.takeoff.refusal.speed.kt);
+    const go = (c) => (c.takeoff.minimum_go.speed ? c.takeoff.minimum_go.speed.kt : 0);
+    assert.ok(go(long) <= go(short));
+    assert.equal(short.takeoff.decision.upper_set_by, 'refusal_speed');
+    assert.equal(long.takeoff.decision.upper_set_by, 'rotation_speed');
+    // The card's critical field length is the 1973 balanced field length.
+    const t = await main.request('POST', '/v1/takeoff', { json: examples.takeoff });
+    assert.equal(short.takeoff.critical_field_length.ft, t.body.result.balanced_field_length_ft);
+    assert.equal(short.landing.total_distance.ft, (await main.request('POST', '/v1/landing', { json: examples.landing })).body.result.total_distance_ft);
+  });
+
+  test('a runway shorter than the critical field length: no decision speed, with the shortfall, as a 200', async () => {
+    const c = await card(2200);
+    assert.equal(c.status, 'no_decision_speed');
+    const d = c.takeoff.decision;
+    assert.equal(d.status, 'none');
+    assert.equal(d.s1, null);
+    assert.ok(d.shortfall_kt > 0);
+    assertClose(d.shortfall_kt, d.lower.kt - d.upper.kt, 'shortfall');
+    assert.equal(c.takeoff.acceleration_check, null);
+    assert.equal(c.takeoff.critical_field_length_check.fits, false);
+  });
+
+  test('brakes and tires: the brake-energy speed from the aircraft, never lower with a higher limit; a limit below the energy at VMCG leaves no S1', async () => {
+    const definition = (await main.request('GET', `/v1/aircraft/${SAMPLE}`)).body;
+    const withLimits = async (limit) => {
+      const aircraft = { ...definition, brakes_and_tires: { brake_energy_limit_ft_lb: limit, braked_wheels: 8, tire_speed_limit_kt: 120 } };
+      assertRequestSchema('/v1/aircraft', 'post', aircraft, true);
+      const stored = await main.request('POST', '/v1/aircraft', { json: aircraft });
+      assert.ok([200, 201].includes(stored.status), stored.text);
+      assert.deepEqual(stored.body.definition?.brakes_and_tires ?? (await main.request('GET', `/v1/aircraft/${stored.body.id}`)).body.brakes_and_tires,
+        { brake_energy_limit_ft_lb: limit, braked_wheels: 8, tire_speed_limit_kt: 120 });
+      const { aircraft_id, ...body } = examples.told;
+      const r = await main.request('POST', `/v1/aircraft/${stored.body.id}/told`, { json: body });
+      assert.equal(r.status, 200, r.text);
+      return r.body.card;
+    };
+    const low = await withLimits(2.0e6);
+    const high = await withLimits(3.0e6);
+    assert.equal(low.takeoff.brake_energy.status, 'found');
+    assert.ok(high.takeoff.brake_energy.speed.kt >= low.takeoff.brake_energy.speed.kt);
+    assert.ok(low.takeoff.tire_speed.within);
+    const vmcg_energy = low.takeoff.brake_energy.energy_at_vmcg_per_brake_ft_lb;
+    const none = await withLimits(Math.floor(0.9 * vmcg_energy));
+    assert.notEqual(none.takeoff.decision.status, 'exists');
+    assert.equal(none.takeoff.decision.upper_set_by, 'brake_energy_speed');
+    const bad = await main.request('POST', '/v1/aircraft', { json: { ...definition, brakes_and_tires: { brake_energy_limit_ft_lb: 2e6 } } });
+    assert.equal(bad.status, 422, bad.text);
+  });
+
+  test('the weight limit: the card at the weight found has an S1 whose bounds meet, the next weight has none', async () => {
+    const r = await main.request('POST', '/v1/told/weight-limit', { json: examples.toldWeightLimit });
+    assert.equal(r.status, 200, r.text);
+    const w = r.body.weight_limit;
+    assert.equal(w.status, 'found');
+    assert.equal(w.binding_constraint, 'decision_speed');
+    const d = r.body.card.takeoff.decision;
+    assert.equal(d.status, 'exists');
+    assert.ok(d.upper.kt - d.lower.kt < 0.5, 'the bounds meet at the limit');
+    assert.equal(d.lower_set_by, w.lower_bound);
+    assert.equal(d.upper_set_by, w.upper_bound);
+    const at = (weight_lb) => ({ ...examples.told, landing_rules: undefined, conditions: { ...examples.told.conditions, weight_lb } });
+    const same = await main.request('POST', '/v1/told', { json: at(w.weight_lb) });
+    assert.deepEqual(same.body.card, r.body.card, 'the card at the weight, as /v1/told gives it');
+    const next = await main.request('POST', '/v1/told', { json: at(w.next_weight_lb) });
+    assert.notEqual(next.body.card.takeoff.decision.status, 'exists');
   });
 });
 

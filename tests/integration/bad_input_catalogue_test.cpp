@@ -102,6 +102,19 @@ json analysis_request(const std::string& endpoint) {
     r.update({{"min_weight_lb", 100000}, {"max_weight_lb", 160000}, {"accuracy", json::object()}});
   if (endpoint == "performance/matrix")
     r.update({{"weights_lb", {135000}}, {"takeoff_rules", takeoff_rules}, {"accuracy", json::object()}});
+  const json tora = {{"distances", {{"takeoff_run_available_ft", 2500}}}};
+  if (endpoint == "told") {
+    json on_runway = conditions;
+    on_runway["runway"] = tora;
+    r.update({{"conditions", on_runway}, {"takeoff_rules", takeoff_rules}, {"landing_rules", landing_rules},
+              {"accuracy", json::object()}});
+  }
+  if (endpoint == "told/weight-limit") {
+    json on_runway = site;
+    on_runway["runway"] = tora;
+    r.update({{"conditions", on_runway}, {"takeoff_rules", takeoff_rules}, {"min_weight_lb", 100000},
+              {"max_weight_lb", 160000}, {"accuracy", json::object()}});
+  }
   if (endpoint == "charts")
     r.update({{"weights_lb", {120000, 135000}},
               {"runway_altitudes_ft", {2500}},

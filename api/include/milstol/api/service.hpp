@@ -37,6 +37,9 @@ struct Response {
 // point, or one row per curve with its weight limits.
 enum class ChartFormat { json, csv_points, csv_weight_limits };
 
+// What POST /v1/told answers: the card as JSON, or as fixed-width text.
+enum class ToldFormat { json, text };
+
 struct StoredAircraft {
   std::string id;
   std::string canonical;  // the canonical JSON, also what GET returns
@@ -60,7 +63,7 @@ struct ServiceState;
 
 // One method per route; each resource's in a file of its own under api/src
 // (aircraft_routes.cpp, solve_routes.cpp, grid_routes.cpp, deck_routes.cpp,
-// analysis_routes.cpp, chart_routes.cpp).
+// analysis_routes.cpp, chart_routes.cpp, told_routes.cpp).
 class Service {
  public:
   explicit Service(ServiceConfig config = {});
@@ -80,6 +83,10 @@ class Service {
   Response landing_sensitivities(std::string_view body, const std::string& path_aircraft_id = {});
   Response charts(std::string_view body, const std::string& path_aircraft_id = {},
                   ChartFormat format = ChartFormat::json);
+  // The military TOLD card for one weight on a declared runway, and the
+  // heaviest weight whose card has a decision speed S1.
+  Response told(std::string_view body, const std::string& path_aircraft_id = {}, ToldFormat format = ToldFormat::json);
+  Response told_weight_limit(std::string_view body, const std::string& path_aircraft_id = {});
 
   ServiceStats stats() const;
   const ServiceConfig& config() const;
