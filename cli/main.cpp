@@ -3,8 +3,10 @@
 //   milstol takeoff CASE.json [--history conditions|all] [--json]
 //   milstol landing CASE.json [--history conditions|all] [--json]
 //   (takeoff and landing also take --accuracy faithful|converged, --tolerance X)
+//   milstol told CASE.json [--json]
 //   milstol deck DECK.txt [--json]
-// CASE.json is the body of POST /v1/takeoff or /v1/landing; "-" reads stdin.
+// CASE.json is the body of POST /v1/takeoff, /v1/landing or /v1/told; "-"
+// reads stdin.
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -18,8 +20,9 @@ namespace {
 int usage() {
   std::cerr << "usage: milstol takeoff|landing CASE.json [--history conditions|all] [--json]\n"
                "                [--accuracy faithful|converged] [--tolerance 1e-8]\n"
+               "       milstol told CASE.json [--json]\n"
                "       milstol deck DECK.txt [--json]\n"
-               "CASE.json is the body of POST /v1/takeoff or /v1/landing (docs/api.md); - reads stdin.\n"
+               "CASE.json is the body of POST /v1/takeoff, /v1/landing or /v1/told (docs/api.md); - reads stdin.\n"
                "The report's sample aircraft is \"aircraft_id\": \"milstol-1973-sample\".\n";
   return 2;
 }
@@ -60,6 +63,10 @@ int main(int argc, char** argv) {
         body = j.dump();
       }
       response = command == "takeoff" ? service.takeoff(body) : service.landing(body);
+    } else if (command == "told") {
+      response = service.told(body, "", raw_json ? milstol::api::ToldFormat::json : milstol::api::ToldFormat::text);
+      std::cout << (raw_json ? json::parse(response.body).dump(2) + "\n" : response.body);
+      return 0;
     } else if (command == "deck") {
       response = service.deck(body);
     } else {

@@ -20,6 +20,42 @@ std::string warnings(const nlohmann::json& result) {
   return out;
 }
 
+double value(const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); }
+
+const char* fits(const nlohmann::json& check) { return check.value("fits", false) ? "fits" : "DOES NOT FIT"; }
+
+// The far-25 figures of a takeoff, each against its declared distance.
+std::string far25_takeoff(const nlohmann::json& f) {
+  std::string out = "  FAR 25\n";
+  out += line("  TAKEOFF DISTANCE     = %8.2f FT   (1.15 x ALL ENGINES %.2f FT)\n",
+              value(f.at("takeoff_distance").at("distance_ft")),
+              value(f.at("takeoff_distance").at("all_engines_factored_ft")));
+  out += line("  TAKEOFF RUN          = %8.2f FT\n", value(f.at("takeoff_run").at("distance_ft")));
+  out += line("  ACCELERATE-STOP      = %8.2f FT\n", value(f.at("accelerate_stop").at("distance_ft")));
+  out += line("  V1                   = %7.2f KTS  (RANGE %.2f", value(f.at("v1_kt")),
+              value(f.at("v1_range").at("lowest_kt")));
+  out += line(" TO %.2f KTS)\n", value(f.at("v1_range").at("highest_kt")));
+  out += line("  SECOND SEGMENT       = %7.2f %%    (REQUIRED %.1f %%)\n",
+              value(f.at("second_segment").at("gradient_percent")),
+              value(f.at("second_segment").at("required_percent")));
+  if (f.contains("declared_distance_checks"))
+    for (const auto& [name, check] : f.at("declared_distance_checks").items())
+      out += "  " + name + line(": %.2f FT OF %.2f FT, ", value(check.at("required_ft")), value(check.at("available_ft"))) +
+             fits(check) + "\n";
+  return out;
+}
+
+std::string far25_landing(const nlohmann::json& f) {
+  std::string out = "  FAR 25\n";
+  out += line("  REQUIRED LANDING DISTANCE = %8.1f FT   (FACTOR %.3f)\n", value(f.at("required_landing_distance_ft")),
+              value(f.at("operating_factor")));
+  if (f.contains("landing_distance_available")) {
+    const auto& lda = f.at("landing_distance_available");
+    out += line("  LDA %.1f FT, ", value(lda.at("available_ft"))) + fits(lda) + "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string takeoff_summary(const nlohmann::json& r) {
@@ -35,6 +71,7 @@ std::string takeoff_summary(const nlohmann::json& r) {
               r.at("aborted_distance_ft").get<double>(), r.at("aborted_time_s").get<double>());
   out += line("  BALANCED FIELD LENGTH = %8.2f FT  (%.0f balancing iterations)\n",
               r.at("balanced_field_length_ft").get<double>(), r.at("balance_iterations").get<double>());
+  if (r.contains("far25")) out += far25_takeoff(r.at("far25"));
   return out;
 }
 
@@ -50,6 +87,7 @@ std::string landing_summary(const nlohmann::json& r) {
   out += line("  APPROACH SPEED  = %6.2f KTS   STALL SPEED = %6.2f KTS\n", r.at("approach_speed_kt").get<double>(),
               r.at("stall_speed_kt").get<double>());
   out += line("  GLIDE SLOPE     = %6.3f DEG\n", r.at("glide_slope_deg").get<double>());
+  if (r.contains("far25")) out += far25_landing(r.at("far25"));
   return out;
 }
 
@@ -67,7 +105,6 @@ std::string history_table(const nlohmann::json& h) {
   std::string out =
       "SEG IT    TIME(S)  DISTANCE(FT)  SPEED(KT)  ALPHA(DEG)  THETA(DEG)  AT(F/S/S)        CL        CD"
       "     LIFT(LB)     DRAG(LB)   THRUST(LB)\n";
-  auto value = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); };
   for (const auto& r : h.at("rows")) {
     char buffer[256];
     std::snprintf(buffer, sizeof buffer,

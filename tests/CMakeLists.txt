@@ -73,6 +73,13 @@ if(MILSTOL_BUILD_SERVER)
            ${CMAKE_CURRENT_SOURCE_DIR}/data/sample-takeoff.json --accuracy converged)
   set_tests_properties(cli_sample_takeoff_converged PROPERTIES
     PASS_REGULAR_EXPRESSION "ENGINE FAILURE SPEED =   82\\.48 KTS.*BALANCED FIELD LENGTH =  2405\\.3")
+  # The TOLD card as text, and the far-25 figures of a civil takeoff.
+  add_test(NAME cli_told_card COMMAND milstol-cli told ${CMAKE_SOURCE_DIR}/docs/examples/sample-told.json)
+  set_tests_properties(cli_told_card PROPERTIES
+    PASS_REGULAR_EXPRESSION "S1 DECISION SPEED +84 KT.*CRITICAL FIELD LENGTH +2,410 FT")
+  add_test(NAME cli_far25_takeoff COMMAND milstol-cli takeoff ${CMAKE_CURRENT_SOURCE_DIR}/data/far25-takeoff.json)
+  set_tests_properties(cli_far25_takeoff PROPERTIES
+    PASS_REGULAR_EXPRESSION "FAR 25\n  TAKEOFF DISTANCE += +[0-9.]+ FT.*V1 += +[0-9.]+ KTS  \\(RANGE")
   # A deck where a JSON case belongs: the message says why, and the exit status is 1.
   add_test(NAME cli_bad_input COMMAND sh -c "\"$0\" takeoff \"$1\" 2>&1; echo \"exit status $?\""
            $<TARGET_FILE:milstol-cli> ${CMAKE_CURRENT_SOURCE_DIR}/data/sample-deck.txt)
