@@ -18,8 +18,11 @@ option(MILSTOL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
-  # GCC 12 reports false array-bounds errors inside nlohmann::json's std::map.
-  add_compile_options(-Wno-array-bounds -Wno-stringop-overflow)
+  # GCC 12 reports false array-bounds errors inside nlohmann::json's std::map,
+  # a std::optional member as maybe uninitialized (GCC bug 80635: the field
+  # lists' optional members) and overlapping copies in std::string's
+  # concatenation (GCC bug 105329).
+  add_compile_options(-Wno-array-bounds -Wno-stringop-overflow -Wno-maybe-uninitialized -Wno-restrict)
 endif()
 if(MILSTOL_WARNINGS_AS_ERRORS)
   add_compile_options(-Werror)

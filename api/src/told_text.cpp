@@ -26,7 +26,8 @@ std::string grouped(double v) {
   const long long n = std::llround(v);
   std::string digits = std::to_string(n < 0 ? -n : n);
   for (int i = static_cast<int>(digits.size()) - 3; i > 0; i -= 3) digits.insert(static_cast<size_t>(i), ",");
-  return (n < 0 ? "-" : "") + digits;
+  if (n < 0) digits.insert(digits.begin(), '-');
+  return digits;
 }
 
 std::string fixed(double v, int decimals) {
