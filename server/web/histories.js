@@ -3,13 +3,13 @@ import { lineChart, endChart } from './chart.js';
 import { $ } from './dom.js';
 import { kt, ft } from './format.js';
 
-// Rows of one segment of the final iteration, as objects.
+// The steps of one segment of the final iteration, as objects, from the
+// history's columns (`history_format: "columns"`: one array per variable).
 function historyRows(history) {
-  const col = Object.fromEntries(history.columns.map((c, i) => [c, i]));
-  const rows = history.rows.map((r) => ({
-    segment: r[col.segment], iteration: r[col.iteration], step: r[col.integration_step], t: r[col.time_s],
-    d: r[col.distance_ft], v: r[col.airspeed_kt], theta: r[col.theta_deg], alpha: r[col.alpha_deg], h: r[col.height_ft],
-  }));
+  const column = (name) => history.series[history.columns.indexOf(name)];
+  const [segment, iteration, step, t, d, v, theta, alpha, h] = ['segment', 'iteration', 'integration_step', 'time_s', 'distance_ft',
+    'airspeed_kt', 'theta_deg', 'alpha_deg', 'height_ft'].map(column);
+  const rows = segment.map((s, i) => ({ segment: s, iteration: iteration[i], step: step[i], t: t[i], d: d[i], v: v[i], theta: theta[i], alpha: alpha[i], h: h[i] }));
   const last = rows.reduce((m, r) => Math.max(m, r.iteration), 0);
   return (segment) => rows.filter((r) => r.segment === segment && r.iteration === last && r.step);
 }

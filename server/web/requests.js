@@ -3,8 +3,10 @@ import { api } from './http.js';
 import { PHASES, PHASE_LIST } from './phases.js';
 
 // Only the history the charts draw: a step at least this long after the last one kept (the chart is some 800 px
-// over 30 to 40 s, so a quarter second is a few pixels); each segment's ends come exactly from the summary.
-export const HISTORY = { history: 'all', history_interval_s: 0.25 };
+// over 30 to 40 s, so a quarter second is a few pixels); each segment's ends come exactly from the summary. As
+// columns (one array per variable, what a chart takes) to six significant digits (a part in a million of a
+// chart's span is far below its pixel), which cuts the answer by some 40 %.
+export const HISTORY = { history: 'all', history_interval_s: 0.25, history_format: 'columns', history_digits: 6 };
 
 export function phaseRequest(base, phase, extra = {}) {
   const aircraft_id = phase === 'landing' ? base.landing_aircraft_id : base.aircraft_id;

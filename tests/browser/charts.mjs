@@ -94,15 +94,17 @@ export function chartTests() {
     assert.equal(await table.getAttribute('tabindex'), '0', 'the table scrolls by keyboard');
   });
 
-  test('the page asks only for the history it draws: a step every quarter second at most', T, async () => {
+  test('the page asks only for the history it draws: a step every quarter second at most, as columns of six digits', T, async () => {
     await ensureSample();
     const sent = sentTo('/v1/takeoff').at(-1);
-    assert.deepEqual(sent.options, { history: 'all', history_interval_s: 0.25 });
+    assert.deepEqual(sent.options, { history: 'all', history_interval_s: 0.25, history_format: 'columns', history_digits: 6 });
     const ask = (options) => fetch(`${h.base}/v1/takeoff`, { method: 'POST', headers: { 'Content-Type': 'application/json' },
       body: JSON.stringify({ aircraft_id: SAMPLE.aircraft_id, conditions: SAMPLE.conditions, rules: SAMPLE.takeoff_rules, options }) }).then((r) => r.text());
     const every = (await ask({ history: 'all' })).length;
+    const rows = (await ask({ history: 'all', history_interval_s: 0.25 })).length;
     const drawn = (await ask(sent.options)).length;
-    console.log(`takeoff history: every step ${every} bytes, as the page asks ${drawn} bytes`);
-    assert.ok(drawn < every * 0.85, `${drawn} of ${every} bytes`);
+    console.log(`takeoff history: every step ${every} bytes, a step per 0.25 s as rows ${rows} bytes, as the page asks (columns) ${drawn} bytes`);
+    assert.ok(rows < every * 0.85, `${rows} of ${every} bytes`);
+    assert.ok(drawn < rows * 0.7, `columns: ${drawn} of ${rows} bytes`);
   });
 }
