@@ -4,6 +4,7 @@ import { fmt, kt, ft } from './format.js';
 import { ApiProblem, api } from './http.js';
 import { clearProblems, showProblem } from './problems.js';
 import { syncVisibility } from './fields.js';
+import { setApiText } from './units.js';
 import { PHASES } from './phases.js';
 import { STATUS_OK } from './results.js';
 
@@ -195,7 +196,7 @@ function atmText(a) {
 }
 
 function setValue(id, v) {
-  $(id).value = v ?? '';
+  setApiText(id, v ?? '');
 }
 
 // A run's ground rules into its phase's fields (a rule the deck leaves out keeps the listing default).
@@ -211,6 +212,8 @@ function takeConditions(run) {
   const c = (run.cases || [])[0];
   if (!c) return;
   setValue('c-weight_lb', c.weight_lb);
+  setValue('c-altitude_source', 'pressure'); // a deck gives the 1973 inputs: a pressure altitude and a headwind
+  setValue('c-wind_kind', 'component');
   setValue('c-runway_altitude_ft', c.runway_altitude_ft);
   setValue('c-headwind_kt', c.headwind_kt);
   setValue('c-atmosphere', c.atmosphere.day);

@@ -33,6 +33,14 @@ export function clearLimit(phase, message = '') {
   $(`${phase}-limit-msg`).className = 'limit-msg';
 }
 
+// A declared distance that binds: [the distance held against it, its name], by rule set (far-25 or not).
+const DECLARED = {
+  takeoff_run_available: (far25) => [far25 ? 'takeoff run' : 'balanced field length', 'TORA'],
+  takeoff_distance_available: () => ['takeoff distance', 'TODA'],
+  accelerate_stop_distance_available: () => ['accelerate-stop distance', 'ASDA'],
+  landing_distance_available: (far25) => [far25 ? 'required landing distance' : 'total landing distance', 'LDA'],
+};
+
 // The binding constraint in plain words. `resp` echoes the query (range, distance, climb rate).
 function bindingText(phase, resp) {
   const P = PHASES[phase];
@@ -53,7 +61,16 @@ function bindingText(phase, resp) {
     case 'solver_status':
       return `${lead} the program: ${heavier} the ${phase} has no valid solution ` +
         `(it ends "${words(w.binding_status)}").`;
+    case 'climb_gradient':
+      return `${lead} the climb: ${heavier} the engine-out second-segment gradient ${none ? 'is' : 'would be'} below the far-25 minimum, or the climb would not reach the screen.`;
+    case 'crosswind':
+      return 'Nothing fits: the reported crosswind is beyond the aircraft\'s crosswind limit.';
     default:
+      if (DECLARED[w.binding_constraint]) {
+        const [what, name] = DECLARED[w.binding_constraint](resp.rules?.standard === 'far-25');
+        const also = (w.binding_limits || []).slice(1).map((b) => DECLARED[b]?.(true)[1]).filter(Boolean);
+        return `${lead} the ${name}: ${heavier} the ${what} ${none ? 'exceeds' : 'would exceed'} it${also.length ? ` (the ${also.join(' and ')} bind too)` : ''}.`;
+      }
       return `${lead} ${words(w.binding_constraint)}.`;
   }
 }
@@ -87,8 +104,9 @@ export function renderLimit(phase, resp) {
   value.textContent = w.weight_lb == null ? '—' : lb(w.weight_lb);
   value.dataset.value = w.weight_lb ?? '';
   const d = w[P.distance];
-  setText(`${phase}-limit-sub`, d == null ? ''
-    : `${cap(P.distanceName)} ${ft(d)} ft of the ${lb(w[P.available])} ft available: margin ${ft(w.margin_ft)} ft; ${w.solver_runs} solver runs`);
+  // Under far-25 several declared distances bind at once: the result's far-25 checks hold each; there is no one margin.
+  const against = w[P.available] == null ? '' : ` of the ${lb(w[P.available])} ft available: margin ${ft(w.margin_ft)} ft`;
+  setText(`${phase}-limit-sub`, d == null ? '' : `${cap(P.distanceName)} ${ft(d)} ft${against}; ${w.solver_runs} solver runs`);
   setText(`${phase}-limit-binding`, bindingText(phase, resp));
   $(`${phase}-limit-binding`).dataset.binding = w.binding_constraint;
   const message = limitMessage(phase, resp);
@@ -97,18 +115,31 @@ export function renderLimit(phase, resp) {
   showAccuracy('limit-accuracy', resp.accuracy);
 }
 
-// [key, row label, value field, unit, step field, step unit, step decimals]
+// [key, row label, value field, unit, step field, step unit, step decimals]. The
+// first four are the 1973 program's; a reported wind replaces the headwind by
+// the wind's speed, and a runway adds its slope and its surface report.
 const SENSITIVITIES = [
   ['weight', 'Weight', 'ft_per_1000_lb', 'ft per 1,000 lb', 'step_lb', 'lb', 0],
   ['runway_altitude', 'Runway altitude', 'ft_per_1000_ft', 'ft per 1,000 ft', 'step_ft', 'ft', 0],
   ['temperature', 'Temperature', 'ft_per_deg_F', 'ft per °F', 'step_deg_F', '°F', 1],
   ['headwind', 'Headwind', 'ft_per_kt', 'ft per kt', 'step_kt', 'kt', 1],
+  ['wind_speed', 'Wind speed', 'ft_per_kt', 'ft per kt', 'step_kt', 'kt', 1],
+  ['runway_slope', 'Runway slope', 'ft_per_percent', 'ft per % uphill', 'step_percent', '%', 1],
+  ['surface', 'Surface report', 'ft_against_dry', 'ft against dry', null, '', 0],
 ];
+const THE_1973_FOUR = new Set(['weight', 'runway_altitude', 'temperature', 'headwind']);
+
+// A row shows when either phase's answer has its figure (the 1973 four before any answer).
+function showRows() {
+  for (const [key] of SENSITIVITIES)
+    $(`sens-${key}-row`).hidden = !PHASE_LIST.some((p) => $(`sens-${p}-${key}-cell`).dataset.present === 'true');
+}
 
 export function buildSensitivityRows() {
   const body = $('sens-rows');
   for (const [key, label, , unit] of SENSITIVITIES) {
     const tr = document.createElement('tr');
+    tr.id = `sens-${key}-row`;
     const th = document.createElement('th');
     th.scope = 'row';
     th.append(label, ' ');
@@ -131,10 +162,12 @@ export function buildSensitivityRows() {
       flag.id = `sens-${phase}-${key}-flag`;
       flag.dataset.testid = 'sens-flag';
       td.append(b, how, flag);
+      td.dataset.present = String(THE_1973_FOUR.has(key));
       tr.append(td);
     }
     body.append(tr);
   }
+  showRows();
 }
 
 const signed = (v, decimals) => (v > 0 ? '+' : '') + fmt(v, decimals);
@@ -148,7 +181,9 @@ export function clearSensitivities(phase) {
     const cell = $(`sens-${phase}-${key}-cell`);
     cell.dataset.valid = '';
     cell.dataset.spansJump = '';
+    cell.dataset.present = String(THE_1973_FOUR.has(key));
   }
+  showRows();
 }
 
 export function renderSensitivities(phase, resp) {
@@ -159,12 +194,17 @@ export function renderSensitivities(phase, resp) {
   for (const [key, , valueKey, , stepKey, stepUnit, decimals] of SENSITIVITIES) {
     const s = resp.sensitivities[key];
     const cell = $(`sens-${phase}-${key}-cell`);
+    cell.dataset.present = String(Boolean(s));
+    if (!s) {
+      for (const part of ['', '-how', '-flag']) setText(`sens-${phase}-${key}${part}`, part ? '' : '—');
+      continue;
+    }
     cell.dataset.valid = String(s.valid);
     cell.dataset.spansJump = String(s.spans_jump);
     setText(`sens-${phase}-${key}`, s[valueKey] == null ? '—' : signed(s[valueKey], 2));
     const step = s[stepKey];
     const sign = s.scheme === 'central' ? '±' : step < 0 ? '−' : '+';
-    setText(`sens-${phase}-${key}-how`, `${s.scheme} difference, ${sign}${fmt(Math.abs(step), decimals)} ${stepUnit}`);
+    setText(`sens-${phase}-${key}-how`, stepKey ? `${s.scheme} difference, ${sign}${fmt(Math.abs(step), decimals)} ${stepUnit}` : 'the same runway dry, compared');
     const flag = $(`sens-${phase}-${key}-flag`);
     flag.replaceChildren();
     const what = !s.valid ? 'not valid' : s.spans_jump ? 'spans a jump' : '';
@@ -174,5 +214,6 @@ export function renderSensitivities(phase, resp) {
       flag.append(badge, s.note ? `: ${s.note}` : '');
     }
   }
+  showRows();
   showAccuracy('sens-accuracy', resp.accuracy);
 }

@@ -2,7 +2,7 @@
 import { $, setText } from './dom.js';
 import { ApiProblem, api } from './http.js';
 import { clearProblems, showProblem } from './problems.js';
-import { CONDITIONS, TAKEOFF, LANDING, ACCURACY, LIMITS, SWEEP, buildFields, loadFieldSchema, syncVisibility } from './fields.js';
+import { CONDITIONS, RUNWAY, UNITS, RULE_SET, TAKEOFF, LANDING, ACCURACY, LIMITS, SWEEP, buildFields, loadFieldSchema, syncVisibility, describeInput } from './fields.js';
 import { PHASES, PHASE_LIST } from './phases.js';
 import { InputError, readCase, valuesSource } from './inputs.js';
 import { checkAll, watchTyping } from './typing.js';
@@ -13,7 +13,9 @@ import { SAMPLE_ID, loadAircraftList, uploadAircraft, uploadDeck, describeAircra
 import { progress, enableCsv, runSweep, downloadCsv } from './sweep.js';
 import { HISTORY, phaseRequest, weightLimitRequest, solveSummary } from './requests.js';
 import { renderTold, clearTold, setToldState } from './told.js';
-import { rememberStart, formValues, linkTo, writeUrl, readUrl, applyValues } from './scenario.js';
+import { rememberStart, formValues, caseOnly, linkTo, writeUrl, readUrl, applyValues } from './scenario.js';
+import { setApiText, showUnits, watchUnits } from './units.js';
+import { renderRunwayReport } from './runway-report.js';
 import { pin, unpin, pinnedValues, renderCompare } from './compare.js';
 
 let current = null; // the run in flight
@@ -27,7 +29,7 @@ function setBusy(busy) {
 
 // The figures on the page belong to the inputs they were computed for: when the inputs move on, say so.
 function markStale() {
-  const stale = Boolean(shown?.outcome) && document.body.dataset.state !== 'running' && JSON.stringify(formValues()) !== JSON.stringify(shown.values);
+  const stale = Boolean(shown?.outcome) && document.body.dataset.state !== 'running' && JSON.stringify(caseOnly(formValues())) !== JSON.stringify(caseOnly(shown.values));
   document.body.dataset.stale = String(stale);
   $('stale').hidden = !stale;
   if (stale) setToldState('stale');
@@ -155,7 +157,7 @@ async function runCase(signal) {
   markStale();
   clearTold('running', 'Computing the case…');
   for (const id of ANALYSES) $(id).dataset.state = 'running';
-  const outcome = { base, limits: {}, link: linkTo(values) };
+  const outcome = { base, limits: {}, link: linkTo(values), when: new Date().toISOString().replace('T', ' ').slice(0, 16) };
   const state = await runPhases({
     phases: PHASE_LIST, path: (p) => `/v1/${p}`, body: (p) => phaseRequest(base, p, { options: HISTORY }), signal,
     render: (p, resp) => {
@@ -207,22 +209,31 @@ async function runAll() {
   }
 }
 
+// The report's sample: its aircraft, conditions and rules on the 1973 runway (no runway inputs, the 1973 rule set).
 function fillSample() {
   $('aircraft').value = SAMPLE_ID;
   $('landing-aircraft').value = '';
-  const set = (id, v) => ($(id).value = v ?? '');
-  for (const [prefix, defs] of [['t', TAKEOFF], ['l', LANDING], ['w', LIMITS], ['s', SWEEP]])
+  const set = (id, v) => setApiText(id, v ?? '');
+  for (const [prefix, defs] of [['c', CONDITIONS], ['r', RUNWAY], ['rules', RULE_SET], ['t', TAKEOFF], ['l', LANDING], ['w', LIMITS], ['s', SWEEP]])
     for (const [key, , , , , value] of defs) set(`${prefix}-${key}`, value);
   set('c-weight_lb', 135000);
   set('c-runway_altitude_ft', 2500);
   set('c-atmosphere', 'hot');
-  set('c-temperature_F', '');
-  set('c-headwind_kt', '');
   syncVisibility();
   describeAircraft();
 }
 
+// The units changed: every input and every figure that echoes one is shown in them; the case is the same.
+function onUnits() {
+  showUnits(describeInput);
+  if (!shown?.outcome) return;
+  for (const p of PHASE_LIST) renderRunwayReport(p, shown.outcome[p]);
+  renderTold(shown.outcome);
+  markStale();
+}
+
 function onEdit() {
+  syncVisibility();
   writeUrl(formValues(), pinnedValues());
   markStale();
 }
@@ -242,13 +253,15 @@ async function openLink() {
   }
   if (!values) return;
   applyValues(values, ensureAircraft);
+  showUnits(describeInput);
   describeAircraft();
   await runAll();
 }
 
 function wire() {
-  for (const id of ['c-atmosphere', 'a-mode']) $(id).addEventListener('change', syncVisibility);
   for (const id of ['aircraft', 'landing-aircraft']) $(id).addEventListener('change', describeAircraft);
+  for (const id of ['u-length', 'u-temperature', 'u-pressure']) $(id).addEventListener('change', onUnits);
+  watchUnits($('inputs'));
   watchTyping($('inputs'));
   $('inputs').addEventListener('input', onEdit);
   $('inputs').addEventListener('change', onEdit);
@@ -291,7 +304,10 @@ function wire() {
 
 async function init() {
   await loadFieldSchema((path) => api('GET', path));
+  buildFields('units-fields', 'u', UNITS);
   buildFields('conditions-fields', 'c', CONDITIONS);
+  buildFields('runway-fields', 'r', RUNWAY);
+  buildFields('rule-set-fields', 'rules', RULE_SET);
   buildFields('takeoff-fields', 't', TAKEOFF);
   buildFields('landing-fields', 'l', LANDING);
   buildFields('accuracy-fields', 'a', ACCURACY);

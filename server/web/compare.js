@@ -3,7 +3,10 @@
 import { $ } from './dom.js';
 import { fmt } from './format.js';
 import { fieldName } from './problems.js';
-import { summarize, marginText, limitText } from './told.js';
+import { summarize, limitText } from './told.js';
+import { knots, needed, marginText } from './told-parts.js';
+import { isPreference } from './scenario.js';
+import { shownTextOf } from './units.js';
 
 let pinned = null; // {values, summary}
 
@@ -18,19 +21,22 @@ export function unpin() {
   $('compare').hidden = true;
 }
 
-const kts = (v) => (Number.isFinite(v) ? `${fmt(Math.round(v), 0)} kt` : '—');
-const feet = (v) => (Number.isFinite(v) ? `${fmt(Math.ceil(v), 0)} ft` : '—');
+const far25 = (phase, pick) => (s) => (s[phase]?.far25 ? (s[phase].ok ? pick(s[phase].far25) : '—') : 'not far-25');
+const hasFar25 = (phase) => (s) => Boolean(s[phase]?.far25);
 
-// The figures compared, each [name, text of a summary].
+// The figures compared, each [name, text of a summary, whether a case has it (shown when either has; always without)].
 const FIGURES = [
-  ['V1', (s) => (s.takeoff?.ok ? kts(s.takeoff.v1) : 'no valid takeoff')],
-  ['VR', (s) => (s.takeoff?.ok ? kts(s.takeoff.vr) : '—')],
-  ['VLOF', (s) => (s.takeoff?.ok ? kts(s.takeoff.vlof) : '—')],
-  ['Balanced field length', (s) => (s.takeoff?.ok ? marginText(s.takeoff.field, s.takeoff.available)?.text ?? feet(s.takeoff.field) : '—')],
+  ['V1', (s) => (s.takeoff?.ok ? knots(s.takeoff.v1) : 'no valid takeoff')],
+  ['VR', (s) => (s.takeoff?.ok ? knots(s.takeoff.vr) : '—')],
+  ['VLOF', (s) => (s.takeoff?.ok ? knots(s.takeoff.vlof) : '—')],
+  ['Balanced field length', (s) => (s.takeoff?.ok ? marginText(s.takeoff.field, s.takeoff.available)?.text ?? needed(s.takeoff.field) : '—')],
+  ['far-25 takeoff distance', far25('takeoff', (f) => needed(f.takeoff_distance?.distance_ft)), hasFar25('takeoff')],
+  ['far-25 accelerate-stop distance', far25('takeoff', (f) => needed(f.accelerate_stop?.distance_ft)), hasFar25('takeoff')],
   ['Engine-out climb at liftoff', (s) => (s.takeoff?.ok ? `${fmt(s.takeoff.climb, 0)} ft/min` : '—')],
   ['Field-limited takeoff weight', (s) => limitText(s.weight, s.takeoff?.limit)?.text ?? '—'],
-  ['Approach speed', (s) => (s.landing?.ok ? kts(s.landing.approach) : 'no valid landing')],
-  ['Total landing distance', (s) => (s.landing?.ok ? marginText(s.landing.field, s.landing.available)?.text ?? feet(s.landing.field) : '—')],
+  ['Approach speed', (s) => (s.landing?.ok ? knots(s.landing.approach) : 'no valid landing')],
+  ['Total landing distance', (s) => (s.landing?.ok ? marginText(s.landing.field, s.landing.available)?.text ?? needed(s.landing.field) : '—')],
+  ['far-25 required landing distance', far25('landing', (f) => needed(f.required_landing_distance_ft)), hasFar25('landing')],
   ['Field-limited landing weight', (s) => limitText(s.weight, s.landing?.limit)?.text ?? '—'],
 ];
 
@@ -54,11 +60,12 @@ function row(body, name, a, b, kind) {
   tr.insertCell().textContent = b;
 }
 
+// An input's value as the form would show it (a choice's words, a quantity in the unit shown).
 const shownValue = (id, values) => {
   const e = $(id);
   const v = values[id] ?? '';
   if (e?.tagName === 'SELECT') return [...e.options].find((o) => o.value === v)?.textContent ?? v;
-  return v === '' ? `default${e?.placeholder && e.placeholder !== 'required' ? ` (${e.placeholder})` : ''}` : v;
+  return v === '' ? `default${e?.placeholder && e.placeholder !== 'required' ? ` (${e.placeholder})` : ''}` : shownTextOf(id, v);
 };
 
 // The inputs where the two cases differ, then every figure.
@@ -76,9 +83,10 @@ export function renderCompare(values, outcome) {
     head.append(th);
   }
   const body = table.createTBody();
-  const ids = Object.keys(values).filter((id) => shownValue(id, pinned.values) !== shownValue(id, values));
+  const ids = Object.keys(values).filter((id) => !isPreference(id) && shownValue(id, pinned.values) !== shownValue(id, values));
   for (const id of ids) row(body, fieldName(id), shownValue(id, pinned.values), shownValue(id, values), 'input');
   if (!ids.length) row(body, 'Inputs', 'the same', 'the same', 'input');
-  for (const [name, text] of FIGURES) row(body, name, text(pinned.summary), text(now), 'figure');
+  for (const [name, text, has] of FIGURES)
+    if (!has || has(pinned.summary) || has(now)) row(body, name, text(pinned.summary), text(now), 'figure');
   $('compare').hidden = false;
 }

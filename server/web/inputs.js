@@ -1,10 +1,12 @@
 // Reading a case into request bodies; a bad input throws an InputError.
 // The values come from a source: the form itself, or a scenario's saved
-// values (a link, or the case pinned for comparison).
+// values (a link, or the case pinned for comparison), each in the API's units.
 import { $ } from './dom.js';
 import { LIMITS, ATMOSPHERES, RULES } from './fields.js';
 import { ruleProblem } from './checks.js';
 import { PHASES, PHASE_LIST } from './phases.js';
+import { apiText, shownRule, fromOtherUnit } from './units.js';
+import { readSite } from './site.js';
 
 export class InputError extends Error {
   constructor(inputId, message) {
@@ -13,15 +15,17 @@ export class InputError extends Error {
   }
 }
 
-// The form as a source: each control's text, and whether the browser could not read it as a number.
+// The form as a source: each control's value in the API's unit, whether the
+// browser could not read it as a number, and its text and rule in the unit shown (for the words).
 export const formSource = {
-  value: (id) => $(id)?.value ?? '',
+  value: (id) => apiText(id),
   unreadable: (id) => Boolean($(id)?.validity?.badInput),
+  shown: (id) => [$(id)?.value ?? '', shownRule(id, RULES[id])],
 };
 
 // Saved values ({input id: text}) as a source.
 export function valuesSource(values) {
-  return { value: (id) => values[id] ?? '', unreadable: () => false };
+  return { value: (id) => values[id] ?? '', unreadable: () => false, shown: (id) => [values[id] ?? '', RULES[id]] };
 }
 
 // What is wrong with one field's text, in words ('' when nothing is).
@@ -31,7 +35,8 @@ export function fieldProblem(src, id, { required = false } = {}) {
   const rule = RULES[id];
   if (rule?.onlyWith && src.value(rule.onlyWith.id) !== rule.onlyWith.value) return '';
   if (text === '') return required || rule?.required ? 'is required' : '';
-  return ruleProblem(rule ?? { type: 'number' }, Number(text));
+  const [shownText, shownRuleOf] = src.shown(id);
+  return ruleProblem(shownRuleOf ?? { type: 'number' }, Number(String(shownText).trim()));
 }
 
 function numberOf(src, id, options = {}) {
@@ -58,12 +63,17 @@ function readAtmosphere(src) {
 
 function readConditions(src) {
   const c = {};
-  for (const key of ['weight_lb', 'runway_altitude_ft', 'headwind_kt']) {
-    const v = numberOf(src, `c-${key}`);
-    if (v !== undefined) c[key] = v;
-  }
+  const weight = numberOf(src, 'c-weight_lb');
+  if (weight !== undefined) c.weight_lb = weight;
+  Object.assign(c, readSite(src, (id) => numberOf(src, id)));
   c.atmosphere = readAtmosphere(src);
   return c;
+}
+
+// The rule set of both phases: the 1973 rules (the default, left out) or far-25.
+function readStandard(src) {
+  const standard = src.value('rules-standard');
+  return standard && standard !== 'milstol-1973' ? { standard } : {};
 }
 
 function readAccuracy(src) {
@@ -73,13 +83,19 @@ function readAccuracy(src) {
   return tolerance === undefined ? { mode } : { mode, tolerance };
 }
 
-// The weight-limit query's own fields; a phase without its distance available is not asked.
-function readLimits(src) {
-  const out = readObject(src, 'w', LIMITS);
+// The weight-limit query's own fields; a phase without its distance available
+// is not asked. A distance the runway declares (TORA, LDA) is the phase's
+// distance available in place of the field's own (`declared[phase]`).
+function readLimits(src, distances = {}) {
+  const own = { takeoff: distances.takeoff_run_available_ft, landing: distances.landing_distance_available_ft };
+  const declared = Object.fromEntries(PHASE_LIST.map((p) => [p, own[p] !== undefined]));
+  const replaced = new Set(PHASE_LIST.filter((p) => declared[p]).map((p) => PHASES[p].available));
+  const out = readObject(src, 'w', LIMITS.filter(([key]) => !replaced.has(key)));
+  for (const p of PHASE_LIST) if (declared[p]) out[PHASES[p].available] = own[p];
   const asked = PHASE_LIST.filter((p) => out[PHASES[p].available] !== undefined);
   if (asked.length)
     for (const key of ['min_weight_lb', 'max_weight_lb']) if (out[key] === undefined) throw new InputError(`w-${key}`, 'is required for a weight limit');
-  return { ...out, asked };
+  return { ...out, asked, declared };
 }
 
 const DAYS = new Set(ATMOSPHERES.map(([day]) => day).filter((d) => d !== 'temperature'));
@@ -91,9 +107,10 @@ function readAtmospheres(src, own) {
   const list = text.split(/[,;]+/).map((t) => t.trim()).filter(Boolean).map((t) => {
     const day = t.toLowerCase().replace(/\s+day$/, '');
     if (DAYS.has(day)) return { day };
-    const f = Number(t.replace(/\s*°?\s*F$/i, ''));
-    if (t !== '' && Number.isFinite(f)) return { day: 'temperature', temperature_F: f };
-    throw new InputError('s-atmospheres', `"${t}" is neither a day (${[...DAYS].join(', ')}) nor a temperature in °F`);
+    const celsius = /°?\s*C$/i.test(t);
+    const v = Number(t.replace(/\s*°?\s*[FC]$/i, ''));
+    if (t !== '' && Number.isFinite(v)) return { day: 'temperature', temperature_F: celsius ? fromOtherUnit('temperature', v) : v };
+    throw new InputError('s-atmospheres', `"${t}" is neither a day (${[...DAYS].join(', ')}) nor a temperature in °F or °C`);
   });
   if (list.length > 6) throw new InputError('s-atmospheres', 'at most 6 atmospheres');
   return list;
@@ -120,13 +137,15 @@ function readSweep(src, ownAtmosphere) {
 // weight-limit query) and the weight sweep. The landing flies its own
 // aircraft when one is chosen (a deck's landing run), else the takeoff's.
 export function readCase(src = formSource) {
+  const conditions = readConditions(src);
+  const standard = readStandard(src);
   const base = {
     aircraft_id: src.value('aircraft'),
     landing_aircraft_id: src.value('landing-aircraft') || src.value('aircraft'),
-    conditions: readConditions(src),
-    ...Object.fromEntries(PHASE_LIST.map((p) => [PHASES[p].rulesKey, readObject(src, PHASES[p].prefix, PHASES[p].defs)])),
+    conditions,
+    ...Object.fromEntries(PHASE_LIST.map((p) => [PHASES[p].rulesKey, { ...readObject(src, PHASES[p].prefix, PHASES[p].defs), ...standard }])),
     accuracy: readAccuracy(src),
-    limits: readLimits(src),
+    limits: readLimits(src, conditions.runway?.distances),
   };
   return { base, sweep: readSweep(src, base.conditions.atmosphere) };
 }

@@ -5,17 +5,32 @@ import { RULES } from './fields.js';
 import { rangeText } from './checks.js';
 import { markInput } from './typing.js';
 
+// Where a pointer into the conditions' site (or a chart's runway and wind) lands: ['wind', 'gust_kt'] -> c-wind_gust_kt.
+function siteInput([group, name, sub]) {
+  if (group === 'field') return name === 'elevation_ft' ? 'c-field_elevation_ft' : 'c-altimeter_setting';
+  if (group === 'wind') return `c-wind_${name}`;
+  if (name === 'heading_deg') return 'c-heading_deg';
+  if (name === 'surface') return !sub || sub === 'condition' ? 'r-surface' : `r-${sub}`;
+  if (name === 'distances') return `r-${sub || 'takeoff_run_available_ft'}`;
+  return `r-${name}`;
+}
+const SITE = new Set(['field', 'wind', 'runway']);
+
 // Where a problem's JSON pointer lands on the form, per request kind.
 function inputForPointer(kind, pointer) {
   if (kind === 'aircraft-upload') return 'aircraft-file';
   if (kind === 'deck') return 'deck-file';
   if (!pointer) return null;
-  const [a, b, c] = pointer.split('/').slice(1);
+  const path = pointer.split('/').slice(1);
+  const [a, b, c] = path;
+  if (a === 'conditions' && SITE.has(b)) return siteInput(path.slice(1));
+  if (SITE.has(a)) return siteInput(path);
   if (a === 'aircraft_id' || a === 'aircraft') return kind.startsWith('landing') && $('landing-aircraft').value ? 'landing-aircraft' : 'aircraft';
   if (a === 'conditions') {
     if (b === 'atmosphere') return c === 'temperature_F' ? 'c-temperature_F' : 'c-atmosphere';
     return $(`c-${b}`) ? `c-${b}` : null;
   }
+  if (b === 'standard' && /rules$/.test(a)) return 'rules-standard';
   if (a === 'rules') return kind.startsWith('takeoff') ? `t-${b}` : `l-${b}`;
   if (a === 'takeoff_rules') return `t-${b}`;
   if (a === 'landing_rules') return `l-${b}`;

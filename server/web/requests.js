@@ -13,11 +13,14 @@ export function phaseRequest(base, phase, extra = {}) {
   return { aircraft_id, conditions: base.conditions, rules: base[PHASES[phase].rulesKey], ...extra, accuracy: base.accuracy };
 }
 
+const siteOf = ({ weight_lb, ...site }) => site; // the conditions without the weight, which a weight limit finds
+
+// On a runway that declares the phase's distance (TORA, LDA), that is the limit, and the request gives none of its own.
 export function weightLimitRequest(base, phase) {
   const P = PHASES[phase];
   const L = base.limits;
-  const { weight_lb, ...conditions } = base.conditions; // the weight is what it finds
-  const body = { ...phaseRequest(base, phase), conditions, [P.available]: L[P.available], min_weight_lb: L.min_weight_lb, max_weight_lb: L.max_weight_lb };
+  const body = { ...phaseRequest(base, phase), conditions: siteOf(base.conditions), min_weight_lb: L.min_weight_lb, max_weight_lb: L.max_weight_lb };
+  if (!L.declared[phase]) body[P.available] = L[P.available];
   if (phase === 'takeoff' && L.min_climb_rate_fpm !== undefined) body.min_climb_rate_fpm = L.min_climb_rate_fpm;
   return body;
 }

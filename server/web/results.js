@@ -65,6 +65,7 @@ export const WHY = {
   trim_failed: 'The aircraft cannot be trimmed at these conditions.',
   integration_limit: 'The run reached the program\'s integration limit before it ended: the aircraft is too heavy, or has too little thrust, for these conditions.',
   deadline_exceeded: 'The server\'s compute deadline stopped the run before it finished.',
+  screen_not_reached: 'With an engine failed the climb does not reach the screen height: there is no far-25 takeoff at these conditions.',
 };
 
 function showWhy(phase, status) {

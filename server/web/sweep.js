@@ -40,10 +40,12 @@ function chartsRequest(base, sweep, altitudes, phases = ['takeoff', 'landing']) 
     ...Object.fromEntries(phases.map((p) => [PHASES[p].rulesKey, base[PHASES[p].rulesKey]])),
     accuracy: base.accuracy,
   };
-  if (base.conditions.headwind_kt !== undefined) body.headwind_kt = base.conditions.headwind_kt;
+  // Every point on the case's runway in its wind; the altitudes and atmospheres are the sweep's own.
+  const { headwind_kt, runway, wind } = base.conditions;
+  Object.assign(body, headwind_kt !== undefined ? { headwind_kt } : {}, runway ? { runway } : {}, wind ? { wind } : {});
   const limits = base.limits;
   const asked = limits.asked.filter((p) => phases.includes(p));
-  for (const phase of asked) body[PHASES[phase].available] = limits[PHASES[phase].available];
+  for (const phase of asked) if (!limits.declared[phase]) body[PHASES[phase].available] = limits[PHASES[phase].available];
   if (asked.length) Object.assign(body, { min_weight_lb: limits.min_weight_lb, max_weight_lb: limits.max_weight_lb });
   return body;
 }
@@ -113,8 +115,9 @@ function drawChart(figId, spec) {
 
 // What the sweep holds besides the weights: the atmospheres, named, and the wind.
 function sweepNote(sweep, base) {
-  const wind = base.conditions.headwind_kt ? `, headwind ${fmt(base.conditions.headwind_kt, 0)} kt` : '';
-  return `${sweep.atmospheres.map(atmName).join(', ')}${wind}`;
+  const { headwind_kt, wind } = base.conditions;
+  const said = wind ? `, wind from ${fmt(wind.from_deg, 0)}° at ${fmt(wind.speed_kt, 0)} kt` : headwind_kt ? `, headwind ${fmt(headwind_kt, 0)} kt` : '';
+  return `${sweep.atmospheres.map(atmName).join(', ')}${said}`;
 }
 
 function drawWeightChart(curves, sweep, base, accuracy) {
@@ -143,9 +146,9 @@ function drawWeightChart(curves, sweep, base, accuracy) {
     events,
     panels: [
       { height: 190, y: { label: 'Balanced field (ft)', unit: 'ft' }, series: series('takeoff', 'balanced_field_length_ft'),
-        lines: L.asked.includes('takeoff') ? availableLine(L.runway_length_available_ft, 'Runway available') : [] },
+        lines: L.asked.includes('takeoff') ? availableLine(L.runway_length_available_ft, L.declared.takeoff ? 'TORA' : 'Runway available') : [] },
       { height: 190, y: { label: 'Landing total (ft)', unit: 'ft' }, series: series('landing', 'total_distance_ft'),
-        lines: L.asked.includes('landing') ? availableLine(L.landing_distance_available_ft, 'Landing distance available') : [] },
+        lines: L.asked.includes('landing') ? availableLine(L.landing_distance_available_ft, L.declared.landing ? 'LDA' : 'Landing distance available') : [] },
     ],
   });
   setText('sweep-note', (skipped.length
@@ -184,7 +187,7 @@ function drawAltitudeChart(curves, sweep, base, accuracy) {
     const lines = Number.isFinite(own) ? [{ y: own, label: `This case ${lb(own)} lb`, color: C.ink }] : [];
     return { height: 190, y: { label: `${P.title} weight limit (lb)`, unit: 'lb' }, series, lines };
   });
-  const h = base.conditions.runway_altitude_ft ?? 0;
+  const h = base.conditions.field ? NaN : base.conditions.runway_altitude_ft ?? 0; // a field elevation's pressure altitude is the answer's
   const alts = curves.map((c) => c.runway_altitude_ft);
   const events = h >= Math.min(...alts) && h <= Math.max(...alts) ? [{ x: h, label: `This case ${fmt(h, 0)} ft`, color: C.ink }] : [];
   drawChart('altitude-chart', {
@@ -195,7 +198,7 @@ function drawAltitudeChart(curves, sweep, base, accuracy) {
     events,
     panels,
   });
-  setText('altitude-caption', base.limits.asked.map((phase) => `${PHASES[phase].availableName} ${lb(L[PHASES[phase].available])} ft`).join(', ') +
+  setText('altitude-caption', base.limits.asked.map((phase) => `${L.declared[phase] ? PHASES[phase].declaredName : PHASES[phase].availableName} ${lb(L[PHASES[phase].available])} ft`).join(', ') +
     `; weights searched ${lb(L.min_weight_lb)} to ${lb(L.max_weight_lb)} lb`);
   const said = Object.values(notes).filter(([, places]) => places.length).map(([what, places]) => `${what}: ${places.join('; ')}.`);
   setText('altitude-note', [...said, `Accuracy: ${accuracyText(accuracy)}.`].join(' '));

@@ -1,21 +1,21 @@
-// The TOLD card: one case's takeoff and landing data on one printable page.
-// It is built from blocks (the inputs, the takeoff, the landing, the
-// warnings); the military TOLD figures and the civil figures of the runway
-// issue become more blocks when the server answers with them.
+// The TOLD card: one case's takeoff and landing data on one printable page,
+// built from blocks: the case, the takeoff, the landing, the warnings. The
+// takeoff and landing are the civil far-25 figures under far-25, else the
+// 1973 run's own figures.
 import { $ } from './dom.js';
 import { fmt } from './format.js';
 import { ATMOSPHERES } from './fields.js';
 import { STATUS_OK, WHY } from './results.js';
+import { quantityText } from './units.js';
+import { declaredText, windWords } from './runway-report.js';
+import { far25Block } from './far25.js';
+import { el, pairs, block, whole, knots, needed, down, marginText, failedLine } from './told-parts.js';
 
-const whole = (v) => fmt(v, 0);
-// Speeds to the nearest knot; distances the aircraft needs rounded up, weight limits and margins down.
-const knots = (v) => (Number.isFinite(v) ? `${whole(Math.round(v))} kt` : '—');
-const needed = (v) => (Number.isFinite(v) ? `${whole(Math.ceil(v))} ft` : '—');
-const down = (v) => Math.floor(v + 1e-9);
+const length = (v) => quantityText('length', v);
 
 function dayName(a) {
   if (!a) return '';
-  if (a.day === 'temperature') return `${fmt(a.temperature_F, 0)} °F`;
+  if (a.day === 'temperature') return quantityText('temperature', a.temperature_F);
   return (ATMOSPHERES.find(([d]) => d === a.day) || [, a.day])[1];
 }
 
@@ -25,36 +25,26 @@ export function summarize(outcome) {
   const L = base.limits;
   const t = outcome.takeoff?.result;
   const l = outcome.landing?.result;
-  const takeoffOk = t && STATUS_OK.has(t.status);
-  const landingOk = l && STATUS_OK.has(l.status);
   const limit = (phase) => outcome.limits?.[phase]?.weight_limit ?? null;
   return {
     base,
     weight: base.conditions.weight_lb,
     takeoff: t ? {
-      ok: takeoffOk, status: t.status,
+      ok: STATUS_OK.has(t.status), status: t.status,
       v1: t.v1_kt, vr: t.vr_kt, vlof: t.vlof_kt,
       field: t.balanced_field_length_ft, continued: t.continued_distance_ft, aborted: t.aborted_distance_ft,
-      available: L.asked.includes('takeoff') ? L.runway_length_available_ft : undefined,
+      available: L.asked.includes('takeoff') ? L.runway_length_available_ft : undefined, availableName: L.declared.takeoff ? 'TORA' : 'available',
       climb: t.liftoff?.climb_rate_available_fpm, minClimb: L.min_climb_rate_fpm,
-      limit: limit('takeoff'), warnings: t.warnings || [],
+      limit: limit('takeoff'), warnings: t.warnings || [], far25: t.far25, runway: t.runway,
     } : null,
     landing: l ? {
-      ok: landingOk, status: l.status,
+      ok: STATUS_OK.has(l.status), status: l.status,
       approach: l.approach_speed_kt, glide: l.glide_slope_deg, field: l.total_distance_ft,
-      available: L.asked.includes('landing') ? L.landing_distance_available_ft : undefined,
+      available: L.asked.includes('landing') ? L.landing_distance_available_ft : undefined, availableName: L.declared.landing ? 'LDA' : 'available',
       obstacle: outcome.landing.rules?.obstacle_height_ft,
-      limit: limit('landing'), warnings: l.warnings || [],
+      limit: limit('landing'), warnings: l.warnings || [], far25: l.far25,
     } : null,
   };
-}
-
-// "2,406 ft of 3,200 ft available: 794 ft to spare", or how far it is over.
-export function marginText(field, available) {
-  if (!Number.isFinite(available) || !Number.isFinite(field)) return null;
-  const margin = available - field;
-  const words = margin >= 0 ? `${whole(down(margin))} ft to spare` : `${whole(Math.ceil(-margin))} ft too long`;
-  return { fits: margin >= 0, text: `${needed(field)} of ${whole(available)} ft available: ${words}`, margin };
 }
 
 // The weight against the field-limited weight, in words.
@@ -71,94 +61,107 @@ export function limitText(weight, w) {
   return { fits: under >= 0, text: `${lead}: ${under >= 0 ? `${whole(under)} lb under` : `${whole(-under)} lb OVER`} the ${whole(weight)} lb of this case` };
 }
 
-function el(tag, className, text) {
-  const e = document.createElement(tag);
-  if (className) e.className = className;
-  if (text !== undefined) e.textContent = text;
-  return e;
-}
+const fits = (x) => x && (x.fits ? 'good' : 'bad');
 
-// A row of label/value pairs.
-function pairs(list, testPrefix) {
-  const dl = el('dl', 'told-pairs');
-  for (const [label, value, testid, state] of list) {
-    const d = el('div', state ? `told-pair ${state}` : 'told-pair');
-    const v = el('dd', '', value);
-    if (testid) v.dataset.testid = `${testPrefix}-${testid}`;
-    d.append(el('dt', '', label), v);
-    dl.append(d);
-  }
-  return dl;
-}
-
-function block(title, testid) {
-  const s = el('section', 'told-block');
-  s.dataset.testid = testid;
-  s.append(el('h3', '', title));
-  return s;
+// A weight limit's pair: asked and answered, asked and not answered, or not asked.
+function limitPair(label, testid, weight, w, asked, notAsked) {
+  const text = limitText(weight, w);
+  return [label, text?.text ?? (asked ? 'no answer: see the problem above' : notAsked), testid, fits(text)];
 }
 
 function rulesText(rules, names) {
   return names.filter(([k]) => rules[k] !== undefined).map(([k, label, unit]) => `${label} ${fmt(rules[k], 0)}${unit}`).join(', ') || 'listing defaults';
 }
 
+// The altitude as given: the pressure altitude, or the field elevation with its altimeter and the pressure altitude it gives.
+function altitudeText(c, report) {
+  if (!c.field) return length(c.runway_altitude_ft ?? 0);
+  const pressure = Number.isFinite(report?.pressure_altitude_ft) ? `: pressure altitude ${length(report.pressure_altitude_ft)}` : '';
+  return `field ${length(c.field.elevation_ft)}, QNH ${quantityText('pressure', c.field.altimeter_setting, 2)}${pressure}`;
+}
+
+function windText(c, report) {
+  if (!c.wind) return `headwind ${fmt(c.headwind_kt ?? 0, 0)} kt`;
+  const gust = c.wind.gust_kt != null ? ` gusting ${fmt(c.wind.gust_kt, 0)}` : '';
+  const w = report?.wind ? windWords(report.wind) : null;
+  return `from ${fmt(c.wind.from_deg, 0)}° at ${fmt(c.wind.speed_kt, 0)}${gust} kt, runway ${fmt(c.runway?.heading_deg, 0)}°${w ? `: ${w.head}, ${w.cross}` : ''}`;
+}
+
+const SURFACE_TEXT = { condition: (v) => v, rcr: (v) => `RCR ${v}`, rcam: (v) => `RCAM ${v}`, braking_friction: (v) => `braking friction ${v}` };
+
+function runwayText(c, report) {
+  const r = c.runway || {};
+  const declared = declaredText(report?.declared_distances) || declaredText(r.distances);
+  const surface = Object.entries(r.surface || {}).map(([k, v]) => SURFACE_TEXT[k](v)).join(', ');
+  return [declared, r.slope_percent ? `slope ${r.slope_percent > 0 ? '+' : ''}${fmt(r.slope_percent, 1)} %` : '', surface].filter(Boolean).join('; ');
+}
+
 function inputsBlock(s) {
   const b = block('Case', 'told-inputs');
   const c = s.base.conditions;
   const L = s.base.limits;
+  const report = s.takeoff?.runway;
   const aircraft = $('aircraft').selectedOptions[0]?.textContent || s.base.aircraft_id;
   const landing = s.base.landing_aircraft_id !== s.base.aircraft_id ? ($('landing-aircraft').selectedOptions[0]?.textContent || s.base.landing_aircraft_id) : null;
+  const runway = runwayText(c, report);
+  const available = (phase, key) => (L.asked.includes(phase) && !L.declared[phase] ? length(L[key]) : null);
   b.append(pairs([
     ['Aircraft', landing ? `${aircraft}; landing: ${landing}` : aircraft],
     ['Gross weight', `${whole(c.weight_lb)} lb`, 'weight'],
-    ['Runway altitude', `${whole(c.runway_altitude_ft ?? 0)} ft`],
+    ['Runway altitude', altitudeText(c, report), 'altitude'],
     ['Atmosphere', dayName(c.atmosphere)],
-    ['Headwind', `${fmt(c.headwind_kt ?? 0, 0)} kt`],
-    ['Runway available', L.asked.includes('takeoff') ? `${whole(L.runway_length_available_ft)} ft` : 'not given'],
-    ['Landing distance available', L.asked.includes('landing') ? `${whole(L.landing_distance_available_ft)} ft` : 'not given'],
+    ['Wind', windText(c, report), 'wind'],
+    ...(runway ? [['Runway', runway, 'runway']] : []),
+    ['Runway available', available('takeoff', 'runway_length_available_ft') ?? (L.declared.takeoff ? 'the TORA' : 'not given')],
+    ['Landing distance available', available('landing', 'landing_distance_available_ft') ?? (L.declared.landing ? 'the LDA' : 'not given')],
+    ['Rule set', s.base.takeoff_rules.standard ?? 'milstol-1973'],
     ['Takeoff rules', rulesText(s.base.takeoff_rules, [['vmcg_kt', 'VMCG', ' kt'], ['vmca_kt', 'VMCA', ' kt'], ['flap_deg', 'flap', '°']])],
     ['Landing rules', rulesText(s.base.landing_rules, [['flap_deg', 'flap', '°'], ['max_sink_rate_fps', 'max sink', ' ft/s']])],
   ], 'told'));
   return b;
 }
 
-function failed(b, phase, status) {
-  const p = el('p', 'told-failed', `NO VALID ${phase.toUpperCase()}: ${WHY[status] || `the run ended "${status.replaceAll('_', ' ')}"`}`);
-  p.dataset.testid = `told-${phase}-failed`;
-  b.append(p);
-  return b;
-}
+const whyOf = (status) => WHY[status] || `the run ended "${status.replaceAll('_', ' ')}"`;
 
-// A phase's block: its speeds, large, then its distance against what is
-// available and its weight against the field limit; or why it has none.
+// A phase's block from the 1973 run: its speeds, large, then its distance
+// against what is available and its weight against the field limit; or why it has none.
 function phaseBlock(s, phase, speeds, rows) {
   const r = s[phase];
   const b = block(phase === 'takeoff' ? 'Takeoff' : 'Landing', `told-${phase}`);
-  if (!r || !r.ok) return failed(b, phase, r ? r.status : 'not_run');
-  const fits = (x) => x && (x.fits ? 'good' : 'bad');
-  const m = marginText(r.field, r.available);
-  const w = limitText(s.weight, r.limit);
-  // A limit asked for but not answered says so; one not asked says why not.
-  const limit = w?.text ?? (Number.isFinite(r.available) ? 'no answer: see the problem above' : undefined);
-  b.append(pairs(speeds(r), 'told'), pairs(rows(r, [m ? m.text : needed(r.field), fits(m)], [limit, fits(w)]), 'told'));
+  if (!r || !r.ok) {
+    b.append(failedLine(phase, whyOf(r ? r.status : 'not_run')));
+    return b;
+  }
+  const m = marginText(r.field, r.available, r.availableName);
+  b.append(pairs(speeds(r), 'told'), pairs(rows(r, [m ? m.text : needed(r.field), fits(m)]), 'told'));
   return b;
 }
 
-const takeoffBlock = (s) => phaseBlock(s, 'takeoff',
-  (t) => [['V1', knots(t.v1), 'v1'], ['VR', knots(t.vr), 'vr'], ['VLOF', knots(t.vlof), 'vlof']],
-  (t, [field, fieldState], [limit, limitState]) => [
-    ['Balanced field length', field, 'field', fieldState],
-    ['Continued / aborted', `${needed(t.continued)} / ${needed(t.aborted)}`],
-    ['Engine-out climb at liftoff', `${fmt(t.climb, 0)} ft/min`, 'climb', t.climb < 0 ? 'bad' : ''],
-    ['Field-limited takeoff weight', limit ?? 'not asked (no runway length given)', 'limit', limitState],
-  ]);
+const climbPair = (t) => ['Engine-out climb at liftoff', `${fmt(t.climb, 0)} ft/min`, 'climb', t.climb < 0 ? 'bad' : ''];
+const takeoffLimitPair = (s) => limitPair('Field-limited takeoff weight', 'limit', s.weight, s.takeoff.limit, Number.isFinite(s.takeoff.available), 'not asked (no runway length given)');
+const landingLimitPair = (s) => limitPair('Field-limited landing weight', 'landing-limit', s.weight, s.landing.limit, Number.isFinite(s.landing.available), 'not asked (no landing distance given)');
 
-const landingBlock = (s) => phaseBlock(s, 'landing',
-  (l) => [['Approach', knots(l.approach), 'approach'], ['Glide slope', `${fmt(l.glide, 1)}°`]],
-  (l, [field, fieldState], [limit, limitState]) => [
-    [`Total distance over ${fmt(l.obstacle ?? 50, 0)} ft`, field, 'landing-field', fieldState],
-    ['Field-limited landing weight', limit ?? 'not asked (no landing distance given)', 'landing-limit', limitState],
-  ]);
+function takeoffBlock(s) {
+  if (s.takeoff?.far25) return far25Block('takeoff', s.takeoff, s.takeoff.ok ? [climbPair(s.takeoff), takeoffLimitPair(s)] : []);
+  return phaseBlock(s, 'takeoff',
+    (t) => [['V1', knots(t.v1), 'v1'], ['VR', knots(t.vr), 'vr'], ['VLOF', knots(t.vlof), 'vlof']],
+    (t, [field, fieldState]) => [
+      ['Balanced field length', field, 'field', fieldState],
+      ['Continued / aborted', `${needed(t.continued)} / ${needed(t.aborted)}`],
+      climbPair(t),
+      takeoffLimitPair(s),
+    ]);
+}
+
+function landingBlock(s) {
+  if (s.landing?.far25) return far25Block('landing', s.landing, s.landing.ok ? [landingLimitPair(s)] : []);
+  return phaseBlock(s, 'landing',
+    (l) => [['Approach', knots(l.approach), 'approach'], ['Glide slope', `${fmt(l.glide, 1)}°`]],
+    (l, [field, fieldState]) => [
+      [`Total distance over ${fmt(l.obstacle ?? 50, 0)} ft`, field, 'landing-field', fieldState],
+      landingLimitPair(s),
+    ]);
+}
 
 // Sentences for the program's warnings the crew must read; the rest keep the program's text.
 const WARNING_WORDS = {
@@ -167,11 +170,24 @@ const WARNING_WORDS = {
   FIELD_NOT_BALANCED: 'The continued and aborted distances do not balance.',
   THROTTLE_ABOVE_MAX: 'The approach needs more than maximum thrust.',
   THROTTLE_BELOW_IDLE: 'The approach needs less than idle thrust.',
+  SCREEN_NOT_REACHED: 'With an engine out the climb does not reach the screen height.',
 };
 
 const sentence = (text) => text.charAt(0).toUpperCase() + text.slice(1).toLowerCase();
+const programWarnings = (who, list) => (list || []).filter((w) => w.severity !== 'info').map((w) => `${who}: ${WARNING_WORDS[w.code] || `${sentence(w.message)}.`}`);
 
-// Every warning in words: the engine-out climb, distances over what is available, weights over the limits, the program's own.
+// The far-25 checks that fail, in words.
+function far25Warnings(t, l) {
+  const out = [];
+  if (t?.ok && t.far25) {
+    if (t.far25.fits_declared_distances === false && t.far25.declared_distance_checks) out.push('far-25: the takeoff does not fit every declared distance at its V1.');
+    if (t.far25.second_segment && !t.far25.second_segment.meets) out.push('far-25: the second-segment climb gradient is below the minimum.');
+  }
+  if (l?.ok && l.far25?.landing_distance_available && !l.far25.landing_distance_available.fits) out.push('far-25: the required landing distance is longer than the LDA.');
+  return out;
+}
+
+// Every warning in words: the engine-out climb, distances over what is available, weights over the limits, the far-25 checks, the program's own.
 export function warningsOf(s) {
   const out = [];
   const t = s.takeoff, l = s.landing;
@@ -189,8 +205,7 @@ export function warningsOf(s) {
     const w = limitText(s.weight, l.limit);
     if (w && !w.fits) out.push(`Landing weight: ${w.text}.`);
   }
-  for (const [phase, r] of [['Takeoff', t], ['Landing', l]])
-    for (const w of r?.warnings || []) if (w.severity !== 'info') out.push(`${phase}: ${WARNING_WORDS[w.code] || `${sentence(w.message)}.`}`);
+  out.push(...far25Warnings(t, l), ...programWarnings('Takeoff', t?.warnings), ...programWarnings('Landing', l?.warnings));
   return out;
 }
 
@@ -205,14 +220,15 @@ function warningsBlock(s) {
 
 const BLOCKS = [inputsBlock, takeoffBlock, landingBlock, warningsBlock];
 
-// Fills the card from a run's outcome ({base, takeoff, landing, limits, accuracy, link}).
+// Fills the card from a run's outcome ({base, takeoff, landing, limits, accuracy, link, when}).
 export function renderTold(outcome) {
   const s = summarize(outcome);
-  const when = new Date().toISOString().replace('T', ' ').slice(0, 16);
-  const meta = el('p', 'told-meta', `Computed ${when} UTC by MILSTOL (${outcome.accuracy}). Speeds to the nearest knot; distances needed rounded up, margins and weight limits down. For planning: check against the flight manual.`);
+  const kind = 'speeds to the nearest knot; distances needed rounded up, margins and weight limits down';
+  const meta = el('p', 'told-meta', `Computed ${outcome.when} UTC by MILSTOL (${outcome.accuracy}): ${kind}. Speeds are true airspeeds. For planning: check against the flight manual.`);
   const link = el('p', 'told-link');
   link.append('Link to this case: ', Object.assign(el('a', '', outcome.link), { href: outcome.link }));
   $('told-body').replaceChildren(...BLOCKS.map((make) => make(s)), meta, link);
+  $('told').dataset.card = s.takeoff?.far25 ? 'far-25' : '1973';
   setToldState(s.takeoff?.ok && s.landing?.ok ? 'current' : 'failed');
   return s;
 }

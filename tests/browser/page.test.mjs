@@ -2,7 +2,7 @@
 // Debian's Chromium driven by playwright-core, and the API asked directly
 // (node's fetch) for the answers the page must show (harness.mjs). This file
 // holds the page's figures and analyses; the others it runs hold its states,
-// charts, TOLD card, links, phone layout and accessibility.
+// charts, TOLD card, links, runway and rule set, phone layout and accessibility.
 //
 //   MILSTOL_SERVER_BINARY=build/server/milstol-server node --test page.test.mjs
 //   node page.test.mjs build/server/milstol-server
@@ -17,6 +17,7 @@ import { toldTests } from './told.mjs';
 import { linkTests } from './links.mjs';
 import { phoneTests } from './phone.mjs';
 import { accessibilityTests } from './accessibility.mjs';
+import { runwayTests } from './runway.mjs';
 
 const screenshot = path.join(artifacts, 'page.png');
 
@@ -189,7 +190,7 @@ test('how heavy can I be: the field-limited weights are the API\'s, with the bin
 
 test('the sensitivities shown are the API\'s, with their units and flags', T, async () => {
   await h.page.waitForSelector('[data-testid="sensitivities-card"][data-state="done"]');
-  const rows = await h.page.locator('#sens-rows th').allTextContents();
+  const rows = await h.page.locator('#sens-rows tr:not([hidden]) th').allTextContents();
   assert.deepEqual(rows.map((r) => r.trim()), ['Weight (ft per 1,000 lb)', 'Runway altitude (ft per 1,000 ft)', 'Temperature (ft per °F)', 'Headwind (ft per kt)']);
   const fields = { weight: 'ft_per_1000_lb', runway_altitude: 'ft_per_1000_ft', temperature: 'ft_per_deg_F', headwind: 'ft_per_kt' };
   for (const phase of ['takeoff', 'landing']) {
@@ -378,6 +379,7 @@ stateTests();
 chartTests();
 toldTests();
 linkTests();
+runwayTests();
 phoneTests();
 accessibilityTests();
 

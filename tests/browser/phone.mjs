@@ -46,6 +46,16 @@ export function phoneTests() {
       const formTop = (await page.locator('#inputs').boundingBox()).y + (await page.evaluate(() => window.scrollY));
       assert.ok(toldTop < formTop && toldTop < 200, `the TOLD card starts at ${toldTop} px, the form at ${formTop} px`);
       if (width === 360) {
+        // The runway inputs open, with a reported wind's fields showing: still no sideways scroll.
+        await page.locator('#runway-group > summary').click();
+        await page.locator('#c-wind_kind').selectOption('reported');
+        await page.locator('#r-surface').selectOption('rcam');
+        const open = await page.evaluate(() => document.documentElement.scrollWidth);
+        assert.ok(open <= width, `with the runway inputs open the page is ${open} px wide`);
+        assert.ok(await page.locator('#c-wind_gust_kt').isVisible() && await page.locator('#r-rcam').isVisible());
+        await page.locator('#c-wind_kind').selectOption('component');
+        await page.locator('#r-surface').selectOption('rules');
+        await page.locator('#runway-group > summary').click();
         await page.getByTestId('close-deck').click();
         await page.evaluate(() => window.scrollTo(0, 0));
         await page.screenshot({ path: path.join(artifacts, 'phone.png'), fullPage: false });

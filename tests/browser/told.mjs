@@ -58,7 +58,7 @@ export function toldTests() {
       await h.page.setViewportSize({ width: 816, height: 1056 }); // Letter at 96 px per inch
       await h.page.screenshot({ path: path.join(artifacts, 'told-card.png'), fullPage: true });
     } finally {
-      await h.page.emulateMedia({ media: 'screen' });
+      await h.page.emulateMedia({ media: null }); // back to no emulation: page.pdf() prints with print media again
       await h.page.setViewportSize({ width: 1440, height: 1000 });
     }
   });

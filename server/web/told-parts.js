@@ -1,0 +1,56 @@
+// What the TOLD card's blocks are made of: elements, label/value pairs, a
+// block with its title, and the card's rounding of the page's own figures
+// (speeds to the nearest knot, distances the aircraft needs up to the foot,
+// margins and weight limits down). The server's TOLD card comes rounded
+// (`card_kt`, `card_ft`) and is printed as it comes.
+import { fmt } from './format.js';
+
+export const whole = (v) => fmt(v, 0);
+export const knots = (v) => (Number.isFinite(v) ? `${whole(Math.round(v))} kt` : '—');
+export const needed = (v) => (Number.isFinite(v) ? `${whole(Math.ceil(v))} ft` : '—');
+export const down = (v) => Math.floor(v + 1e-9);
+
+export function el(tag, className, text) {
+  const e = document.createElement(tag);
+  if (className) e.className = className;
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+// A row of label/value pairs: [label, value, testid, state ('good', 'bad' or '')].
+export function pairs(list, testPrefix) {
+  const dl = el('dl', 'told-pairs');
+  for (const [label, value, testid, state] of list) {
+    const d = el('div', state ? `told-pair ${state}` : 'told-pair');
+    const v = el('dd', '', value);
+    if (testid) v.dataset.testid = `${testPrefix}-${testid}`;
+    d.append(el('dt', '', label), v);
+    dl.append(d);
+  }
+  return dl;
+}
+
+// One pair from a figure's [text, state]: [label, text, testid, state].
+export const row = (label, testid, [text, state = '']) => [label, text, testid, state];
+
+export function block(title, testid) {
+  const s = el('section', 'told-block');
+  s.dataset.testid = testid;
+  s.append(el('h3', '', title));
+  return s;
+}
+
+// A phase without a valid answer: no figure, and why.
+export function failedLine(phase, text) {
+  const p = el('p', 'told-failed', `NO VALID ${phase.toUpperCase()}: ${text}`);
+  p.dataset.testid = `told-${phase}-failed`;
+  return p;
+}
+
+// "2,406 ft of 3,200 ft available: 794 ft to spare", or how far it is over.
+export function marginText(field, available, name = 'available') {
+  if (!Number.isFinite(available) || !Number.isFinite(field)) return null;
+  const margin = available - field;
+  const words = margin >= 0 ? `${whole(down(margin))} ft to spare` : `${whole(Math.ceil(-margin))} ft too long`;
+  return { fits: margin >= 0, text: `${needed(field)} of ${whole(available)} ft ${name}: ${words}`, margin };
+}

@@ -1,0 +1,185 @@
+// The runway, the wind and the rule set: the inputs go into `conditions` as
+// the API takes them (and into the link), the wind's components are the
+// server's, the unit toggles change what is shown and never what is sent,
+// the far-25 figures are the server's (dashes when the run fails).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import path from 'node:path';
+import { PDFDocument } from 'pdf-lib';
+import { h, SAMPLE, FAITHFUL, T, artifacts, post, run, sample, settled, sentTo, shown, openPage, axeViolations } from './harness.mjs';
+
+const whole = (v) => Math.round(v).toLocaleString('en-US');
+const one = (v) => Math.abs(v).toLocaleString('en-US', { minimumFractionDigits: 1, maximumFractionDigits: 1 });
+const two = (v) => v.toLocaleString('en-US', { minimumFractionDigits: 2, maximumFractionDigits: 2 });
+const text = async (testid, page = h.page) => (await shown(testid, page)).trim();
+
+// Every runway, wind and altitude input the tests set; the rest keep the sample's values.
+const SITE_INPUTS = ['c-altitude_source', 'c-runway_altitude_ft', 'c-field_elevation_ft', 'c-altimeter_setting', 'c-atmosphere', 'c-temperature_F',
+  'c-wind_kind', 'c-headwind_kt', 'c-heading_deg', 'c-wind_from_deg', 'c-wind_speed_kt', 'c-wind_gust_kt', 'r-takeoff_run_available_ft',
+  'r-clearway_ft', 'r-stopway_ft', 'r-landing_distance_available_ft', 'r-slope_percent', 'r-surface', 'r-rcr', 'rules-standard'];
+
+async function openRunway(page = h.page) {
+  if ((await page.locator('#runway-group').getAttribute('open')) === null) await page.locator('#runway-group > summary').click();
+}
+
+// Fills the form's inputs ({id: value}): a select is chosen, the rest typed.
+async function fill(values, page = h.page) {
+  await openRunway(page);
+  for (const [id, v] of Object.entries(values)) {
+    const e = page.locator(`#${id}`);
+    if ((await e.evaluate((x) => x.tagName)) === 'SELECT') await e.selectOption(String(v));
+    else await e.fill(String(v));
+  }
+}
+
+// Back to the sample's 1973 runway: no runway input, the headwind, the pressure altitude, the 1973 rules.
+async function plainRunway(page = h.page) {
+  await fill({ 'c-altitude_source': 'pressure', 'c-wind_kind': 'component', 'r-surface': 'rules', 'rules-standard': 'milstol-1973' }, page);
+  for (const id of ['r-takeoff_run_available_ft', 'r-clearway_ft', 'r-stopway_ft', 'r-landing_distance_available_ft', 'r-slope_percent'])
+    await page.locator(`#${id}`).fill('');
+}
+
+async function clean(page, state) {
+  const found = await axeViolations(page);
+  assert.deepEqual(found, [], `${state}: ${JSON.stringify(found, null, 1)}`);
+}
+
+async function onePage(page, what) {
+  for (const format of ['Letter', 'A4']) {
+    const pages = (await PDFDocument.load(await page.pdf({ format, printBackground: true }))).getPageCount();
+    assert.equal(pages, 1, `${what}, ${format}: ${pages} pages`);
+  }
+}
+
+const WINDY = {
+  weight_lb: 135000, runway_altitude_ft: 2500, atmosphere: { day: 'hot' },
+  wind: { from_deg: 300, speed_kt: 15, gust_kt: 22 },
+  runway: {
+    heading_deg: 270, slope_percent: 0.5, surface: { rcr: 20 },
+    distances: { takeoff_run_available_ft: 3500, clearway_ft: 300, stopway_ft: 200, landing_distance_available_ft: 3000 },
+  },
+};
+
+export function runwayTests() {
+  test('runway, wind and surface: the request carries them, the cards show the server\'s wind components, and a link brings them back', T, async () => {
+    const page = h.page;
+    await sample();
+    await fill({
+      'r-takeoff_run_available_ft': 3500, 'r-clearway_ft': 300, 'r-stopway_ft': 200, 'r-landing_distance_available_ft': 3000, 'r-slope_percent': 0.5,
+      'r-surface': 'rcr', 'r-rcr': 20, 'c-wind_kind': 'reported', 'c-heading_deg': 270, 'c-wind_from_deg': 300, 'c-wind_speed_kt': 15, 'c-wind_gust_kt': 22,
+    });
+    assert.ok(!(await page.locator('#c-headwind_kt').isVisible()), 'a reported wind replaces the headwind component');
+    assert.ok(!(await page.locator('#w-runway_length_available_ft').isVisible()), 'the TORA replaces the runway length of the weight limit');
+    await run();
+    await settled();
+    assert.deepEqual(sentTo('/v1/takeoff').at(-1).conditions, WINDY);
+    assert.deepEqual(sentTo('/v1/landing').at(-1).conditions, WINDY);
+    const limitBody = sentTo('/v1/takeoff/weight-limit').at(-1);
+    assert.ok(!('runway_length_available_ft' in limitBody), 'the weight limit is held to the TORA');
+    assert.deepEqual(limitBody.conditions.runway, WINDY.runway);
+
+    const api = (await post('/v1/takeoff', { aircraft_id: SAMPLE.aircraft_id, conditions: WINDY, rules: SAMPLE.takeoff_rules, accuracy: FAITHFUL })).json.result;
+    const w = api.runway.wind;
+    assert.ok(w.headwind_kt > 0 && w.crosswind_kt !== 0, JSON.stringify(w));
+    assert.equal(await text('takeoff-headwind'), `headwind ${one(w.headwind_kt)} kt`);
+    assert.equal(await text('takeoff-crosswind'), `crosswind ${one(w.crosswind_kt)} kt from the ${w.crosswind_kt > 0 ? 'right' : 'left'}`);
+    assert.match(await text('takeoff-runway'), new RegExp(`TORA 3,500 ft, TODA 3,800 ft, ASDA 3,700 ft, LDA 3,000 ft`));
+    assert.match(await text('told-wind'), new RegExp(`from 300° at 15 gusting 22 kt, runway 270°: headwind ${one(w.headwind_kt)} kt`));
+
+    const url = page.url();
+    for (const q of ['r-takeoff_run_available_ft=3500', 'c-wind_kind=reported', 'r-surface=rcr', 'r-rcr=20', 'c-wind_gust_kt=22'])
+      assert.ok(url.includes(q), `${q} in ${url}`);
+    const values = Object.fromEntries(await Promise.all(SITE_INPUTS.map(async (id) => [id, await page.locator(`#${id}`).inputValue()])));
+    const other = await openPage(new URL(url).search);
+    await settled(other);
+    for (const id of SITE_INPUTS) assert.equal(await other.locator(`#${id}`).inputValue(), values[id], id);
+    assert.equal(await text('takeoff-crosswind', other), await text('takeoff-crosswind'));
+    assert.deepEqual(sentTo('/v1/takeoff').at(-1).conditions, WINDY, 'the link sends the same case');
+    await other.close();
+  });
+
+  test('units: m, °C and hPa show the same case, check what is typed in them, and send the same request', T, async () => {
+    const page = h.page;
+    await fill({ 'c-altitude_source': 'field', 'c-field_elevation_ft': 2500, 'c-altimeter_setting': 30.12, 'c-atmosphere': 'temperature', 'c-temperature_F': 95 });
+    await run();
+    const before = sentTo('/v1/takeoff').at(-1);
+    assert.deepEqual(before.conditions.field, { elevation_ft: 2500, altimeter_setting: 30.12 });
+    assert.deepEqual(before.conditions.atmosphere, { day: 'temperature', temperature_F: 95 });
+    const feetReport = await text('takeoff-runway');
+
+    await page.locator('#u-length').selectOption('m');
+    await page.locator('#u-temperature').selectOption('C');
+    await page.locator('#u-pressure').selectOption('hPa');
+    const shownNow = async (id) => page.locator(`#${id}`).inputValue();
+    assert.equal(await shownNow('c-field_elevation_ft'), '762');
+    assert.equal(await shownNow('r-takeoff_run_available_ft'), '1066.8');
+    assert.equal(await shownNow('r-landing_distance_available_ft'), '914.4');
+    assert.equal(await shownNow('c-temperature_F'), '35');
+    assert.equal(await shownNow('c-altimeter_setting'), (30.12 * 33.8638866667).toFixed(2).replace(/0+$/, '').replace(/\.$/, ''));
+    assert.equal((await page.locator('#c-field_elevation_ft-row .unit').textContent()).trim(), 'm');
+    assert.equal((await page.locator('#c-altimeter_setting-row .unit').textContent()).trim(), 'hPa');
+    assert.ok(await page.locator('#stale').isHidden(), 'other units are the same case');
+    const report = await text('takeoff-runway');
+    assert.notEqual(report, feetReport);
+    assert.match(report, /Declared: TORA 1,067 m, TODA 1,158 m, ASDA 1,128 m, LDA 914 m\./);
+    assert.match(report, /35\.?\d* °C/);
+    assert.match(await text('told-altitude'), /^field 762 m, QNH 1,019\.98 hPa/);
+
+    await run();
+    assert.deepEqual(sentTo('/v1/takeoff').at(-1), before, 'the same request in other units');
+    // What is typed is in the unit shown, checked against the rule in that unit, and sent in the API's.
+    await page.locator('#r-takeoff_run_available_ft').fill('-5');
+    assert.match(await page.locator('#r-takeoff_run_available_ft-error').textContent(), /-5 is not/);
+    assert.match(await page.locator('#r-takeoff_run_available_ft-error').textContent(), / m\b/);
+    await page.locator('#r-takeoff_run_available_ft').fill('1066.8');
+    await page.locator('#c-temperature_F').fill('40');
+    await run();
+    const typed = sentTo('/v1/takeoff').at(-1).conditions;
+    assert.equal(typed.runway.distances.takeoff_run_available_ft, 3500);
+    assert.equal(typed.atmosphere.temperature_F, 104);
+
+    for (const [id, v] of [['u-length', 'ft'], ['u-temperature', 'F'], ['u-pressure', 'inHg']]) await page.locator(`#${id}`).selectOption(v);
+    assert.equal(await shownNow('c-field_elevation_ft'), '2500');
+    assert.equal(await shownNow('r-takeoff_run_available_ft'), '3500');
+    assert.equal(await shownNow('c-temperature_F'), '104');
+    assert.equal(await shownNow('c-altimeter_setting'), '30.12');
+  });
+
+  test('far-25: the civil figures are the server\'s against the declared distances, and dashes when the run fails', T, async () => {
+    const page = h.page;
+    await sample();
+    await fill({
+      'rules-standard': 'far-25', 'c-weight_lb': 110000, 'r-takeoff_run_available_ft': 3500, 'r-landing_distance_available_ft': 3000,
+      'c-wind_kind': 'reported', 'c-heading_deg': 270, 'c-wind_from_deg': 300, 'c-wind_speed_kt': 12, 'c-wind_gust_kt': '',
+    });
+    await run();
+    await settled();
+    const sent = sentTo('/v1/takeoff').at(-1);
+    assert.equal(sent.rules.standard, 'far-25');
+    assert.equal(sentTo('/v1/landing').at(-1).rules.standard, 'far-25');
+    const f = (await post('/v1/takeoff', sent)).json.result.far25;
+    const tod = Math.ceil(f.takeoff_distance.distance_ft);
+    const toda = f.declared_distance_checks.takeoff_distance_available.available_ft;
+    assert.match(await text('far25-tod'), new RegExp(`^${whole(tod)} ft of ${whole(toda)} ft TODA: `));
+    assert.match(await text('far25-asd'), new RegExp(`^${whole(Math.ceil(f.accelerate_stop.distance_ft))} ft of `));
+    assert.match(await text('far25-v1'), new RegExp(`^${two(f.v1_kt)} kt \\(${f.v1_choice}`));
+    assert.match(await text('far25-second-segment'), new RegExp(`^${two(f.second_segment.gradient_percent)} % of`));
+    const l = (await post('/v1/landing', sentTo('/v1/landing').at(-1))).json.result.far25;
+    assert.match(await text('far25-required-landing'), new RegExp(`^${whole(Math.ceil(l.required_landing_distance_ft))} ft of 3,000 ft LDA: `));
+    assert.equal(await page.getByTestId('told-card').getAttribute('data-card'), 'far-25');
+    assert.equal(await text('told-far25-tod'), await text('far25-tod'));
+    await onePage(page, 'the far-25 card');
+    await clean(page, 'far-25');
+
+    // The sample's own weight reaches no screen with an engine out: no far-25 takeoff, every figure a dash.
+    await page.locator('#c-weight_lb').fill('135000');
+    await run();
+    assert.equal(await page.getByTestId('takeoff-status').getAttribute('data-status'), 'screen_not_reached');
+    for (const id of ['far25-tod', 'far25-asd', 'far25-tor', 'far25-v1']) assert.equal(await text(id), '—', id);
+    assert.match(await text('takeoff-far25'), /No far-25 takeoff: With an engine failed the climb does not reach the screen height/);
+    assert.match(await text('told-takeoff-failed'), /^NO VALID TAKEOFF: /);
+
+    await plainRunway();
+    await sample();
+  });
+}
