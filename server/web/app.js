@@ -11,7 +11,7 @@ import { resetPlot } from './histories.js';
 import { accuracyText, showAccuracy, clearLimit, renderLimit, buildSensitivityRows, clearSensitivities, renderSensitivities } from './analyses.js';
 import { SAMPLE_ID, loadAircraftList, uploadAircraft, uploadDeck, describeAircraft, ensureAircraft } from './aircraft.js';
 import { progress, enableCsv, runSweep, downloadCsv } from './sweep.js';
-import { HISTORY, phaseRequest, weightLimitRequest, solveSummary } from './requests.js';
+import { HISTORY, phaseRequest, weightLimitRequest, toldAsked, toldRequest, toldWeightLimitRequest, solveSummary } from './requests.js';
 import { renderTold, clearTold, setToldState } from './told.js';
 import { rememberStart, formValues, caseOnly, linkTo, writeUrl, readUrl, applyValues } from './scenario.js';
 import { setApiText, showUnits, watchUnits } from './units.js';
@@ -72,6 +72,17 @@ function runLimits(base, outcome, signal) {
       renderLimit(p, resp);
     },
     clear: (p) => clearLimit(p, 'No answer: see the message above.'), card: 'limit-card', signal,
+  });
+}
+
+// The server's TOLD card and its weight limit, on a runway that declares TORA under the military rules.
+const TOLD = { told: ['/v1/told', toldRequest, 'told'], 'told-weight-limit': ['/v1/told/weight-limit', toldWeightLimitRequest, 'toldLimit'] };
+
+function runTold(base, outcome, signal) {
+  if (!toldAsked(base)) return Promise.resolve();
+  return runPhases({
+    phases: Object.keys(TOLD), path: (k) => TOLD[k][0], body: (k) => TOLD[k][1](base), signal,
+    render: (k, resp) => (outcome[TOLD[k][2]] = resp), clear: () => {},
   });
 }
 
@@ -179,7 +190,7 @@ async function runCase(signal) {
     return;
   }
   outcome.accuracy = accuracyText(outcome.takeoff.accuracy);
-  const told = runLimits(base, outcome, signal).then(() => {
+  const told = Promise.all([runLimits(base, outcome, signal), runTold(base, outcome, signal)]).then(() => {
     if (signal.aborted) return;
     const s = renderTold(outcome);
     shown = { values, outcome, told: s.takeoff?.ok && s.landing?.ok ? 'current' : 'failed' };

@@ -29,6 +29,7 @@ const FIGURES = [
   ['V1', (s) => (s.takeoff?.ok ? knots(s.takeoff.v1) : 'no valid takeoff')],
   ['VR', (s) => (s.takeoff?.ok ? knots(s.takeoff.vr) : '—')],
   ['VLOF', (s) => (s.takeoff?.ok ? knots(s.takeoff.vlof) : '—')],
+  ['S1 decision speed (TOLD card)', (s) => (!s.told ? 'no TOLD card' : s.told.takeoff.decision.s1 ? `${s.told.takeoff.decision.s1.card_kt} kt` : 'none'), (s) => Boolean(s.told)],
   ['Balanced field length', (s) => (s.takeoff?.ok ? marginText(s.takeoff.field, s.takeoff.available)?.text ?? needed(s.takeoff.field) : '—')],
   ['far-25 takeoff distance', far25('takeoff', (f) => needed(f.takeoff_distance?.distance_ft)), hasFar25('takeoff')],
   ['far-25 accelerate-stop distance', far25('takeoff', (f) => needed(f.accelerate_stop?.distance_ft)), hasFar25('takeoff')],

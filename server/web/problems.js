@@ -50,6 +50,7 @@ const KIND_NAMES = {
   'takeoff-weight-limit': 'Takeoff weight limit', 'landing-weight-limit': 'Landing weight limit',
   'takeoff-sensitivities': 'Takeoff sensitivities', 'landing-sensitivities': 'Landing sensitivities',
   'aircraft-upload': 'Aircraft upload', deck: 'Deck', aircraft: 'Aircraft list', input: 'Input', scenario: 'Link',
+  told: 'TOLD card', 'told-weight-limit': 'TOLD weight limit',
 };
 
 // An input's name as the form shows it, with its unit: "Runway length available (ft)".

@@ -25,12 +25,40 @@ export function weightLimitRequest(base, phase) {
   return body;
 }
 
-// The takeoff, landing and weight limits of a case, for its summary (no histories, no sweep).
+// The server's TOLD card is for a runway that declares TORA, under the military rules (far-25 has its own figures).
+export const toldAsked = (base) => base.limits.declared.takeoff && base.takeoff_rules.standard !== 'far-25';
+
+// The card of the case; its landing when the landing flies the takeoff's aircraft (else the page's own landing stands).
+export function toldRequest(base) {
+  const body = { aircraft_id: base.aircraft_id, conditions: base.conditions, takeoff_rules: base.takeoff_rules, accuracy: base.accuracy };
+  if (base.landing_aircraft_id === base.aircraft_id) body.landing_rules = base.landing_rules;
+  return body;
+}
+
+// The heaviest weight whose card has an S1, in the weight range of the weight limits.
+export function toldWeightLimitRequest(base) {
+  const L = base.limits;
+  const body = { aircraft_id: base.aircraft_id, conditions: siteOf(base.conditions), takeoff_rules: base.takeoff_rules, accuracy: base.accuracy,
+    min_weight_lb: L.min_weight_lb, max_weight_lb: L.max_weight_lb };
+  if (L.min_climb_rate_fpm !== undefined) body.min_climb_rate_fpm = L.min_climb_rate_fpm;
+  return body;
+}
+
+// The card and its weight limit, when the case asks for them: {told, toldLimit} (each undefined when not).
+export async function solveTold(base, signal) {
+  if (!toldAsked(base)) return {};
+  const ask = (path, body) => api('POST', path, body, 'application/json', signal);
+  const [told, toldLimit] = await Promise.all([ask('/v1/told', toldRequest(base)), ask('/v1/told/weight-limit', toldWeightLimitRequest(base))]);
+  return { told, toldLimit };
+}
+
+// The takeoff, landing, weight limits and TOLD card of a case, for its summary (no histories, no sweep).
 export async function solveSummary(base, signal) {
   const ask = (path, body) => api('POST', path, body, 'application/json', signal);
-  const [takeoff, landing, ...limits] = await Promise.all([
+  const [takeoff, landing, told, ...limits] = await Promise.all([
     ...PHASE_LIST.map((p) => ask(`/v1/${p}`, phaseRequest(base, p))),
+    solveTold(base, signal),
     ...base.limits.asked.map((p) => ask(`/v1/${p}/weight-limit`, weightLimitRequest(base, p))),
   ]);
-  return { base, takeoff, landing, limits: Object.fromEntries(base.limits.asked.map((p, i) => [p, limits[i]])) };
+  return { base, takeoff, landing, ...told, limits: Object.fromEntries(base.limits.asked.map((p, i) => [p, limits[i]])) };
 }

@@ -1,7 +1,8 @@
 // The TOLD card: one case's takeoff and landing data on one printable page,
 // built from blocks: the case, the takeoff, the landing, the warnings. The
-// takeoff and landing are the civil far-25 figures under far-25, else the
-// 1973 run's own figures.
+// takeoff and landing are the server's TOLD card (POST /v1/told) on a runway
+// that declares TORA under the military rules; the civil far-25 figures
+// under far-25; else the 1973 run's own figures.
 import { $ } from './dom.js';
 import { fmt } from './format.js';
 import { ATMOSPHERES } from './fields.js';
@@ -9,6 +10,7 @@ import { STATUS_OK, WHY } from './results.js';
 import { quantityText } from './units.js';
 import { declaredText, windWords } from './runway-report.js';
 import { far25Block } from './far25.js';
+import { militaryTakeoffBlock, militaryLandingBlock } from './told-military.js';
 import { el, pairs, block, whole, knots, needed, down, marginText, failedLine } from './told-parts.js';
 
 const length = (v) => quantityText('length', v);
@@ -44,6 +46,8 @@ export function summarize(outcome) {
       obstacle: outcome.landing.rules?.obstacle_height_ft,
       limit: limit('landing'), warnings: l.warnings || [], far25: l.far25,
     } : null,
+    told: outcome.told?.card ?? null,
+    toldLimit: outcome.toldLimit?.weight_limit ?? null,
   };
 }
 
@@ -142,6 +146,10 @@ const takeoffLimitPair = (s) => limitPair('Field-limited takeoff weight', 'limit
 const landingLimitPair = (s) => limitPair('Field-limited landing weight', 'landing-limit', s.weight, s.landing.limit, Number.isFinite(s.landing.available), 'not asked (no landing distance given)');
 
 function takeoffBlock(s) {
+  if (s.told) {
+    const asked = s.base.limits.asked.includes('takeoff');
+    return militaryTakeoffBlock(s.told, limitPair('Field-limited weight (an S1 exists)', 's1-limit', s.weight, s.toldLimit, asked, 'not asked'));
+  }
   if (s.takeoff?.far25) return far25Block('takeoff', s.takeoff, s.takeoff.ok ? [climbPair(s.takeoff), takeoffLimitPair(s)] : []);
   return phaseBlock(s, 'takeoff',
     (t) => [['V1', knots(t.v1), 'v1'], ['VR', knots(t.vr), 'vr'], ['VLOF', knots(t.vlof), 'vlof']],
@@ -154,6 +162,7 @@ function takeoffBlock(s) {
 }
 
 function landingBlock(s) {
+  if (s.told?.landing) return militaryLandingBlock(s.told.landing, s.landing ? landingLimitPair(s) : null);
   if (s.landing?.far25) return far25Block('landing', s.landing, s.landing.ok ? [landingLimitPair(s)] : []);
   return phaseBlock(s, 'landing',
     (l) => [['Approach', knots(l.approach), 'approach'], ['Glide slope', `${fmt(l.glide, 1)}°`]],
@@ -187,10 +196,11 @@ function far25Warnings(t, l) {
   return out;
 }
 
-// Every warning in words: the engine-out climb, distances over what is available, weights over the limits, the far-25 checks, the program's own.
+// Every warning in words: the engine-out climb, distances over what is available, weights over the limits, the TOLD card's, the program's own.
 export function warningsOf(s) {
   const out = [];
   const t = s.takeoff, l = s.landing;
+  if (s.told?.status === 'no_decision_speed') out.push(`NO DECISION SPEED (S1): short by ${fmt(s.told.takeoff.decision.shortfall_kt, 1)} kt; the takeoff block says why.`);
   if (t?.ok) {
     if (t.climb < 0) out.push(`No engine-out climb at liftoff: with an engine failed the aircraft descends at ${whole(-t.climb)} ft/min.`);
     else if (Number.isFinite(t.minClimb) && t.climb < t.minClimb) out.push(`Engine-out climb at liftoff ${whole(t.climb)} ft/min is below the ${whole(t.minClimb)} ft/min asked.`);
@@ -205,7 +215,7 @@ export function warningsOf(s) {
     const w = limitText(s.weight, l.limit);
     if (w && !w.fits) out.push(`Landing weight: ${w.text}.`);
   }
-  out.push(...far25Warnings(t, l), ...programWarnings('Takeoff', t?.warnings), ...programWarnings('Landing', l?.warnings));
+  out.push(...far25Warnings(t, l), ...programWarnings('TOLD card', s.told?.warnings), ...programWarnings('Takeoff', t?.warnings), ...programWarnings('Landing', l?.warnings));
   return out;
 }
 
@@ -220,15 +230,16 @@ function warningsBlock(s) {
 
 const BLOCKS = [inputsBlock, takeoffBlock, landingBlock, warningsBlock];
 
-// Fills the card from a run's outcome ({base, takeoff, landing, limits, accuracy, link, when}).
+// Fills the card from a run's outcome ({base, takeoff, landing, limits, told, toldLimit, accuracy, link, when}).
 export function renderTold(outcome) {
   const s = summarize(outcome);
-  const kind = 'speeds to the nearest knot; distances needed rounded up, margins and weight limits down';
+  const kind = s.told ? 'the server\'s TOLD card (military rules): its speeds and distances as the server rounds them, limit speeds to their safe side'
+    : 'speeds to the nearest knot; distances needed rounded up, margins and weight limits down';
   const meta = el('p', 'told-meta', `Computed ${outcome.when} UTC by MILSTOL (${outcome.accuracy}): ${kind}. Speeds are true airspeeds. For planning: check against the flight manual.`);
   const link = el('p', 'told-link');
   link.append('Link to this case: ', Object.assign(el('a', '', outcome.link), { href: outcome.link }));
   $('told-body').replaceChildren(...BLOCKS.map((make) => make(s)), meta, link);
-  $('told').dataset.card = s.takeoff?.far25 ? 'far-25' : '1973';
+  $('told').dataset.card = s.told ? 'military' : s.takeoff?.far25 ? 'far-25' : '1973';
   setToldState(s.takeoff?.ok && s.landing?.ok ? 'current' : 'failed');
   return s;
 }

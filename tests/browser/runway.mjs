@@ -1,7 +1,8 @@
 // The runway, the wind and the rule set: the inputs go into `conditions` as
 // the API takes them (and into the link), the wind's components are the
 // server's, the unit toggles change what is shown and never what is sent,
-// the far-25 figures are the server's (dashes when the run fails).
+// the far-25 figures are the server's (dashes when the run fails), and on a
+// runway that declares TORA the card is the server's TOLD card.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
@@ -145,6 +146,69 @@ export function runwayTests() {
     assert.equal(await shownNow('c-altimeter_setting'), '30.12');
   });
 
+  test('the TOLD card on a declared TORA is the server\'s: S1, refusal, minimum go and CFL as it prints them, one page; no S1 said in words', T, async () => {
+    const page = h.page;
+    await sample();
+    await fill({ 'c-runway_altitude_ft': 2500, 'c-atmosphere': 'hot', 'c-headwind_kt': '', 'r-takeoff_run_available_ft': 2500 });
+    await run();
+    await settled();
+    await page.waitForSelector('[data-testid="told-card"][data-state="current"]');
+    const body = sentTo('/v1/told').at(-1);
+    assert.deepEqual(body, {
+      aircraft_id: SAMPLE.aircraft_id, accuracy: FAITHFUL, takeoff_rules: SAMPLE.takeoff_rules, landing_rules: SAMPLE.landing_rules,
+      conditions: { ...SAMPLE.conditions, runway: { distances: { takeoff_run_available_ft: 2500 } } },
+    });
+    const card = (await post('/v1/told', body)).json.card;
+    const t = card.takeoff;
+    console.log(`TOLD card on 2,500 ft: S1 ${t.decision.s1.card_kt}, refusal ${t.refusal.speed.card_kt}, minimum go ${t.minimum_go.speed.card_kt}, CFL ${t.critical_field_length.card_ft} ft`);
+    assert.equal(await page.getByTestId('told-card').getAttribute('data-card'), 'military');
+    assert.equal(await text('told-s1'), `${t.decision.s1.card_kt} kt`);
+    assert.match(await text('told-refusal'), new RegExp(`^${t.refusal.speed.card_kt} kt: stop [\\d,]+ ft of ASDA 2,500 ft$`));
+    assert.match(await text('told-minimum-go'), new RegExp(`^${t.minimum_go.speed.card_kt} kt: go [\\d,]+ ft of TORA 2,500 ft$`));
+    const cfl = t.critical_field_length.card_ft;
+    assert.equal(await text('told-cfl'), `${whole(cfl)} ft of TORA 2,500 ft: ${whole(2500 - cfl)} ft to spare`);
+    assert.equal(await text('told-vr'), `${t.rotation_speed.card_kt} kt`);
+    assert.equal(await text('told-vlof'), `${t.liftoff_speed.card_kt} kt`);
+    assert.equal(await text('told-climb-out'), `${t.climb_out_speed.card_kt} kt`);
+    assert.equal(await text('told-reference-zero'), t.reference_zero ? `${whole(t.reference_zero.card_ft)} ft` : '— (not reached, engine out at S1)');
+    assert.equal(await text('told-approach'), `${card.landing.approach_speed.card_kt} kt`);
+    // The landing is held to the TORA when no LDA is declared.
+    assert.match(await text('told-landing-field'), new RegExp(`^${whole(card.landing.total_distance.card_ft)} ft of TORA 2,500 ft`));
+    const limitBody = sentTo('/v1/told/weight-limit').at(-1);
+    assert.equal(limitBody.min_weight_lb, 100000);
+    assert.ok(!('weight_lb' in limitBody.conditions));
+    const limit = (await post('/v1/told/weight-limit', limitBody)).json.weight_limit;
+    const heaviest = Math.floor(limit.weight_lb);
+    assert.equal(await text('told-s1-limit'), `${whole(heaviest)} lb: ${whole(heaviest - 135000)} lb under the 135,000 lb of this case`);
+    await onePage(page, 'the TOLD card on 2,500 ft');
+    await openRunway();
+    await clean(page, 'the runway inputs open, the TOLD card');
+    await page.emulateMedia({ media: 'print' });
+    try {
+      await page.setViewportSize({ width: 816, height: 1056 });
+      await page.screenshot({ path: path.join(artifacts, 'told-card-tora.png'), fullPage: true });
+    } finally {
+      await page.emulateMedia({ media: null });
+      await page.setViewportSize({ width: 1440, height: 1000 });
+    }
+
+    await page.locator('#r-takeoff_run_available_ft').fill('2200');
+    await run();
+    await page.waitForSelector('[data-testid="told-card"]:is([data-state="current"], [data-state="failed"])');
+    const short = (await post('/v1/told', sentTo('/v1/told').at(-1))).json.card;
+    assert.equal(short.status, 'no_decision_speed');
+    const d = short.takeoff.decision;
+    assert.equal(await text('told-s1'), 'NONE');
+    assert.equal(await text('told-s1-window'), `none: short by ${one(d.shortfall_kt)} kt`);
+    const words = await text('told-no-decision');
+    assert.match(words, /^NO DECISION SPEED: /);
+    assert.ok(words.includes(`${one(d.shortfall_kt)} kt above the highest it can stop from (${d.upper.card_kt} kt`) || words.includes(`at least ${one(d.shortfall_kt)} kt short`), words);
+    const warned = await text('told-warnings');
+    assert.ok(warned.includes(`NO DECISION SPEED (S1): short by ${one(d.shortfall_kt)} kt; the takeoff block says why.`), warned);
+    await onePage(page, 'the TOLD card without an S1');
+    await clean(page, 'no decision speed');
+  });
+
   test('far-25: the civil figures are the server\'s against the declared distances, and dashes when the run fails', T, async () => {
     const page = h.page;
     await sample();
@@ -152,8 +216,10 @@ export function runwayTests() {
       'rules-standard': 'far-25', 'c-weight_lb': 110000, 'r-takeoff_run_available_ft': 3500, 'r-landing_distance_available_ft': 3000,
       'c-wind_kind': 'reported', 'c-heading_deg': 270, 'c-wind_from_deg': 300, 'c-wind_speed_kt': 12, 'c-wind_gust_kt': '',
     });
+    const cards = sentTo('/v1/told').length;
     await run();
     await settled();
+    assert.equal(sentTo('/v1/told').length, cards, 'no military TOLD card under far-25');
     const sent = sentTo('/v1/takeoff').at(-1);
     assert.equal(sent.rules.standard, 'far-25');
     assert.equal(sentTo('/v1/landing').at(-1).rules.standard, 'far-25');
