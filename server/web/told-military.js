@@ -10,7 +10,6 @@ import { pairs, block, row, whole, down, el, failedLine } from './told-parts.js'
 
 const kt = (s) => (s && Number.isFinite(s.card_kt) ? `${whole(s.card_kt)} kt` : '—');
 const ft = (d) => (d && Number.isFinite(d.card_ft) ? `${whole(d.card_ft)} ft` : '—');
-const feet = (v) => `${whole(Math.round(v))} ft`; // a bound's own distance (it meets the declared one), to the nearest foot
 
 const SET_BY = {
   vmcg: 'VMCG', minimum_go_speed: 'the minimum go speed', refusal_speed: 'the refusal speed', rotation_speed: 'VR', brake_energy_speed: 'the brake energy speed',
@@ -38,14 +37,14 @@ function noDecisionWords(card) {
 
 function refusalText(r) {
   if (r.status === 'above_liftoff_speed') return `VLOF: ${kt(r.speed)}, stops from liftoff within ASDA ${whole(r.available_ft)} ft`;
-  return `${kt(r.speed)}: stop ${feet(r.accelerate_stop_distance_ft)} of ASDA ${whole(r.available_ft)} ft`;
+  return `${kt(r.speed)}: the highest that stops within ASDA ${whole(r.available_ft)} ft`;
 }
 
 function minimumGoText(g) {
   const within = g.to_screen ? `the screen within TODA ${whole(g.available_ft)} ft` : `TORA ${whole(g.available_ft)} ft`;
   if (g.status === 'from_brake_release') return `ANY: the go fits ${within} with the engine failed at brake release`;
   if (!g.speed) return g.status === 'screen_not_reached' ? 'none: the engine-out climb does not reach the screen' : 'none up to VR';
-  return `${kt(g.speed)}: go ${feet(g.go_distance_ft)} of ${within}`;
+  return `${kt(g.speed)}: the lowest that goes within ${within}`;
 }
 
 function brakeText(b) {

@@ -45,7 +45,10 @@ export function accessibilityTests() {
     const page = h.page;
     await page.locator('body').focus();
     const reached = new Set();
-    for (let i = 0; i < 400; i++) {
+    const wanted = [/^button\|run$/, /^button\|sample-case$/, /^button\|print$/, /^button\|copy-link$/, /^button\|Takeoff time history: zoom in$/,
+      /^div\|Takeoff time history, .*arrows/, /^summary\|Data table$/, /^button\|Field lengths against weight: reset zoom$/];
+    const has = (pattern) => [...reached].some((w) => pattern.test(w));
+    for (let i = 0; i < 400 && !wanted.every(has); i++) {
       await page.keyboard.press('Tab');
       const who = await page.evaluate(() => {
         const e = document.activeElement;
@@ -53,9 +56,7 @@ export function accessibilityTests() {
       });
       reached.add(who);
     }
-    const has = (pattern) => [...reached].some((w) => pattern.test(w));
-    for (const p of [/^button\|run$/, /^button\|sample-case$/, /^button\|print$/, /^button\|copy-link$/, /^button\|Takeoff time history: zoom in$/,
-      /^div\|Takeoff time history, .*arrows/, /^summary\|Data table$/, /^button\|Field lengths against weight: reset zoom$/])
+    for (const p of wanted)
       assert.ok(has(p), `${p} not reached by Tab: ${[...reached].slice(0, 80).join(' ; ')}`);
   });
 }

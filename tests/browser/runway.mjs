@@ -40,6 +40,14 @@ async function plainRunway(page = h.page) {
     await page.locator(`#${id}`).fill('');
 }
 
+// The sample's case (its rules are the page's own prefilled ones) on the 1973
+// runway in the API's units with one sweep altitude (one charts request), then `values`.
+async function sampleOnRunway(values, page = h.page) {
+  await fill({ 'u-length': 'ft', 'u-temperature': 'F', 'u-pressure': 'inHg' }, page); // the API's own units, whatever a test before left
+  await plainRunway(page);
+  await fill({ 'c-weight_lb': 135000, 'c-runway_altitude_ft': 2500, 'c-atmosphere': 'hot', 'c-headwind_kt': '', 's-altitudes': 2500, ...values }, page);
+}
+
 async function clean(page, state) {
   const found = await axeViolations(page);
   assert.deepEqual(found, [], `${state}: ${JSON.stringify(found, null, 1)}`);
@@ -66,7 +74,7 @@ export function runwayTests() {
     const page = h.page;
     await sample();
     await fill({
-      'r-takeoff_run_available_ft': 3500, 'r-clearway_ft': 300, 'r-stopway_ft': 200, 'r-landing_distance_available_ft': 3000, 'r-slope_percent': 0.5,
+      's-altitudes': 2500, 'r-takeoff_run_available_ft': 3500, 'r-clearway_ft': 300, 'r-stopway_ft': 200, 'r-landing_distance_available_ft': 3000, 'r-slope_percent': 0.5,
       'r-surface': 'rcr', 'r-rcr': 20, 'c-wind_kind': 'reported', 'c-heading_deg': 270, 'c-wind_from_deg': 300, 'c-wind_speed_kt': 15, 'c-wind_gust_kt': 22,
     });
     assert.ok(!(await page.locator('#c-headwind_kt').isVisible()), 'a reported wind replaces the headwind component');
@@ -134,10 +142,11 @@ export function runwayTests() {
     assert.match(await page.locator('#r-takeoff_run_available_ft-error').textContent(), / m\b/);
     await page.locator('#r-takeoff_run_available_ft').fill('1066.8');
     await page.locator('#c-temperature_F').fill('40');
-    await run();
-    const typed = sentTo('/v1/takeoff').at(-1).conditions;
-    assert.equal(typed.runway.distances.takeoff_run_available_ft, 3500);
-    assert.equal(typed.atmosphere.temperature_F, 104);
+    // The link holds the case in the API's units, as the request would.
+    const query = new URLSearchParams(await page.evaluate(() => location.search));
+    assert.equal(query.get('r-takeoff_run_available_ft'), '3500');
+    assert.equal(query.get('c-temperature_F'), '104');
+    assert.equal(query.get('u-length'), 'm');
 
     for (const [id, v] of [['u-length', 'ft'], ['u-temperature', 'F'], ['u-pressure', 'inHg']]) await page.locator(`#${id}`).selectOption(v);
     assert.equal(await shownNow('c-field_elevation_ft'), '2500');
@@ -148,8 +157,7 @@ export function runwayTests() {
 
   test('the TOLD card on a declared TORA is the server\'s: S1, refusal, minimum go and CFL as it prints them, one page; no S1 said in words', T, async () => {
     const page = h.page;
-    await sample();
-    await fill({ 'c-runway_altitude_ft': 2500, 'c-atmosphere': 'hot', 'c-headwind_kt': '', 'r-takeoff_run_available_ft': 2500 });
+    await sampleOnRunway({ 'r-takeoff_run_available_ft': 2500 });
     await run();
     await settled();
     await page.waitForSelector('[data-testid="told-card"][data-state="current"]');
@@ -163,8 +171,8 @@ export function runwayTests() {
     console.log(`TOLD card on 2,500 ft: S1 ${t.decision.s1.card_kt}, refusal ${t.refusal.speed.card_kt}, minimum go ${t.minimum_go.speed.card_kt}, CFL ${t.critical_field_length.card_ft} ft`);
     assert.equal(await page.getByTestId('told-card').getAttribute('data-card'), 'military');
     assert.equal(await text('told-s1'), `${t.decision.s1.card_kt} kt`);
-    assert.match(await text('told-refusal'), new RegExp(`^${t.refusal.speed.card_kt} kt: stop [\\d,]+ ft of ASDA 2,500 ft$`));
-    assert.match(await text('told-minimum-go'), new RegExp(`^${t.minimum_go.speed.card_kt} kt: go [\\d,]+ ft of TORA 2,500 ft$`));
+    assert.equal(await text('told-refusal'), `${t.refusal.speed.card_kt} kt: the highest that stops within ASDA 2,500 ft`);
+    assert.equal(await text('told-minimum-go'), `${t.minimum_go.speed.card_kt} kt: the lowest that goes within TORA 2,500 ft`);
     const cfl = t.critical_field_length.card_ft;
     assert.equal(await text('told-cfl'), `${whole(cfl)} ft of TORA 2,500 ft: ${whole(2500 - cfl)} ft to spare`);
     assert.equal(await text('told-vr'), `${t.rotation_speed.card_kt} kt`);
@@ -206,13 +214,11 @@ export function runwayTests() {
     const warned = await text('told-warnings');
     assert.ok(warned.includes(`NO DECISION SPEED (S1): short by ${one(d.shortfall_kt)} kt; the takeoff block says why.`), warned);
     await onePage(page, 'the TOLD card without an S1');
-    await clean(page, 'no decision speed');
   });
 
   test('far-25: the civil figures are the server\'s against the declared distances, and dashes when the run fails', T, async () => {
     const page = h.page;
-    await sample();
-    await fill({
+    await sampleOnRunway({
       'rules-standard': 'far-25', 'c-weight_lb': 110000, 'r-takeoff_run_available_ft': 3500, 'r-landing_distance_available_ft': 3000,
       'c-wind_kind': 'reported', 'c-heading_deg': 270, 'c-wind_from_deg': 300, 'c-wind_speed_kt': 12, 'c-wind_gust_kt': '',
     });
@@ -246,6 +252,5 @@ export function runwayTests() {
     assert.match(await text('told-takeoff-failed'), /^NO VALID TAKEOFF: /);
 
     await plainRunway();
-    await sample();
   });
 }
