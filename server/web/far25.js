@@ -6,7 +6,7 @@
 // shows every figure as a dash.
 import { $ } from './dom.js';
 import { fmt, kt } from './format.js';
-import { STATUS_OK, WHY } from './results.js';
+import { STATUS_OK, whyText } from './results.js';
 import { pairs, block, row, knots, needed, marginText, failedLine } from './told-parts.js';
 
 const BOUND_WORDS = { vmcg: ', held at VMCG', vr: ', held at VR' };
@@ -74,7 +74,7 @@ export function renderFar25(phase, r) {
   if (!ok) {
     const why = document.createElement('p');
     why.className = 'why';
-    why.textContent = `No far-25 ${phase}: ${WHY[r.status] || `the run ended "${r.status.replaceAll('_', ' ')}"`}`;
+    why.textContent = `No far-25 ${phase}: ${whyText(r.status)}`;
     box.append(why);
   }
 }
@@ -90,6 +90,6 @@ export function far25Block(phase, r, extra = []) {
   const b = block(`${phase === 'takeoff' ? 'Takeoff' : 'Landing'}, far-25 (civil)`, `told-${phase}`);
   b.classList.add('told-far25');
   if (r.ok) b.append(pairs(BIG[phase](r.far25), 'told-far25'), pairs([...ROWS[phase](r.far25, knots), ...extra], 'told-far25'));
-  else b.append(failedLine(phase, WHY[r.status] || `the run ended "${r.status.replaceAll('_', ' ')}"`));
+  else b.append(failedLine(phase, whyText(r.status)));
   return b;
 }

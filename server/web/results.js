@@ -68,10 +68,13 @@ export const WHY = {
   screen_not_reached: 'With an engine failed the climb does not reach the screen height: there is no far-25 takeoff at these conditions.',
 };
 
+// Why a run has no answer, in words: the status's sentence, or the status itself.
+export const whyText = (status) => WHY[status] || `the run ended "${status.replaceAll('_', ' ')}"`;
+
 function showWhy(phase, status) {
   const e = $(`${phase}-why`);
   const failed = status && !STATUS_OK.has(status);
-  e.textContent = failed ? `No valid ${phase}: ${WHY[status] || `the run ended "${status.replaceAll('_', ' ')}"`} None of its figures is shown.` : '';
+  e.textContent = failed ? `No valid ${phase}: ${whyText(status)} None of its figures is shown.` : '';
   $(`${phase}-card`).dataset.failed = String(Boolean(failed));
 }
 

@@ -5,8 +5,8 @@
 // 10 ft); the page adds the words, the margins against the declared
 // distances and the weight against the field limit.
 import { fmt } from './format.js';
-import { STATUS_OK, WHY } from './results.js';
-import { pairs, block, row, whole, down, el, failedLine } from './told-parts.js';
+import { STATUS_OK, whyText } from './results.js';
+import { pairs, block, row, whole, el, failedLine, marginWords } from './told-parts.js';
 
 const kt = (s) => (s && Number.isFinite(s.card_kt) ? `${whole(s.card_kt)} kt` : '—');
 const ft = (d) => (d && Number.isFinite(d.card_ft) ? `${whole(d.card_ft)} ft` : '—');
@@ -19,8 +19,7 @@ const SET_BY = {
 function againstDeclared(distance, available, name) {
   if (!distance || !Number.isFinite(distance.card_ft) || !Number.isFinite(available)) return [ft(distance)];
   const margin = available - distance.card_ft;
-  const words = margin >= 0 ? `${whole(down(margin))} ft to spare` : `${whole(Math.ceil(-margin))} ft too long`;
-  return [`${ft(distance)} of ${name} ${whole(available)} ft: ${words}`, margin >= 0 ? 'good' : 'bad'];
+  return [`${ft(distance)} of ${name} ${whole(available)} ft: ${marginWords(margin)}`, margin >= 0 ? 'good' : 'bad'];
 }
 
 // Why the card has no decision speed, in words.
@@ -113,7 +112,7 @@ export function militaryLandingBlock(l, limitLine) {
   const b = block('Landing: TOLD, military rules', 'told-landing');
   b.classList.add('told-military');
   if (!STATUS_OK.has(l.status)) {
-    b.append(failedLine('landing', WHY[l.status] || `the run ended "${l.status.replaceAll('_', ' ')}"`));
+    b.append(failedLine('landing', whyText(l.status)));
     return b;
   }
   const name = l.against_declared_lda ? 'LDA' : 'TORA';

@@ -47,10 +47,12 @@ export function failedLine(phase, text) {
   return p;
 }
 
+// A margin in words: "794 ft to spare" (rounded down), or "406 ft too long" (rounded up).
+export const marginWords = (margin) => (margin >= 0 ? `${whole(down(margin))} ft to spare` : `${whole(Math.ceil(-margin))} ft too long`);
+
 // "2,406 ft of 3,200 ft available: 794 ft to spare", or how far it is over.
 export function marginText(field, available, name = 'available') {
   if (!Number.isFinite(available) || !Number.isFinite(field)) return null;
   const margin = available - field;
-  const words = margin >= 0 ? `${whole(down(margin))} ft to spare` : `${whole(Math.ceil(-margin))} ft too long`;
-  return { fits: margin >= 0, text: `${needed(field)} of ${whole(available)} ft ${name}: ${words}`, margin };
+  return { fits: margin >= 0, text: `${needed(field)} of ${whole(available)} ft ${name}: ${marginWords(margin)}`, margin };
 }

@@ -6,7 +6,7 @@
 import { $ } from './dom.js';
 import { fmt } from './format.js';
 import { ATMOSPHERES } from './fields.js';
-import { STATUS_OK, WHY } from './results.js';
+import { STATUS_OK, whyText } from './results.js';
 import { quantityText } from './units.js';
 import { declaredText, windWords } from './runway-report.js';
 import { far25Block } from './far25.js';
@@ -125,15 +125,13 @@ function inputsBlock(s) {
   return b;
 }
 
-const whyOf = (status) => WHY[status] || `the run ended "${status.replaceAll('_', ' ')}"`;
-
 // A phase's block from the 1973 run: its speeds, large, then its distance
 // against what is available and its weight against the field limit; or why it has none.
 function phaseBlock(s, phase, speeds, rows) {
   const r = s[phase];
   const b = block(phase === 'takeoff' ? 'Takeoff' : 'Landing', `told-${phase}`);
   if (!r || !r.ok) {
-    b.append(failedLine(phase, whyOf(r ? r.status : 'not_run')));
+    b.append(failedLine(phase, whyText(r ? r.status : 'not_run')));
     return b;
   }
   const m = marginText(r.field, r.available, r.availableName);

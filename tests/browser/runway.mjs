@@ -73,6 +73,14 @@ export function runwayTests() {
   test('runway, wind and surface: the request carries them, the cards show the server\'s wind components, and a link brings them back', T, async () => {
     const page = h.page;
     await sample();
+    // A clearway without a TORA: the server refuses it, and the page marks the clearway and says so in words.
+    await fill({ 'r-clearway_ft': 300 });
+    await run();
+    const problem = page.locator('[data-testid="problem"]').first();
+    await problem.waitFor();
+    assert.match(await problem.locator('.problem-head').textContent(), /: check Clearway \(ft\)$/);
+    assert.equal(await page.locator('#r-clearway_ft').getAttribute('aria-invalid'), 'true');
+    assert.match(await problem.getByTestId('problem-detail').textContent(), /needs takeoff_run_available_ft/);
     await fill({
       's-altitudes': 2500, 'r-takeoff_run_available_ft': 3500, 'r-clearway_ft': 300, 'r-stopway_ft': 200, 'r-landing_distance_available_ft': 3000, 'r-slope_percent': 0.5,
       'r-surface': 'rcr', 'r-rcr': 20, 'c-wind_kind': 'reported', 'c-heading_deg': 270, 'c-wind_from_deg': 300, 'c-wind_speed_kt': 15, 'c-wind_gust_kt': 22,
@@ -94,6 +102,11 @@ export function runwayTests() {
     assert.equal(await text('takeoff-crosswind'), `crosswind ${one(w.crosswind_kt)} kt from the ${w.crosswind_kt > 0 ? 'right' : 'left'}`);
     assert.match(await text('takeoff-runway'), new RegExp(`TORA 3,500 ft, TODA 3,800 ft, ASDA 3,700 ft, LDA 3,000 ft`));
     assert.match(await text('told-wind'), new RegExp(`from 300° at 15 gusting 22 kt, runway 270°: headwind ${one(w.headwind_kt)} kt`));
+    // A TORA under the military rules: the card is the server's, for the same conditions.
+    assert.equal(await page.locator('[data-testid="problem"]').count(), 0);
+    assert.deepEqual(sentTo('/v1/told').at(-1).conditions, WINDY);
+    const card = (await post('/v1/told', sentTo('/v1/told').at(-1))).json.card;
+    assert.equal(await text('told-s1'), card.takeoff.decision.s1 ? `${card.takeoff.decision.s1.card_kt} kt` : 'NONE');
 
     const url = page.url();
     for (const q of ['r-takeoff_run_available_ft=3500', 'c-wind_kind=reported', 'r-surface=rcr', 'r-rcr=20', 'c-wind_gust_kt=22'])
@@ -200,6 +213,7 @@ export function runwayTests() {
       await page.setViewportSize({ width: 1440, height: 1000 });
     }
 
+    await page.getByTestId('pin').click();
     await page.locator('#r-takeoff_run_available_ft').fill('2200');
     await run();
     await page.waitForSelector('[data-testid="told-card"]:is([data-state="current"], [data-state="failed"])');
@@ -214,6 +228,12 @@ export function runwayTests() {
     const warned = await text('told-warnings');
     assert.ok(warned.includes(`NO DECISION SPEED (S1): short by ${one(d.shortfall_kt)} kt; the takeoff block says why.`), warned);
     await onePage(page, 'the TOLD card without an S1');
+    // Side by side: the TORA differs, and so does the S1.
+    const rows = await page.getByTestId('compare-row').evaluateAll((trs) =>
+      Object.fromEntries(trs.map((tr) => [tr.cells[0].firstChild.textContent.trim(), [tr.cells[1].textContent, tr.cells[2].textContent]])));
+    assert.deepEqual(rows['TORA (ft)'], ['2500', '2200']);
+    assert.deepEqual(rows['S1 decision speed (TOLD card)'], [`${t.decision.s1.card_kt} kt`, 'none']);
+    await page.getByTestId('unpin').click();
   });
 
   test('far-25: the civil figures are the server\'s against the declared distances, and dashes when the run fails', T, async () => {
