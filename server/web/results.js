@@ -65,12 +65,16 @@ export const WHY = {
   trim_failed: 'The aircraft cannot be trimmed at these conditions.',
   integration_limit: 'The run reached the program\'s integration limit before it ended: the aircraft is too heavy, or has too little thrust, for these conditions.',
   deadline_exceeded: 'The server\'s compute deadline stopped the run before it finished.',
+  screen_not_reached: 'With an engine failed the climb does not reach the screen height: there is no far-25 takeoff at these conditions.',
 };
+
+// Why a run has no answer, in words: the status's sentence, or the status itself.
+export const whyText = (status) => WHY[status] || `the run ended "${status.replaceAll('_', ' ')}"`;
 
 function showWhy(phase, status) {
   const e = $(`${phase}-why`);
   const failed = status && !STATUS_OK.has(status);
-  e.textContent = failed ? `No valid ${phase}: ${WHY[status] || `the run ended "${status.replaceAll('_', ' ')}"`} None of its figures is shown.` : '';
+  e.textContent = failed ? `No valid ${phase}: ${whyText(status)} None of its figures is shown.` : '';
   $(`${phase}-card`).dataset.failed = String(Boolean(failed));
 }
 
