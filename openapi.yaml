@@ -381,7 +381,8 @@ paths:
         listing's name, whether it must be given, its default, and its rule in
         the JSON Schema keywords this document uses for the same field
         (`minimum`, `exclusiveMinimum`, `maximum`, `exclusiveMaximum`,
-        `multipleOf`, `enum`). The web page builds its form from it and checks
+        `multipleOf`, `enum`; `range_by_unit` where the range depends on the
+        unit given beside the value). The web page builds its form from it and checks
         what is typed with the same rules; the contract test holds this
         document's schemas against it.
       responses:
@@ -3773,6 +3774,18 @@ components:
           type: object
           description: 'Taken only with this choice of another field of the object (`{"day": "temperature"}`).'
           additionalProperties: {type: string}
+        range_by_unit:
+          type: object
+          description: 'The range by the unit given beside the value (the object''s `unit` choice), for a value whose range depends on it: `{"inHg": {"minimum": 25, "maximum": 32.5}, "hPa": {"minimum": 846, "maximum": 1100}}` for an altimeter setting.'
+          additionalProperties:
+            type: object
+            additionalProperties: false
+            properties:
+              minimum: {type: number}
+              exclusiveMinimum: {type: number}
+              maximum: {type: number}
+              exclusiveMaximum: {type: number}
+              multipleOf: {type: number}
     Problem:
       type: object
       description: An RFC 9457 problem.

@@ -11,6 +11,15 @@ json described(const char* name, const char* label, const char* unit, const char
   return json{{"name", name}, {"label", label}, {"unit", unit}, {"listing", listing}, {"required", required}};
 }
 
+// JSON Schema's keywords for a range.
+void add_range(json& j, const input::Range& r) {
+  if (r.lower == input::Bound::inclusive) j["minimum"] = r.min;
+  if (r.lower == input::Bound::exclusive) j["exclusiveMinimum"] = r.min;
+  if (r.upper == input::Bound::inclusive) j["maximum"] = r.max;
+  if (r.upper == input::Bound::exclusive) j["exclusiveMaximum"] = r.max;
+  if (r.whole) j["multipleOf"] = 1;
+}
+
 template <class Struct>
 void add_numbers(json& out, std::span<const input::NumberField<Struct>> fields) {
   const Struct defaults{};
@@ -20,12 +29,9 @@ void add_numbers(json& out, std::span<const input::NumberField<Struct>> fields) 
     j["type"] = "number";
     // An optional member has no default: absent is the 1973 behaviour.
     if (const auto d = input::value_of(defaults, f.member); d && !required) j["default"] = *d;
-    const input::Range& r = f.range;
-    if (r.lower == input::Bound::inclusive) j["minimum"] = r.min;
-    if (r.lower == input::Bound::exclusive) j["exclusiveMinimum"] = r.min;
-    if (r.upper == input::Bound::inclusive) j["maximum"] = r.max;
-    if (r.upper == input::Bound::exclusive) j["exclusiveMaximum"] = r.max;
-    if (r.whole) j["multipleOf"] = 1;
+    add_range(j, f.range);
+    // A range that depends on the unit chosen beside the value.
+    for (const input::UnitRange& u : f.unit_ranges) add_range(j["range_by_unit"][u.unit], u.range);
     if (*f.only_with) {
       const std::string when = f.only_with;
       const auto eq = when.find('=');

@@ -148,18 +148,23 @@ constexpr NumberField<Wind> wind_numbers[] = {
 constexpr Choice<PressureUnit> pressure_units[] = {{PressureUnit::inHg, "inHg"}, {PressureUnit::hPa, "hPa"}};
 constexpr ChoiceField<FieldPressure, PressureUnit> pressure_unit = {"unit", &FieldPressure::unit, "", pressure_units,
                                                                     "Altimeter unit"};
-// The altimeter setting's range is its unit's (runway.cpp).
+// The altimeter setting's range is its unit's: 25-32.5 inHg, 846-1100 hPa
+// (the same span of pressures, rounded outwards).
+constexpr UnitRange altimeter_ranges[] = {{"inHg", from_to(25.0, 32.5)}, {"hPa", from_to(846.0, 1100.0)}};
 constexpr NumberField<FieldPressure> field_numbers[] = {
     {"elevation_ft", &FieldPressure::elevation_ft, "ft", "", from_to(-1500, 40000), P::required, "Field elevation"},
-    {"altimeter_setting", &FieldPressure::altimeter_setting, "", "", any(), P::required, "Altimeter setting"},
+    {"altimeter_setting", &FieldPressure::altimeter_setting, "", "", any(), P::required, "Altimeter setting", "",
+     Echo::always, altimeter_ranges},
 };
 
 constexpr Choice<TemperatureUnit> temperature_units[] = {{TemperatureUnit::F, "F"}, {TemperatureUnit::C, "C"}};
 constexpr ChoiceField<Temperature, TemperatureUnit> temperature_unit = {"unit", &Temperature::unit, "",
                                                                         temperature_units, "Temperature unit"};
-// The value's range is its unit's (runway.cpp).
+// The value's range is its unit's: the -100 to 160 deg F of the day's
+// temperature, -73 to 71 deg C.
+constexpr UnitRange temperature_ranges[] = {{"F", from_to(-100.0, 160.0)}, {"C", from_to(-73.0, 71.0)}};
 constexpr NumberField<Temperature> temperature_numbers[] = {
-    {"value", &Temperature::value, "", "", any(), P::required, "Temperature"},
+    {"value", &Temperature::value, "", "", any(), P::required, "Temperature", "", Echo::always, temperature_ranges},
 };
 
 constexpr NumberField<AtmosphereSpec> atmosphere[] = {

@@ -6,7 +6,6 @@
 
 #include "milstol/errors.hpp"
 #include "milstol/input_fields.hpp"
-#include "validation.hpp"
 
 namespace milstol {
 namespace {
@@ -94,20 +93,29 @@ void validate(const Wind& w) {
     throw InvalidInput("gust_kt", "must be >= speed_kt (the gust is the peak speed)");
 }
 
-// The altimeter setting's and the temperature's ranges are their units'.
+// The altimeter setting's and the temperature's ranges are their units'
+// (input_fields.cpp).
+namespace {
+template <class Struct, class Unit>
+void check_in_unit(double value, std::span<const input::NumberField<Struct>> fields, std::string_view name,
+                   std::span<const input::Choice<Unit>> units, Unit unit) {
+  for (const input::NumberField<Struct>& field : fields) {
+    if (field.name != name) continue;
+    const input::Range& range = input::range_in(field, input::choice_name(units, unit));
+    if (!std::isfinite(value)) throw InvalidInput(field.name, "must be a finite number");
+    if (!input::keeps(range, value)) throw InvalidInput(field.name, input::rule_text(range));
+  }
+}
+}  // namespace
+
 void validate(const FieldPressure& f) {
   input::check_fields(f, input::field_pressure_fields());
-  if (f.unit == PressureUnit::inHg)
-    check::within(f.altimeter_setting, 25.0, 32.5, "altimeter_setting");
-  else
-    check::within(f.altimeter_setting, 846.0, 1100.0, "altimeter_setting");
+  check_in_unit(f.altimeter_setting, input::field_pressure_fields(), "altimeter_setting",
+                input::pressure_unit_field().choices, f.unit);
 }
 
 void validate(const Temperature& t) {
-  if (t.unit == TemperatureUnit::F)
-    check::within(t.value, -100.0, 160.0, "value");
-  else
-    check::within(t.value, -73.0, 71.0, "value");
+  check_in_unit(t.value, input::temperature_fields(), "value", input::temperature_unit_field().choices, t.unit);
 }
 
 }  // namespace milstol

@@ -130,7 +130,9 @@ export async function loadFieldSchema(fetchJson) {
       const choices = row.choices?.(schema) ?? (f.enum ? f.enum.map((v) => [v, WORDS[row.name]?.[v] ?? v]) : undefined);
       target.push([key, label, f.listing, row.unit ?? f.unit, required ? 'required' : f.default, row.value ?? (choices ? f.default : null), row.hint, choices]);
       ids[`${row.list}.${row.name}`] = id;
-      if (f.type === 'number') RULES[id] = { ...f, required, unit: row.unit ?? f.unit, list: row.list };
+      // A range that depends on the unit (the altimeter's): the one of the unit the page sends.
+      const unit = row.unit ?? f.unit;
+      if (f.type === 'number') RULES[id] = { ...f, ...f.range_by_unit?.[unit], required, unit, list: row.list };
     }
   };
   fill(UNITS, 'u', FORM.units);

@@ -154,6 +154,11 @@ export function runwayTests() {
     assert.match(await page.locator('#r-takeoff_run_available_ft-error').textContent(), /-5 is not/);
     assert.match(await page.locator('#r-takeoff_run_available_ft-error').textContent(), / m\b/);
     await page.locator('#r-takeoff_run_available_ft').fill('1066.8');
+    // The altimeter's range is its unit's (the served range_by_unit): 1,200 hPa is above 32.5 inHg.
+    await page.locator('#c-altimeter_setting').fill('1200');
+    assert.match(await page.locator('#c-altimeter_setting-error').textContent(), /1,200 is not/);
+    assert.match(await page.locator('#c-altimeter_setting-error').textContent(), / hPa\b/);
+    await page.locator('#c-altimeter_setting').fill(String(30.12 * 33.8638866667));
     await page.locator('#c-temperature_F').fill('40');
     // The link holds the case in the API's units, as the request would.
     const query = new URLSearchParams(await page.evaluate(() => location.search));

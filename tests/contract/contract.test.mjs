@@ -856,6 +856,27 @@ describe('field lists', () => {
       }
     });
   }
+  test('a range by unit (the altimeter setting, the temperature) is the one the server enforces in that unit', async () => {
+    const byUnit = [['field', 'altimeter_setting'], ['temperature', 'value']].map(([list, name]) => [list, name, served[list].find((f) => f.name === name)]);
+    for (const [list, name, f] of byUnit) {
+      assert.ok(f && f.range_by_unit, `${list}.${name} serves its range by unit`);
+      const units = served[list].find((x) => x.name === 'unit').enum;
+      assert.deepEqual(Object.keys(f.range_by_unit).sort(), [...units].sort(), `${list}.${name}: a range for every unit`);
+      for (const [unit, range] of Object.entries(f.range_by_unit)) {
+        for (const [value, ok] of [[range.minimum, true], [range.maximum, true], [range.maximum + 0.5, false], [range.minimum - 0.5, false]]) {
+          const conditions = list === 'field'
+            ? { weight_lb: 135000, runway_altitude_ft: 0, field: { elevation_ft: 2500, altimeter_setting: value, unit } }
+            : { weight_lb: 135000, runway_altitude_ft: 2500, temperature: { value, unit } };
+          const r = await main.request('POST', '/v1/takeoff', { json: { aircraft_id: SAMPLE, conditions, rules: { vmcg_kt: 65, vmca_kt: 85 } } });
+          if (ok) assert.equal(r.status, 200, `${list}.${name} = ${value} ${unit}: ${r.text}`);
+          else {
+            assert.equal(r.status, 422, `${list}.${name} = ${value} ${unit}: ${r.text}`);
+            assert.equal(r.body.pointer, `/conditions/${list}/${name}`);
+          }
+        }
+      }
+    }
+  });
 });
 
 // ------------------------------------------------------------------ rule sets

@@ -13,6 +13,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <variant>
 
@@ -44,6 +45,13 @@ constexpr Range whole_from_to(double lo, double hi) { return {Bound::inclusive, 
 
 enum class Presence : unsigned char { optional, required };
 
+// The range of a value whose unit the request chooses (an altimeter setting in
+// inHg or hPa): the unit's name on the wire and the range in that unit.
+struct UnitRange {
+  const char* unit;
+  Range range;
+};
+
 // Whether the echo of an object writes the field always (the 1973 inputs:
 // every default shown) or only when it is not at its default (the inputs
 // beyond the 1973 program, so that a 1973 request's echo stays what it
@@ -66,6 +74,7 @@ struct NumberField {
   const char* label;    // a short label for a form
   const char* only_with = "";  // "day=temperature": taken only with that choice
   Echo echo = Echo::always;
+  std::span<const UnitRange> unit_ranges = {};  // the range by the unit chosen beside it (`range` is then any())
 };
 
 template <class Enum>
@@ -191,6 +200,15 @@ bool keeps(const Range& range, double value);
 // breaks its range.
 template <class Struct>
 void check_fields(const Struct& s, std::span<const NumberField<Struct>> fields, const std::string& prefix = {});
+
+// The range of `field` when its value is given in `unit` (its `range` when
+// the range does not depend on a unit).
+template <class Struct>
+const Range& range_in(const NumberField<Struct>& field, const char* unit) {
+  for (const UnitRange& u : field.unit_ranges)
+    if (std::string_view(u.unit) == unit) return u.range;
+  return field.range;
+}
 
 template <class Enum>
 const char* choice_name(std::span<const Choice<Enum>> choices, Enum value) {
