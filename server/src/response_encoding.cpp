@@ -19,7 +19,7 @@ std::string lower_trimmed(std::string_view s) {
 }
 
 // The fast end of each coding, at every size (measured on this service's
-// answers, docs/performance.md "Compression"): brotli's quality 4 and gzip's
+// answers, docs/performance.md "Side by side"): brotli's quality 4 and gzip's
 // level 6 took 3-5x and 2x the time of quality 1 and level 1 on answers of
 // 2 to 93 KB for 8-20 % fewer bytes, and compressing is to add little to a
 // request the service answers in a millisecond or two.
