@@ -1,7 +1,13 @@
 // The weight limit and sensitivities panels.
 import { $, setText } from './dom.js';
-import { fmt, ft, lb } from './format.js';
+import { fmt, lb } from './format.js';
 import { PHASES, PHASE_LIST } from './phases.js';
+import { quantityNumber, quantityText } from './units.js';
+
+// The weight limit's distances come in ft: shown, with their unit, to a tenth of the length unit chosen;
+// the distance available to its whole unit.
+const length = (v) => quantityText('length', v, 1);
+const available = (v) => quantityText('length', v, 0);
 
 
 const cap = (s) => s.charAt(0).toUpperCase() + s.slice(1);
@@ -48,7 +54,7 @@ function bindingText(phase, resp) {
   const none = w.status === 'none_fits';
   const lead = none ? 'Nothing fits because of' : 'Limited by';
   const heavier = none ? `even at ${lb(w.next_weight_lb ?? resp.min_weight_lb)} lb` : 'any heavier and';
-  const avail = `${lb(resp[P.available])} ft available`;
+  const avail = `${available(resp[P.available])} available`;
   switch (w.binding_constraint) {
     case 'field_length':
       return `${lead} the ${phase === 'takeoff' ? 'runway length' : 'landing distance'}: ${heavier} the ${P.distanceName} ` +
@@ -82,15 +88,15 @@ function limitMessage(phase, resp) {
   switch (w.status) {
     case 'none_fits':
       return `No weight from ${lb(resp.min_weight_lb)} to ${lb(resp.max_weight_lb)} lb fits` +
-        (w.binding_constraint === 'field_length' && next != null ? `: at ${lb(w.next_weight_lb)} lb the ${P.distanceName} is ${ft(next)} ft.` : '.');
+        (w.binding_constraint === 'field_length' && next != null ? `: at ${lb(w.next_weight_lb)} lb the ${P.distanceName} is ${length(next)}.` : '.');
     case 'max_weight_fits':
-      return `Every weight in the range fits: at ${lb(w.weight_lb)} lb the ${P.distanceName} is ${ft(d)} ft, ` +
-        `${ft(w.margin_ft)} ft inside the ${P.availableName}. Raise the heaviest weight searched to find the limit.`;
+      return `Every weight in the range fits: at ${lb(w.weight_lb)} lb the ${P.distanceName} is ${length(d)}, ` +
+        `${length(w.margin_ft)} inside the ${P.availableName}. Raise the heaviest weight searched to find the limit.`;
     case 'deadline_exceeded':
       return `The server's compute deadline ended the search: ${w.weight_lb != null ? `${lb(w.weight_lb)} lb is the heaviest weight known to fit so far` : 'no weight is known to fit'}.`;
     default:
       if (w.distance_jumps)
-        return `No weight puts the field within a foot: the ${P.distanceName} jumps from ${ft(d)} to ${ft(next)} ft ` +
+        return `No weight puts the field within a foot: the ${P.distanceName} jumps from ${quantityNumber('length', d, 1)} to ${length(next)} ` +
           `at ${lb(w.next_weight_lb)} lb (${P.jumpCause}).`;
       return '';
   }
@@ -105,8 +111,8 @@ export function renderLimit(phase, resp) {
   value.dataset.value = w.weight_lb ?? '';
   const d = w[P.distance];
   // Under far-25 several declared distances bind at once: the result's far-25 checks hold each; there is no one margin.
-  const against = w[P.available] == null ? '' : ` of the ${lb(w[P.available])} ft available: margin ${ft(w.margin_ft)} ft`;
-  setText(`${phase}-limit-sub`, d == null ? '' : `${cap(P.distanceName)} ${ft(d)} ft${against}; ${w.solver_runs} solver runs`);
+  const against = w[P.available] == null ? '' : ` of the ${available(w[P.available])} available: margin ${length(w.margin_ft)}`;
+  setText(`${phase}-limit-sub`, d == null ? '' : `${cap(P.distanceName)} ${length(d)}${against}; ${w.solver_runs} solver runs`);
   setText(`${phase}-limit-binding`, bindingText(phase, resp));
   $(`${phase}-limit-binding`).dataset.binding = w.binding_constraint;
   const message = limitMessage(phase, resp);
@@ -190,7 +196,7 @@ export function renderSensitivities(phase, resp) {
   const P = PHASES[phase];
   const base = resp.base;
   setText(`sens-${phase}-base`, `${P.title} at ${lb(resp.conditions?.weight_lb)} lb: ${P.distanceName} ` +
-    `${base.valid ? `${ft(base[P.distance])} ft` : 'none'} (${words(base.status)}), ${resp.solver_runs} solver runs.`);
+    `${base.valid ? `${fmt(base[P.distance], 1)} ft` : 'none'} (${words(base.status)}), ${resp.solver_runs} solver runs.`);
   for (const [key, , valueKey, , stepKey, stepUnit, decimals] of SENSITIVITIES) {
     const s = resp.sensitivities[key];
     const cell = $(`sens-${phase}-${key}-cell`);

@@ -15,11 +15,11 @@ import { HISTORY, phaseRequest, weightLimitRequest, toldAsked, toldRequest, told
 import { renderTold, clearTold, setToldState } from './told.js';
 import { rememberStart, formValues, caseOnly, linkTo, writeUrl, readUrl, applyValues } from './scenario.js';
 import { setApiText, showUnits, watchUnits } from './units.js';
-import { renderRunwayReport } from './runway-report.js';
 import { pin, unpin, pinnedValues, renderCompare } from './compare.js';
 
 let current = null; // the run in flight
 let shown = null; // {values, outcome} of the case whose figures are on the page
+let onPage = null; // the answers of the run whose figures are on the cards, filled as they come (for a change of units)
 
 function setBusy(busy) {
   document.body.classList.toggle('busy', busy);
@@ -142,6 +142,7 @@ function refuse(values, bad) {
   skipAnalyses('fix the inputs named above');
   clearTold('refused', 'No TOLD card: the inputs named above must be fixed first.');
   shown = { values, told: 'refused' };
+  onPage = null;
 }
 
 // Every input the form has wrong now, with its words; the first reading error when the checks pass.
@@ -169,6 +170,7 @@ async function runCase(signal) {
   clearTold('running', 'Computing the case…');
   for (const id of ANALYSES) $(id).dataset.state = 'running';
   const outcome = { base, limits: {}, link: linkTo(values), when: new Date().toISOString().replace('T', ' ').slice(0, 16) };
+  onPage = outcome;
   const state = await runPhases({
     phases: PHASE_LIST, path: (p) => `/v1/${p}`, body: (p) => phaseRequest(base, p, { options: HISTORY }), signal,
     render: (p, resp) => {
@@ -237,8 +239,11 @@ function fillSample() {
 // The units changed: every input and every figure that echoes one is shown in them; the case is the same.
 function onUnits() {
   showUnits(describeInput);
+  for (const p of PHASE_LIST) {
+    if (onPage?.[p]) PHASES[p].render(onPage[p]);
+    if (onPage?.limits[p]) renderLimit(p, onPage.limits[p]);
+  }
   if (!shown?.outcome) return;
-  for (const p of PHASE_LIST) renderRunwayReport(p, shown.outcome[p]);
   renderTold(shown.outcome);
   markStale();
 }

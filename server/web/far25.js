@@ -2,21 +2,23 @@
 // takeoff and landing cards, and as the TOLD card's civil blocks. Each is a
 // distance against its declared distance with the margin, or a speed or a
 // gradient against its minimum, in words. Distances are rounded up to the
-// foot and margins down, as on the card. A run that ends without an answer
-// shows every figure as a dash.
+// foot and margins down, as on the card; on the result cards they are shown
+// in the length unit chosen (rounded in it), on the TOLD card in ft. A run
+// that ends without an answer shows every figure as a dash.
 import { $ } from './dom.js';
 import { fmt, kt } from './format.js';
 import { STATUS_OK, whyText } from './results.js';
-import { pairs, block, row, knots, needed, marginText, failedLine } from './told-parts.js';
+import { pairs, block, row, knots, needed, marginText, failedLine, FEET } from './told-parts.js';
+import { lengthUnit } from './units.js';
 
 const BOUND_WORDS = { vmcg: ', held at VMCG', vr: ', held at VR' };
 const SET_BY = { vmcg: 'VMCG', vr: 'VR', takeoff_distance: 'TODA', accelerate_stop_distance: 'ASDA', takeoff_run: 'TORA' };
 const setBy = (s) => SET_BY[s] || String(s || '').replaceAll('_', ' ');
 
 // A required distance against a declared one (its margin), or alone when none is declared: [text, state].
-function against(required, check, name) {
-  const m = marginText(required, check?.available_ft, name);
-  return m ? [m.text, m.fits ? 'good' : 'bad'] : [needed(required)];
+function against(required, check, name, unit) {
+  const m = marginText(required, check?.available_ft, name, unit);
+  return m ? [m.text, m.fits ? 'good' : 'bad'] : [needed(required, unit)];
 }
 
 // A speed against its stall and control margins, in words: [text, state].
@@ -31,7 +33,7 @@ function speedCheck(c, speed) {
 const exact = (v) => `${kt(v)} kt`;
 
 // The takeoff's figures: [label, text, testid, state].
-export function far25TakeoffRows(f, speed = exact) {
+export function far25TakeoffRows(f, speed = exact, unit = FEET) {
   const c = f.declared_distance_checks || {};
   const range = f.v1_range;
   const seg = f.second_segment || {};
@@ -40,20 +42,20 @@ export function far25TakeoffRows(f, speed = exact) {
     ...(range ? [row('V1 range', 'v1-range', range.exists
       ? [`${speed(range.lowest_kt)} (${setBy(range.lowest_set_by)}) to ${speed(range.highest_kt)} (${setBy(range.highest_set_by)})`]
       : ['none: no V1 fits every declared distance', 'bad'])] : []),
-    row('Takeoff distance (TOD)', 'tod', against(f.takeoff_distance?.distance_ft, c.takeoff_distance_available, 'TODA')),
-    row('Accelerate-stop (ASD)', 'asd', against(f.accelerate_stop?.distance_ft, c.accelerate_stop_distance_available, 'ASDA')),
-    row('Takeoff run (TOR)', 'tor', against(f.takeoff_run?.distance_ft, c.takeoff_run_available, 'TORA')),
+    row('Takeoff distance (TOD)', 'tod', against(f.takeoff_distance?.distance_ft, c.takeoff_distance_available, 'TODA', unit)),
+    row('Accelerate-stop (ASD)', 'asd', against(f.accelerate_stop?.distance_ft, c.accelerate_stop_distance_available, 'ASDA', unit)),
+    row('Takeoff run (TOR)', 'tor', against(f.takeoff_run?.distance_ft, c.takeoff_run_available, 'TORA', unit)),
     row('Second segment', 'second-segment', [`${fmt(seg.gradient_percent, 2)} % of ${fmt(seg.required_percent, 1)} % required`, seg.meets ? 'good' : 'bad']),
     row('V2', 'v2', speedCheck(f.v2, speed)),
   ];
 }
 
 // The landing's figures: [label, text, testid, state].
-export function far25LandingRows(f, speed = exact) {
+export function far25LandingRows(f, speed = exact, unit = FEET) {
   return [
-    row('Landing distance, screen to rest', 'landing-distance', [needed(f.landing_distance_ft)]),
+    row('Landing distance, screen to rest', 'landing-distance', [needed(f.landing_distance_ft, unit)]),
     row('Operating factor', 'operating-factor', [`× ${fmt(f.operating_factor, 3)}`]),
-    row('Required landing distance', 'required-landing', against(f.required_landing_distance_ft, f.landing_distance_available, 'LDA')),
+    row('Required landing distance', 'required-landing', against(f.required_landing_distance_ft, f.landing_distance_available, 'LDA', unit)),
     row('VREF', 'vref', speedCheck(f.vref, speed)),
   ];
 }
@@ -67,7 +69,7 @@ export function renderFar25(phase, r) {
   box.hidden = !f;
   if (!f) return box.replaceChildren();
   const ok = STATUS_OK.has(r.status);
-  const list = ROWS[phase](f).map(([label, text, testid, state]) => [label, ok ? text : '—', testid, ok ? state : '']);
+  const list = ROWS[phase](f, exact, lengthUnit()).map(([label, text, testid, state]) => [label, ok ? text : '—', testid, ok ? state : '']);
   const head = document.createElement('h3');
   head.textContent = `far-25 (14 CFR Part 25${phase === 'landing' ? ', 121.195 factors' : ''})`;
   box.replaceChildren(head, pairs(list, 'far25'));

@@ -1,6 +1,11 @@
-// The takeoff and landing summaries.
+// The takeoff and landing summaries. Their distances come in ft and are shown
+// in the length unit chosen (the labels beside them say which).
 import { $, setText } from './dom.js';
-import { fmt, kt, ft, sec, deg } from './format.js';
+import { fmt, kt, sec, deg } from './format.js';
+import { quantityNumber, quantityText } from './units.js';
+
+// A distance in ft, shown to a tenth of the length unit chosen.
+const length = (v) => quantityNumber('length', v, 1);
 
 export const STATUS_OK = new Set(['balanced', 'balanced_at_vmcg', 'ok']);
 
@@ -95,9 +100,9 @@ export function clearLanding() {
 
 // A run that ended without an answer shows no figure at all: only dashes, and why in words.
 function figures(status) {
-  if (STATUS_OK.has(status)) return { kt, ft, sec, deg };
+  if (STATUS_OK.has(status)) return { kt, length, sec, deg };
   const dash = () => '—';
-  return { kt: dash, ft: dash, sec: dash, deg: dash };
+  return { kt: dash, length: dash, sec: dash, deg: dash };
 }
 
 // The engine-out climb at liftoff, loud when it is not a climb.
@@ -121,7 +126,7 @@ function showClimb(liftoff, status) {
 
 export function renderTakeoff(resp) {
   const r = resp.result;
-  const { kt, ft, sec, deg } = figures(r.status);
+  const { kt, length, sec, deg } = figures(r.status);
   setStatus('takeoff-status', r.status);
   showWhy('takeoff', r.status);
   showClimb(r.liftoff, r.status);
@@ -129,20 +134,20 @@ export function renderTakeoff(resp) {
   setText('vr-kt', kt(r.vr_kt));
   setText('vlof-kt', kt(r.vlof_kt));
   setText('vstall-kt', kt(r.vstall_kt));
-  setText('balanced-field-ft', ft(r.balanced_field_length_ft));
+  setText('balanced-field-ft', length(r.balanced_field_length_ft));
   setText('balance-iterations', STATUS_OK.has(r.status) ? String(r.balance_iterations) : '—');
-  setText('continued-distance-ft', ft(r.continued_distance_ft));
+  setText('continued-distance-ft', length(r.continued_distance_ft));
   setText('continued-time-s', sec(r.continued_time_s));
-  setText('aborted-distance-ft', ft(r.aborted_distance_ft));
+  setText('aborted-distance-ft', length(r.aborted_distance_ft));
   setText('aborted-time-s', sec(r.aborted_time_s));
   const s = r.segments;
-  setText('seg-v1-ft', ft(s.ground_run_to_v1_ft));
+  setText('seg-v1-ft', length(s.ground_run_to_v1_ft));
   setText('seg-v1-s', sec(s.ground_run_to_v1_s));
-  setText('seg-vr-ft', ft(s.v1_to_vr_ft));
+  setText('seg-vr-ft', length(s.v1_to_vr_ft));
   setText('seg-vr-s', sec(s.v1_to_vr_s));
-  setText('seg-rot-ft', ft(s.rotation_ft));
+  setText('seg-rot-ft', length(s.rotation_ft));
   setText('seg-rot-s', sec(s.rotation_s));
-  setText('seg-stop-ft', ft(s.stop_from_v1_ft));
+  setText('seg-stop-ft', length(s.stop_from_v1_ft));
   setText('seg-stop-s', sec(s.stop_from_v1_s));
   const lo = r.liftoff || {};
   if (!STATUS_OK.has(r.status)) setText('takeoff-facts', '');
@@ -154,24 +159,24 @@ export function renderTakeoff(resp) {
 
 export function renderLanding(resp) {
   const r = resp.result;
-  const { kt, ft, sec, deg } = figures(r.status);
+  const { kt, length, sec, deg } = figures(r.status);
   setStatus('landing-status', r.status);
   showWhy('landing', r.status);
   setText('approach-speed-kt', kt(r.approach_speed_kt));
   setText('landing-stall-kt', kt(r.stall_speed_kt));
   setText('glide-slope-deg', deg(r.glide_slope_deg));
-  setText('landing-total-ft', ft(r.total_distance_ft));
+  setText('landing-total-ft', length(r.total_distance_ft));
   setText('landing-total-s', sec(r.total_time_s));
-  setText('landing-air-ft', ft(r.air_distance_ft));
+  setText('landing-air-ft', length(r.air_distance_ft));
   setText('landing-air-s', sec(r.air_time_s));
-  setText('landing-ground-ft', ft(r.ground_distance_ft));
+  setText('landing-ground-ft', length(r.ground_distance_ft));
   setText('landing-ground-s', sec(r.ground_time_s));
   const s = r.segments;
-  setText('nosedown-ft', ft(s.nosedown_distance_ft));
+  setText('nosedown-ft', length(s.nosedown_distance_ft));
   setText('nosedown-s', sec(s.nosedown_time_s));
-  setText('braking-ft', ft(s.braking_distance_ft));
+  setText('braking-ft', length(s.braking_distance_ft));
   setText('braking-s', sec(s.braking_time_s));
-  setText('obstacle-note', `over a ${fmt(resp.rules?.obstacle_height_ft ?? 50, 0)} ft obstacle`);
+  setText('obstacle-note', `over a ${quantityText('length', resp.rules?.obstacle_height_ft ?? 50)} obstacle`);
   const td = r.touchdown || {};
   if (!STATUS_OK.has(r.status)) setText('landing-facts', '');
   else setText('landing-facts',

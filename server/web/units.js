@@ -112,18 +112,28 @@ export function watchUnits(form) {
   });
 }
 
-// Shows every input with a quantity in the units chosen now (their values in the API's units unchanged).
+// Shows every input with a quantity in the units chosen now (their values in the API's units unchanged),
+// and names the unit chosen in every label of the page that says `data-unit="length"` (or another quantity).
 export function showUnits(onRelabel) {
   for (const [id] of inputs) {
     const text = apiText(id);
     setApiText(id, text);
     onRelabel(id, inputUnit(id));
   }
+  for (const e of document.querySelectorAll('[data-unit]')) e.textContent = unitOf(e.dataset.unit);
 }
 
-// "2,500 ft" or "762 m": a value in the API's unit, shown in the unit chosen, to `decimals` (in the unit shown).
-export function quantityText(quantity, apiValue, decimals = 0) {
+// The length unit chosen now, for the figures that round in the unit shown: {of: ft -> the unit shown, name}.
+export const lengthUnit = () => ({ of: (ft) => shownNumber('length', ft), name: unitOf('length') });
+
+// "2,500" or "762": a value in the API's unit, shown in the unit chosen, to `decimals` (in the unit shown).
+export function quantityNumber(quantity, apiValue, decimals = 0) {
   if (!Number.isFinite(apiValue)) return '—';
-  const v = shownNumber(quantity, apiValue);
-  return `${v.toLocaleString('en-US', { minimumFractionDigits: decimals, maximumFractionDigits: decimals })} ${unitOf(quantity)}`;
+  return shownNumber(quantity, apiValue).toLocaleString('en-US', { minimumFractionDigits: decimals, maximumFractionDigits: decimals });
+}
+
+// "2,500 ft" or "762 m": the same with its unit.
+export function quantityText(quantity, apiValue, decimals = 0) {
+  const v = quantityNumber(quantity, apiValue, decimals);
+  return v === '—' ? v : `${v} ${unitOf(quantity)}`;
 }
