@@ -173,6 +173,47 @@ export function runwayTests() {
     assert.equal(await shownNow('c-altimeter_setting'), '30.12');
   });
 
+  test('units: the result cards\' distances show in m from the answer the page got, their labels say m, and back in ft; no request', T, async () => {
+    const page = h.page;
+    await sampleOnRunway({ 'w-runway_length_available_ft': 3200 });
+    const answer = page.waitForResponse((r) => new URL(r.url()).pathname === '/v1/takeoff' && r.request().method() === 'POST');
+    const landingAnswer = page.waitForResponse((r) => new URL(r.url()).pathname === '/v1/landing' && r.request().method() === 'POST');
+    await run();
+    await settled();
+    const t = (await (await answer).json()).result;
+    const l = (await (await landingAnswer).json()).result;
+    const bfl = t.balanced_field_length_ft;
+    const sent = h.posted.length;
+    const label = (id) => page.locator(`#${id} + [data-unit]`).textContent();
+    const metres = (v) => one(Number((v / (1 / 0.3048)).toPrecision(12))); // as units.js converts, to a tenth
+    assert.equal(await text('balanced-field-ft'), one(bfl));
+    assert.equal(await label('balanced-field-ft'), 'ft');
+
+    await page.locator('#u-length').selectOption('m');
+    assert.equal(await text('balanced-field-ft'), metres(bfl));
+    assert.equal(await label('balanced-field-ft'), 'm');
+    assert.equal(await text('aborted-distance-ft'), metres(t.aborted_distance_ft));
+    assert.equal(await page.locator('#seg-stop-ft').textContent(), metres(t.segments.stop_from_v1_ft));
+    assert.equal(await text('landing-total-ft'), metres(l.total_distance_ft));
+    assert.equal(await label('landing-total-ft'), 'm');
+    assert.match(await page.locator('#takeoff-limit-sub').textContent(), / m of the 975 m available: margin [\d.,]+ m;/);
+    assert.match(await page.locator('#obstacle-note').textContent(), /^over a 15 m obstacle$/);
+    // The TOLD card is in ft whatever the toggle says.
+    assert.match(await text('told-field'), / ft of 3,200 ft available: /);
+    assert.equal(h.posted.length, sent, 'switching units sends nothing');
+
+    await page.locator('#u-length').selectOption('ft');
+    assert.equal(await text('balanced-field-ft'), one(bfl));
+    assert.equal(await label('balanced-field-ft'), 'ft');
+    assert.match(await page.locator('#takeoff-limit-sub').textContent(), / ft of the 3,200 ft available: margin [\d.,]+ ft;/);
+    const before = sentTo('/v1/takeoff').at(-1);
+    await page.locator('#u-length').selectOption('m');
+    await run();
+    assert.deepEqual(sentTo('/v1/takeoff').at(-1), before, 'the same request in m');
+    assert.equal(await text('balanced-field-ft'), metres(bfl));
+    await page.locator('#u-length').selectOption('ft');
+  });
+
   test('the TOLD card on a declared TORA is the server\'s: S1, refusal, minimum go and CFL as it prints them, one page; no S1 said in words', T, async () => {
     const page = h.page;
     await sampleOnRunway({ 'r-takeoff_run_available_ft': 2500 });
@@ -264,6 +305,14 @@ export function runwayTests() {
     const l = (await post('/v1/landing', sentTo('/v1/landing').at(-1))).json.result.far25;
     assert.match(await text('far25-required-landing'), new RegExp(`^${whole(Math.ceil(l.required_landing_distance_ft))} ft of 3,000 ft LDA: `));
     assert.equal(await page.getByTestId('told-card').getAttribute('data-card'), 'far-25');
+    assert.equal(await text('told-far25-tod'), await text('far25-tod'));
+    // In m the card's far-25 figures are rounded in m (up for a distance); the TOLD card's stay in ft.
+    await page.locator('#u-length').selectOption('m');
+    const m = (v) => Number((v / (1 / 0.3048)).toPrecision(12));
+    assert.match(await text('far25-tod'), new RegExp(`^${whole(Math.ceil(m(f.takeoff_distance.distance_ft)))} m of ${whole(m(toda))} m TODA: `));
+    assert.match(await text('far25-required-landing'), new RegExp(`^${whole(Math.ceil(m(l.required_landing_distance_ft)))} m of 914 m LDA: `));
+    assert.match(await text('told-far25-tod'), new RegExp(`^${whole(tod)} ft of ${whole(toda)} ft TODA: `));
+    await page.locator('#u-length').selectOption('ft');
     assert.equal(await text('told-far25-tod'), await text('far25-tod'));
     await onePage(page, 'the far-25 card');
     await clean(page, 'far-25');
