@@ -10,7 +10,7 @@ import { setStatus } from './results.js';
 import { resetPlot } from './histories.js';
 import { accuracyText, showAccuracy, clearLimit, renderLimit, buildSensitivityRows, clearSensitivities, renderSensitivities } from './analyses.js';
 import { SAMPLE_ID, loadAircraftList, uploadAircraft, uploadDeck, describeAircraft, ensureAircraft } from './aircraft.js';
-import { progress, enableCsv, runSweep, downloadCsv } from './sweep.js';
+import { progress, enableCsv, runSweep, redrawSweep, forgetSweep, downloadCsv } from './sweep.js';
 import { HISTORY, phaseRequest, weightLimitRequest, toldAsked, toldRequest, toldWeightLimitRequest, solveSummary } from './requests.js';
 import { renderTold, clearTold, setToldState } from './told.js';
 import { rememberStart, formValues, caseOnly, linkTo, writeUrl, readUrl, applyValues } from './scenario.js';
@@ -100,6 +100,7 @@ async function runCharts(base, sweep, signal) {
     if (e.name === 'AbortError') return;
     if (!(e instanceof ApiProblem)) throw e;
     showProblem('charts', e.problem);
+    forgetSweep();
     progress(0, 0, 'failed');
     for (const id of ['weight-chart', 'altitude-chart']) {
       if ($(id).dataset.state !== 'running') continue;
@@ -117,6 +118,7 @@ function skipAnalyses(why) {
   resetPlot('altitude-chart', `Not run: ${why}.`);
   setText('sweep-note', '');
   setText('altitude-note', '');
+  forgetSweep();
   enableCsv(false, false);
   for (const phase of PHASE_LIST) {
     clearLimit(phase);
@@ -124,6 +126,11 @@ function skipAnalyses(why) {
   }
   for (const id of ['limit-accuracy', 'sens-accuracy']) showAccuracy(id, null);
   for (const id of ANALYSES) $(id).dataset.state = 'skipped';
+}
+
+// A phase's time-history chart, with the distance available when a weight limit is asked.
+function drawHistory(phase, resp, base) {
+  PHASES[phase].renderChart(resp, base.limits.asked.includes(phase) ? base.limits[PHASES[phase].available] : undefined);
 }
 
 function clearPhase(phase, why) {
@@ -176,7 +183,7 @@ async function runCase(signal) {
     render: (p, resp) => {
       outcome[p] = resp;
       PHASES[p].render(resp);
-      PHASES[p].renderChart(resp, base.limits.asked.includes(p) ? base.limits[PHASES[p].available] : undefined);
+      drawHistory(p, resp, base);
       showAccuracy(`${p}-accuracy`, resp.accuracy);
     },
     clear: (p) => {
@@ -236,13 +243,19 @@ function fillSample() {
   describeAircraft();
 }
 
-// The units changed: every input and every figure that echoes one is shown in them; the case is the same.
+// The units changed: every input and every figure that echoes one is shown in them, drawn again from
+// the answers on the page (no request); the case is the same.
 function onUnits() {
   showUnits(describeInput);
   for (const p of PHASE_LIST) {
-    if (onPage?.[p]) PHASES[p].render(onPage[p]);
+    const answer = onPage?.[p];
+    if (answer) {
+      PHASES[p].render(answer);
+      drawHistory(p, answer, onPage.base);
+    }
     if (onPage?.limits[p]) renderLimit(p, onPage.limits[p]);
   }
+  redrawSweep();
   if (!shown?.outcome) return;
   renderTold(shown.outcome);
   markStale();

@@ -273,6 +273,7 @@ export function lineChart(plot, spec) {
     };
     const u = new uPlot(opts, [xs, ...columns(panel)], stack);
     u.root.dataset.panel = panelName(panel);
+    u.root.dataset.yLabel = panel.y.label; // the axis label drawn on the canvas, for whoever reads the page
     plots.push(u);
   });
   showRange();

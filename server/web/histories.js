@@ -1,7 +1,12 @@
-// The takeoff and landing time-history charts.
+// The takeoff and landing time-history charts. Their distances come in ft and
+// are drawn in the length unit chosen; speeds stay in kt.
 import { lineChart, endChart } from './chart.js';
 import { $ } from './dom.js';
-import { kt, ft } from './format.js';
+import { kt } from './format.js';
+import { lengthUnit, quantityNumber, quantityText } from './units.js';
+
+// A distance in ft as a chart's text, to a tenth of the length unit chosen.
+const length = (v) => quantityText('length', v, 1);
 
 // The steps of one segment of the final iteration, as objects, from the
 // history's columns (`history_format: "columns"`: one array per variable).
@@ -59,9 +64,16 @@ export function resetPlot(figId, text) {
 
 export const C = { run: '#1d5fb4', out: '#c05a12', abort: '#b3261e', ink: '#333', grey: '#5b6470', avail: '#1e7b48' };
 
-// The dashed line at a distance available, when one is given.
+// The dashed line at a distance available (in ft), when one is given, in the length unit chosen.
 export function availableLine(feet, what) {
-  return Number.isFinite(feet) ? [{ y: feet, label: `${what} ${ft(feet).replace(/\.0$/, '')} ft`, color: C.avail }] : [];
+  const L = lengthUnit();
+  return Number.isFinite(feet) ? [{ y: L.of(feet), label: `${what} ${quantityNumber('length', feet, 1).replace(/\.0$/, '')} ${L.name}`, color: C.avail }] : [];
+}
+
+// A chart's distance panel: its label and unit in the length unit chosen. `points` map [t, ft] to [t, the unit shown].
+export function distancePanel(label) {
+  const L = lengthUnit();
+  return { y: { label: `${label} (${L.name})`, unit: L.name }, points: (pts) => pts.map(([x, ft]) => [x, L.of(ft)]) };
 }
 
 export function renderTakeoffChart(resp, available) {
@@ -71,6 +83,7 @@ export function renderTakeoffChart(resp, available) {
     return resetPlot('takeoff-chart', `No time history: the takeoff ended with status ${r.status.replaceAll('_', ' ')}.`);
   const tl = takeoffTimeline(resp);
   const P = (pts, key) => pts.map((p) => [p.t, p[key]]);
+  const D = distancePanel('Distance');
   lineChart(plot, {
     title: 'Takeoff time history',
     note: atmosphereNote(resp),
@@ -85,7 +98,7 @@ export function renderTakeoffChart(resp, available) {
       { x: tl.t1, label: `Engine failure V1 ${kt(r.v1_kt)} kt`, color: C.ink },
       { x: tl.tr, label: `Rotation VR ${kt(r.vr_kt)} kt`, color: C.out },
       { x: tl.tlof, label: `Liftoff VLOF ${kt(r.vlof_kt)} kt`, color: C.out },
-      { x: tl.tstop, label: `Stop ${ft(r.aborted_distance_ft)} ft`, color: C.abort },
+      { x: tl.tstop, label: `Stop ${length(r.aborted_distance_ft)}`, color: C.abort },
     ],
     panels: [
       {
@@ -97,11 +110,11 @@ export function renderTakeoffChart(resp, available) {
         ],
       },
       {
-        height: 170, y: { label: 'Distance (ft)', unit: 'ft', zero: true },
+        height: 170, y: { ...D.y, zero: true },
         series: [
-          { label: 'All engines', color: C.run, points: P(tl.run, 'd') },
-          { label: 'Continued', color: C.out, points: P(tl.engineOut, 'd') },
-          { label: 'Aborted', color: C.abort, points: P(tl.aborted, 'd') },
+          { label: 'All engines', color: C.run, points: D.points(P(tl.run, 'd')) },
+          { label: 'Continued', color: C.out, points: D.points(P(tl.engineOut, 'd')) },
+          { label: 'Aborted', color: C.abort, points: D.points(P(tl.aborted, 'd')) },
         ],
         lines: availableLine(available, 'Runway available'),
       },
@@ -123,7 +136,7 @@ export function atmosphereNote(resp) {
   const c = resp.conditions || {};
   const a = c.atmosphere || {};
   const day = a.day === 'temperature' ? `${a.temperature_F} °F` : `${a.day || 'standard'} day`;
-  return `${(c.weight_lb ?? 0).toLocaleString('en-US')} lb, runway at ${(c.runway_altitude_ft ?? 0).toLocaleString('en-US')} ft, ${day}`;
+  return `${(c.weight_lb ?? 0).toLocaleString('en-US')} lb, runway at ${quantityText('length', c.runway_altitude_ft ?? 0)}, ${day}`;
 }
 
 function landingTimeline(resp) {
@@ -155,6 +168,7 @@ export function renderLandingChart(resp, available) {
     return resetPlot('landing-chart', `No time history: the landing ended with status ${r.status.replaceAll('_', ' ')}.`);
   const tl = landingTimeline(resp);
   const P = (pts, key) => pts.map((p) => [p.t, p[key]]);
+  const D = distancePanel('Distance');
   const ground = [...tl.nose, ...tl.brake.slice(1)];
   lineChart(plot, {
     title: 'Landing time history',
@@ -165,9 +179,9 @@ export function renderLandingChart(resp, available) {
       { label: 'Ground roll, touchdown to stop', color: C.abort },
     ],
     events: [
-      { x: tl.ttd, label: `Touchdown ${ft(r.air_distance_ft)} ft`, color: C.ink },
+      { x: tl.ttd, label: `Touchdown ${length(r.air_distance_ft)}`, color: C.ink },
       { x: tl.tnd, label: `Nosedown ${kt(r.segments.nosedown_speed_kt)} kt`, color: C.grey },
-      { x: tl.tstop, label: `Stop ${ft(r.total_distance_ft)} ft`, color: C.abort },
+      { x: tl.tstop, label: `Stop ${length(r.total_distance_ft)}`, color: C.abort },
     ],
     panels: [
       {
@@ -178,10 +192,10 @@ export function renderLandingChart(resp, available) {
         ],
       },
       {
-        height: 170, y: { label: 'Distance (ft)', unit: 'ft', zero: true },
+        height: 170, y: { ...D.y, zero: true },
         series: [
-          { label: 'Air', color: C.run, points: P(tl.air, 'd') },
-          { label: 'Ground', color: C.abort, points: P(ground, 'd') },
+          { label: 'Air', color: C.run, points: D.points(P(tl.air, 'd')) },
+          { label: 'Ground', color: C.abort, points: D.points(P(ground, 'd')) },
         ],
         lines: availableLine(available, 'Landing distance available'),
       },

@@ -1,4 +1,6 @@
 // The weight sweep: the weight and altitude charts and their CSV downloads.
+// The distances and altitudes come in ft and are drawn in the length unit
+// chosen; the CSV is the API's, in ft.
 import { lineChart } from './chart.js';
 import { $, setText } from './dom.js';
 import { fmt, lb } from './format.js';
@@ -6,8 +8,11 @@ import { ApiProblem, send, api } from './http.js';
 import { showProblem } from './problems.js';
 import { PHASES } from './phases.js';
 import { STATUS_OK } from './results.js';
-import { resetPlot, availableLine, C } from './histories.js';
+import { resetPlot, availableLine, distancePanel, C } from './histories.js';
 import { accuracyText } from './analyses.js';
+import { lengthUnit, quantityText } from './units.js';
+
+const altitude = (ft) => quantityText('length', ft, 0);
 
 const ALT_COLORS = ['#1d5fb4', '#d4691c', '#2e7d4f', '#7b4fb3', '#b3261e', '#0f8a8a', '#8a6d0f', '#555'];
 const DASHES = [undefined, '7 4', '2 3', '10 3 2 3', '4 2', '1 3'];
@@ -65,6 +70,7 @@ async function altitudeCurves(base, sweep, altitude, signal) {
 }
 
 let lastCharts = null; // the whole sweep's /v1/charts request, for the CSV downloads
+let drawn = null; // what the charts were drawn from: {curves, sweep, base, accuracy, limits}, for a change of units
 
 export function enableCsv(weights, limits) {
   $('weight-csv').disabled = !weights;
@@ -78,6 +84,7 @@ export async function runSweep(base, sweep, signal) {
   const total = sweep.altitudes.length;
   const limits = base.limits.asked.length > 0;
   lastCharts = null;
+  drawn = null;
   enableCsv(false, false);
   progress(0, total, `0 of ${total} altitudes`);
   $('altitude-chart').dataset.state = limits ? 'running' : 'skipped';
@@ -90,8 +97,8 @@ export async function runSweep(base, sweep, signal) {
     answer = await altitudeCurves(base, sweep, sweep.altitudes[i], signal);
     answer.curves.forEach((c, j) => curves.push({ ...c, altIndex: i, atmIndex: j }));
     progress(i + 1, total, `${i + 1} of ${total} altitudes`);
-    drawWeightChart(curves, sweep, base, answer.accuracy);
-    if (limits) drawAltitudeChart(curves, sweep, base, answer.accuracy);
+    drawn = { curves, sweep, base, accuracy: answer.accuracy, limits };
+    redrawSweep();
   }
   // The CSV is of one aircraft: a case that lands another one has none.
   const oneAircraft = base.landing_aircraft_id === base.aircraft_id;
@@ -101,9 +108,22 @@ export async function runSweep(base, sweep, signal) {
   if (limits) $('altitude-chart').dataset.state = 'done';
 }
 
+// The charts no longer show the sweep (it failed, or was not run): a change of units draws nothing.
+export function forgetSweep() {
+  drawn = null;
+}
+
+// Draws the sweep's charts again from the answers already on the page (after a change of units): no request.
+export function redrawSweep() {
+  if (!drawn) return;
+  const { curves, sweep, base, accuracy, limits } = drawn;
+  drawWeightChart(curves, sweep, base, accuracy);
+  if (limits) drawAltitudeChart(curves, sweep, base, accuracy);
+}
+
 function chartLegend(curves, sweep) {
   const alts = [...new Set(curves.map((c) => c.altIndex))];
-  const legend = alts.map((i) => ({ label: `Runway at ${fmt(sweep.altitudes[i], 0)} ft`, color: pick(ALT_COLORS, i), marker: true }));
+  const legend = alts.map((i) => ({ label: `Runway at ${altitude(sweep.altitudes[i])}`, color: pick(ALT_COLORS, i), marker: true }));
   if (sweep.atmospheres.length > 1)
     sweep.atmospheres.forEach((a, j) => legend.push({ label: atmName(a), color: C.grey, dash: pick(DASHES, j) }));
   return legend;
@@ -125,13 +145,14 @@ function drawWeightChart(curves, sweep, base, accuracy) {
   const L = base.limits;
   const several = sweep.atmospheres.length > 1;
   const skipped = [];
+  const of = lengthUnit().of;
   const series = (phase, key) =>
     curves.map((c) => {
-      const name = several ? `${fmt(c.runway_altitude_ft, 0)} ft, ${atmName(c.atmosphere)}` : `${fmt(c.runway_altitude_ft, 0)} ft`;
+      const name = several ? `${altitude(c.runway_altitude_ft)}, ${atmName(c.atmosphere)}` : altitude(c.runway_altitude_ft);
       const pts = [];
       for (const p of c.points) {
         const res = p[phase];
-        if (res && STATUS_OK.has(res.status) && Number.isFinite(res[key])) pts.push([p.weight_lb, res[key]]);
+        if (res && STATUS_OK.has(res.status) && Number.isFinite(res[key])) pts.push([p.weight_lb, of(res[key])]);
         else if (res) skipped.push(`${phase} ${lb(p.weight_lb)} lb at ${name}: ${res.status}`);
       }
       return { label: name, color: pick(ALT_COLORS, c.altIndex), dash: pick(DASHES, c.atmIndex), points: pts, markers: true };
@@ -145,9 +166,9 @@ function drawWeightChart(curves, sweep, base, accuracy) {
     legend: chartLegend(curves, sweep),
     events,
     panels: [
-      { height: 190, y: { label: 'Balanced field (ft)', unit: 'ft' }, series: series('takeoff', 'balanced_field_length_ft'),
+      { height: 190, y: distancePanel('Balanced field').y, series: series('takeoff', 'balanced_field_length_ft'),
         lines: L.asked.includes('takeoff') ? availableLine(L.runway_length_available_ft, L.declared.takeoff ? 'TORA' : 'Runway available') : [] },
-      { height: 190, y: { label: 'Landing total (ft)', unit: 'ft' }, series: series('landing', 'total_distance_ft'),
+      { height: 190, y: distancePanel('Landing total').y, series: series('landing', 'total_distance_ft'),
         lines: L.asked.includes('landing') ? availableLine(L.landing_distance_available_ft, L.declared.landing ? 'LDA' : 'Landing distance available') : [] },
     ],
   });
@@ -160,6 +181,7 @@ function drawWeightChart(curves, sweep, base, accuracy) {
 // The field-limited weight of each curve against its altitude: one panel per phase asked, one line per atmosphere.
 function drawAltitudeChart(curves, sweep, base, accuracy) {
   const L = base.limits;
+  const unit = lengthUnit();
   const notes = {
     none: ['No weight in the range fits (not plotted)', []],
     all: [`The whole range fits (the limit lies above ${lb(L.max_weight_lb)} lb)`, []],
@@ -173,8 +195,8 @@ function drawAltitudeChart(curves, sweep, base, accuracy) {
       for (const c of curves.filter((c) => c.atmIndex === j)) {
         const w = c[`${phase}_weight_limit`];
         if (!w) continue;
-        const where = `${phase} at ${fmt(c.runway_altitude_ft, 0)} ft, ${atmName(c.atmosphere)}`;
-        if (w.weight_lb != null) pts.push([c.runway_altitude_ft, w.weight_lb]);
+        const where = `${phase} at ${altitude(c.runway_altitude_ft)}, ${atmName(c.atmosphere)}`;
+        if (w.weight_lb != null) pts.push([unit.of(c.runway_altitude_ft), w.weight_lb]);
         else notes.none[1].push(where);
         if (w.status === 'max_weight_fits') notes.all[1].push(where);
         if (w.distance_jumps) notes.jump[1].push(where);
@@ -189,16 +211,16 @@ function drawAltitudeChart(curves, sweep, base, accuracy) {
   });
   const h = base.conditions.field ? NaN : base.conditions.runway_altitude_ft ?? 0; // a field elevation's pressure altitude is the answer's
   const alts = curves.map((c) => c.runway_altitude_ft);
-  const events = h >= Math.min(...alts) && h <= Math.max(...alts) ? [{ x: h, label: `This case ${fmt(h, 0)} ft`, color: C.ink }] : [];
+  const events = h >= Math.min(...alts) && h <= Math.max(...alts) ? [{ x: unit.of(h), label: `This case ${altitude(h)}`, color: C.ink }] : [];
   drawChart('altitude-chart', {
     title: 'Field-limited weight against runway altitude',
     note: sweepNote(sweep, base),
-    x: { label: 'Runway altitude (ft)', format: (v) => fmt(v, 0) },
+    x: { label: `Runway altitude (${unit.name})`, format: (v) => fmt(v, 0) },
     legend: sweep.atmospheres.map((a, j) => ({ label: atmName(a), color: pick(ALT_COLORS, j), marker: true })),
     events,
     panels,
   });
-  setText('altitude-caption', base.limits.asked.map((phase) => `${L.declared[phase] ? PHASES[phase].declaredName : PHASES[phase].availableName} ${lb(L[PHASES[phase].available])} ft`).join(', ') +
+  setText('altitude-caption', base.limits.asked.map((phase) => `${L.declared[phase] ? PHASES[phase].declaredName : PHASES[phase].availableName} ${quantityText('length', L[PHASES[phase].available], 0)}`).join(', ') +
     `; weights searched ${lb(L.min_weight_lb)} to ${lb(L.max_weight_lb)} lb`);
   const said = Object.values(notes).filter(([, places]) => places.length).map(([what, places]) => `${what}: ${places.join('; ')}.`);
   setText('altitude-note', [...said, `Accuracy: ${accuracyText(accuracy)}.`].join(' '));
