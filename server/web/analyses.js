@@ -2,7 +2,7 @@
 import { $, setText } from './dom.js';
 import { fmt, lb } from './format.js';
 import { PHASES, PHASE_LIST } from './phases.js';
-import { quantityNumber, quantityText } from './units.js';
+import { lengthUnit, quantityNumber, quantityText } from './units.js';
 
 // The weight limit's distances come in ft: shown, with their unit, to a tenth of the length unit chosen;
 // the distance available to its whole unit.
@@ -121,18 +121,37 @@ export function renderLimit(phase, resp) {
   showAccuracy('limit-accuracy', resp.accuracy);
 }
 
-// [key, row label, value field, unit, step field, step unit, step decimals]. The
+// [key, row label, value field, unit after the distance's, step field, step unit, step decimals]. The
 // first four are the 1973 program's; a reported wind replaces the headwind by
-// the wind's speed, and a runway adds its slope and its surface report.
+// the wind's speed, and a runway adds its slope and its surface report. The
+// distances come in ft and show in the length unit chosen; so does the
+// altitude's step, and its "per 1,000 ft" becomes "per 1,000 m" (the figure, a
+// length per length, is the same number). The other inputs keep their units.
 const SENSITIVITIES = [
-  ['weight', 'Weight', 'ft_per_1000_lb', 'ft per 1,000 lb', 'step_lb', 'lb', 0],
-  ['runway_altitude', 'Runway altitude', 'ft_per_1000_ft', 'ft per 1,000 ft', 'step_ft', 'ft', 0],
-  ['temperature', 'Temperature', 'ft_per_deg_F', 'ft per °F', 'step_deg_F', '°F', 1],
-  ['headwind', 'Headwind', 'ft_per_kt', 'ft per kt', 'step_kt', 'kt', 1],
-  ['wind_speed', 'Wind speed', 'ft_per_kt', 'ft per kt', 'step_kt', 'kt', 1],
-  ['runway_slope', 'Runway slope', 'ft_per_percent', 'ft per % uphill', 'step_percent', '%', 1],
-  ['surface', 'Surface report', 'ft_against_dry', 'ft against dry', null, '', 0],
+  ['weight', 'Weight', 'ft_per_1000_lb', 'per 1,000 lb', 'step_lb', 'lb', 0],
+  ['runway_altitude', 'Runway altitude', 'ft_per_1000_ft', 'per 1,000 ft', 'step_ft', 'ft', 0],
+  ['temperature', 'Temperature', 'ft_per_deg_F', 'per °F', 'step_deg_F', '°F', 1],
+  ['headwind', 'Headwind', 'ft_per_kt', 'per kt', 'step_kt', 'kt', 1],
+  ['wind_speed', 'Wind speed', 'ft_per_kt', 'per kt', 'step_kt', 'kt', 1],
+  ['runway_slope', 'Runway slope', 'ft_per_percent', 'per % uphill', 'step_percent', '%', 1],
+  ['surface', 'Surface report', 'ft_against_dry', 'against dry', null, '', 0],
 ];
+const PER_LENGTH = new Set(['runway_altitude']); // a step in ft: shown, like the distance, in the unit chosen
+
+// A row's unit in the length unit chosen ("m per 1,000 lb"), and its value and step from the API's ft.
+function sensitivityUnits(key, unit, stepUnit, stepDecimals) {
+  const L = lengthUnit();
+  if (!PER_LENGTH.has(key)) return { unit: `${L.name} ${unit}`, value: L.of, step: (v) => v, stepUnit, stepDecimals };
+  const converted = L.name !== 'ft';
+  return {
+    unit: `${L.name} ${unit.replace(/ft$/, L.name)}`, value: (v) => v, step: L.of, stepUnit: L.name, stepDecimals: converted ? 1 : stepDecimals,
+  };
+}
+
+// Names the length unit chosen in every row's unit.
+export function labelSensitivities() {
+  for (const [key, , , unit, , stepUnit, decimals] of SENSITIVITIES) setText(`sens-${key}-unit`, `(${sensitivityUnits(key, unit, stepUnit, decimals).unit})`);
+}
 const THE_1973_FOUR = new Set(['weight', 'runway_altitude', 'temperature', 'headwind']);
 
 // A row shows when either phase's answer has its figure (the 1973 four before any answer).
@@ -143,14 +162,14 @@ function showRows() {
 
 export function buildSensitivityRows() {
   const body = $('sens-rows');
-  for (const [key, label, , unit] of SENSITIVITIES) {
+  for (const [key, label] of SENSITIVITIES) {
     const tr = document.createElement('tr');
     tr.id = `sens-${key}-row`;
     const th = document.createElement('th');
     th.scope = 'row';
     th.append(label, ' ');
     const u = document.createElement('small');
-    u.textContent = `(${unit})`;
+    u.id = `sens-${key}-unit`;
     th.append(u);
     tr.append(th);
     for (const phase of PHASE_LIST) {
@@ -173,6 +192,7 @@ export function buildSensitivityRows() {
     }
     body.append(tr);
   }
+  labelSensitivities();
   showRows();
 }
 
@@ -196,8 +216,10 @@ export function renderSensitivities(phase, resp) {
   const P = PHASES[phase];
   const base = resp.base;
   setText(`sens-${phase}-base`, `${P.title} at ${lb(resp.conditions?.weight_lb)} lb: ${P.distanceName} ` +
-    `${base.valid ? `${fmt(base[P.distance], 1)} ft` : 'none'} (${words(base.status)}), ${resp.solver_runs} solver runs.`);
-  for (const [key, , valueKey, , stepKey, stepUnit, decimals] of SENSITIVITIES) {
+    `${base.valid ? length(base[P.distance]) : 'none'} (${words(base.status)}), ${resp.solver_runs} solver runs.`);
+  labelSensitivities();
+  for (const [key, , valueKey, unit, stepKey, apiStepUnit, apiDecimals] of SENSITIVITIES) {
+    const { value, step: stepOf, stepUnit, stepDecimals: decimals } = sensitivityUnits(key, unit, apiStepUnit, apiDecimals);
     const s = resp.sensitivities[key];
     const cell = $(`sens-${phase}-${key}-cell`);
     cell.dataset.present = String(Boolean(s));
@@ -207,8 +229,8 @@ export function renderSensitivities(phase, resp) {
     }
     cell.dataset.valid = String(s.valid);
     cell.dataset.spansJump = String(s.spans_jump);
-    setText(`sens-${phase}-${key}`, s[valueKey] == null ? '—' : signed(s[valueKey], 2));
-    const step = s[stepKey];
+    setText(`sens-${phase}-${key}`, s[valueKey] == null ? '—' : signed(value(s[valueKey]), 2));
+    const step = stepOf(s[stepKey]);
     const sign = s.scheme === 'central' ? '±' : step < 0 ? '−' : '+';
     setText(`sens-${phase}-${key}-how`, stepKey ? `${s.scheme} difference, ${sign}${fmt(Math.abs(step), decimals)} ${stepUnit}` : 'the same runway dry, compared');
     const flag = $(`sens-${phase}-${key}-flag`);

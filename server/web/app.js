@@ -8,7 +8,7 @@ import { InputError, readCase, valuesSource } from './inputs.js';
 import { checkAll, watchTyping } from './typing.js';
 import { setStatus } from './results.js';
 import { resetPlot } from './histories.js';
-import { accuracyText, showAccuracy, clearLimit, renderLimit, buildSensitivityRows, clearSensitivities, renderSensitivities } from './analyses.js';
+import { accuracyText, showAccuracy, clearLimit, renderLimit, buildSensitivityRows, clearSensitivities, renderSensitivities, labelSensitivities } from './analyses.js';
 import { SAMPLE_ID, loadAircraftList, uploadAircraft, uploadDeck, describeAircraft, ensureAircraft } from './aircraft.js';
 import { progress, enableCsv, runSweep, redrawSweep, forgetSweep, downloadCsv } from './sweep.js';
 import { HISTORY, phaseRequest, weightLimitRequest, toldAsked, toldRequest, toldWeightLimitRequest, solveSummary } from './requests.js';
@@ -86,10 +86,14 @@ function runTold(base, outcome, signal) {
   });
 }
 
-function runSensitivities(base, signal) {
+function runSensitivities(base, outcome, signal) {
   return runPhases({
     phases: PHASE_LIST, path: (p) => `/v1/${p}/sensitivities`, body: (p) => phaseRequest(base, p), suffix: '-sensitivities',
-    render: renderSensitivities, clear: clearSensitivities, card: 'sens-card', signal,
+    render: (p, resp) => {
+      outcome.sensitivities[p] = resp;
+      renderSensitivities(p, resp);
+    },
+    clear: clearSensitivities, card: 'sens-card', signal,
   });
 }
 
@@ -176,7 +180,7 @@ async function runCase(signal) {
   markStale();
   clearTold('running', 'Computing the case…');
   for (const id of ANALYSES) $(id).dataset.state = 'running';
-  const outcome = { base, limits: {}, link: linkTo(values), when: new Date().toISOString().replace('T', ' ').slice(0, 16) };
+  const outcome = { base, limits: {}, sensitivities: {}, link: linkTo(values), when: new Date().toISOString().replace('T', ' ').slice(0, 16) };
   onPage = outcome;
   const state = await runPhases({
     phases: PHASE_LIST, path: (p) => `/v1/${p}`, body: (p) => phaseRequest(base, p, { options: HISTORY }), signal,
@@ -205,7 +209,7 @@ async function runCase(signal) {
     shown = { values, outcome, told: s.takeoff?.ok && s.landing?.ok ? 'current' : 'failed' };
     renderCompare(values, outcome);
   });
-  const done = await Promise.allSettled([told, runSensitivities(base, signal), runCharts(base, sweep, signal)]);
+  const done = await Promise.allSettled([told, runSensitivities(base, outcome, signal), runCharts(base, sweep, signal)]);
   if (signal.aborted) return;
   const failure = done.find((d) => d.status === 'rejected' && d.reason?.name !== 'AbortError');
   if (failure) throw failure.reason;
@@ -247,6 +251,7 @@ function fillSample() {
 // the answers on the page (no request); the case is the same.
 function onUnits() {
   showUnits(describeInput);
+  labelSensitivities();
   for (const p of PHASE_LIST) {
     const answer = onPage?.[p];
     if (answer) {
@@ -254,10 +259,12 @@ function onUnits() {
       drawHistory(p, answer, onPage.base);
     }
     if (onPage?.limits[p]) renderLimit(p, onPage.limits[p]);
+    if (onPage?.sensitivities[p]) renderSensitivities(p, onPage.sensitivities[p]);
   }
   redrawSweep();
   if (!shown?.outcome) return;
   renderTold(shown.outcome);
+  renderCompare(shown.values, shown.outcome);
   markStale();
 }
 

@@ -1,12 +1,14 @@
 // Two cases side by side: the one pinned (A) and the one shown now (B), with
-// every input and figure that differs marked.
+// every input and figure that differs marked. The distances show in the
+// length unit chosen (the TOLD card's rounding: needed up, margins down, in
+// the unit shown); speeds stay in kt and the climb in ft/min.
 import { $ } from './dom.js';
 import { fmt } from './format.js';
 import { fieldName } from './problems.js';
 import { summarize, limitText } from './told.js';
 import { knots, needed, marginText } from './told-parts.js';
 import { isPreference } from './scenario.js';
-import { shownTextOf } from './units.js';
+import { shownTextOf, lengthUnit } from './units.js';
 
 let pinned = null; // {values, summary}
 
@@ -22,6 +24,8 @@ export function unpin() {
 }
 
 const far25 = (phase, pick) => (s) => (s[phase]?.far25 ? (s[phase].ok ? pick(s[phase].far25) : '—') : 'not far-25');
+const distance = (v) => needed(v, lengthUnit());
+const field = (f) => marginText(f.field, f.available, 'available', lengthUnit())?.text ?? distance(f.field);
 const hasFar25 = (phase) => (s) => Boolean(s[phase]?.far25);
 
 // The figures compared, each [name, text of a summary, whether a case has it (shown when either has; always without)].
@@ -30,14 +34,14 @@ const FIGURES = [
   ['VR', (s) => (s.takeoff?.ok ? knots(s.takeoff.vr) : '—')],
   ['VLOF', (s) => (s.takeoff?.ok ? knots(s.takeoff.vlof) : '—')],
   ['S1 decision speed (TOLD card)', (s) => (!s.told ? 'no TOLD card' : s.told.takeoff.decision.s1 ? `${s.told.takeoff.decision.s1.card_kt} kt` : 'none'), (s) => Boolean(s.told)],
-  ['Balanced field length', (s) => (s.takeoff?.ok ? marginText(s.takeoff.field, s.takeoff.available)?.text ?? needed(s.takeoff.field) : '—')],
-  ['far-25 takeoff distance', far25('takeoff', (f) => needed(f.takeoff_distance?.distance_ft)), hasFar25('takeoff')],
-  ['far-25 accelerate-stop distance', far25('takeoff', (f) => needed(f.accelerate_stop?.distance_ft)), hasFar25('takeoff')],
+  ['Balanced field length', (s) => (s.takeoff?.ok ? field(s.takeoff) : '—')],
+  ['far-25 takeoff distance', far25('takeoff', (f) => distance(f.takeoff_distance?.distance_ft)), hasFar25('takeoff')],
+  ['far-25 accelerate-stop distance', far25('takeoff', (f) => distance(f.accelerate_stop?.distance_ft)), hasFar25('takeoff')],
   ['Engine-out climb at liftoff', (s) => (s.takeoff?.ok ? `${fmt(s.takeoff.climb, 0)} ft/min` : '—')],
   ['Field-limited takeoff weight', (s) => limitText(s.weight, s.takeoff?.limit)?.text ?? '—'],
   ['Approach speed', (s) => (s.landing?.ok ? knots(s.landing.approach) : 'no valid landing')],
-  ['Total landing distance', (s) => (s.landing?.ok ? marginText(s.landing.field, s.landing.available)?.text ?? needed(s.landing.field) : '—')],
-  ['far-25 required landing distance', far25('landing', (f) => needed(f.required_landing_distance_ft)), hasFar25('landing')],
+  ['Total landing distance', (s) => (s.landing?.ok ? field(s.landing) : '—')],
+  ['far-25 required landing distance', far25('landing', (f) => distance(f.required_landing_distance_ft)), hasFar25('landing')],
   ['Field-limited landing weight', (s) => limitText(s.weight, s.landing?.limit)?.text ?? '—'],
 ];
 
