@@ -7,7 +7,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import { PDFDocument } from 'pdf-lib';
-import { h, SAMPLE, FAITHFUL, T, artifacts, post, run, sample, settled, sentTo, shown, openPage, axeViolations } from './harness.mjs';
+import { h, SAMPLE, FAITHFUL, T, artifacts, post, run, sample, settled, sentTo, shown, openPage, axeViolations, chartTable } from './harness.mjs';
 
 const whole = (v) => Math.round(v).toLocaleString('en-US');
 const one = (v) => Math.abs(v).toLocaleString('en-US', { minimumFractionDigits: 1, maximumFractionDigits: 1 });
@@ -212,6 +212,70 @@ export function runwayTests() {
     assert.deepEqual(sentTo('/v1/takeoff').at(-1), before, 'the same request in m');
     assert.equal(await text('balanced-field-ft'), metres(bfl));
     await page.locator('#u-length').selectOption('ft');
+  });
+
+  test('units: the charts, the sensitivities and the comparison show m from the answers the page got, and back in ft; no request', T, async () => {
+    const page = h.page;
+    await sampleOnRunway({ 'w-runway_length_available_ft': 3200 });
+    const answer = (path) => page.waitForResponse((r) => new URL(r.url()).pathname === path && r.request().method() === 'POST').then((r) => r.json());
+    const answers = Promise.all(['/v1/takeoff', '/v1/takeoff/sensitivities'].map(answer));
+    await run();
+    await settled();
+    const [t, sens] = await answers;
+    await page.getByTestId('pin').click();
+    await page.waitForSelector('[data-testid="compare"]:not([hidden])');
+    const sent = h.posted.length;
+    const metres = (v) => Number((v / (1 / 0.3048)).toPrecision(12)); // as units.js converts
+    // chart.js's numbers: whole above 1,000, a tenth above 100, else hundredths.
+    const chartNumber = (v) => { const d = Math.abs(v) >= 1000 ? 0 : Math.abs(v) >= 100 ? 1 : 2; return v.toLocaleString('en-US', { minimumFractionDigits: d, maximumFractionDigits: d }); };
+    const axis = (chart, panel) => page.getByTestId(chart).locator(`[data-panel="${panel}"]`).getAttribute('data-y-label');
+    const continuedEnd = async (unit) => {
+      const { head, rows } = await chartTable('takeoff-history-chart');
+      const col = head.indexOf(`Distance, Continued (${unit})`);
+      assert.ok(col > 0, `a column in ${unit}: ${head.join(' | ')}`);
+      return rows.filter((r) => r[col] !== '').at(-1)[col];
+    };
+    const compared = () => page.getByTestId('compare-row').evaluateAll((trs) =>
+      Object.fromEntries(trs.map((tr) => [tr.cells[0].firstChild.textContent.trim(), [tr.cells[1].textContent, tr.cells[2].textContent]])));
+    const sensLabel = (key) => page.locator(`#sens-${key}-unit`).textContent();
+    const weightSens = () => text('sens-takeoff-weight');
+    const signed = (v) => (v > 0 ? '+' : '') + two(v);
+    assert.equal(await axis('takeoff-history-chart', 'Distance'), 'Distance (ft)');
+    assert.equal(await continuedEnd('ft'), chartNumber(t.result.continued_distance_ft));
+    assert.equal(await weightSens(), signed(sens.sensitivities.weight.ft_per_1000_lb));
+
+    await page.locator('#u-length').selectOption('m');
+    assert.equal(await axis('takeoff-history-chart', 'Distance'), 'Distance (m)');
+    assert.equal(await axis('landing-history-chart', 'Distance'), 'Distance (m)');
+    assert.equal(await axis('weight-chart', 'Balanced field'), 'Balanced field (m)');
+    assert.equal(await continuedEnd('m'), chartNumber(metres(t.result.continued_distance_ft)));
+    const readout = page.getByTestId('takeoff-history-chart').getByTestId('chart-readout');
+    await page.getByTestId('takeoff-history-chart').locator('.chart-stack').focus();
+    await page.keyboard.press('Home');
+    assert.match(await readout.textContent(), /Distance, All engines: [\d,.]+ m(?!\w)/);
+    assert.match(await readout.textContent(), /Airspeed, All engines: [\d,.]+ kt/, 'speeds stay in kt');
+    assert.equal(await sensLabel('weight'), '(m per 1,000 lb)');
+    assert.equal(await sensLabel('runway_altitude'), '(m per 1,000 m)');
+    assert.equal(await weightSens(), signed(metres(sens.sensitivities.weight.ft_per_1000_lb)));
+    const altitude = sens.sensitivities.runway_altitude;
+    assert.equal(await text('sens-takeoff-runway_altitude'), altitude.ft_per_1000_ft == null ? '—' : signed(altitude.ft_per_1000_ft), 'a length per length is the same number');
+    assert.ok((await page.locator('#sens-takeoff-runway_altitude-how').textContent()).endsWith(`${one(metres(Math.abs(altitude.step_ft)))} m`), 'the altitude step in m');
+    const field = (await compared())['Balanced field length'];
+    const bflM = Math.ceil(metres(t.result.balanced_field_length_ft)).toLocaleString('en-US');
+    assert.match(field[0], new RegExp(`^${bflM} m of 975 m available: [\\d,]+ m to spare$`));
+    assert.equal(field[0], field[1]);
+    assert.match((await compared())['Engine-out climb at liftoff'][0], / ft\/min$/, 'rates stay in ft/min');
+    assert.equal(h.posted.length, sent, 'switching units sends nothing');
+
+    await page.locator('#u-length').selectOption('ft');
+    assert.equal(await axis('takeoff-history-chart', 'Distance'), 'Distance (ft)');
+    assert.equal(await axis('weight-chart', 'Balanced field'), 'Balanced field (ft)');
+    assert.equal(await continuedEnd('ft'), chartNumber(t.result.continued_distance_ft));
+    assert.equal(await sensLabel('weight'), '(ft per 1,000 lb)');
+    assert.equal(await weightSens(), signed(sens.sensitivities.weight.ft_per_1000_lb));
+    assert.match((await compared())['Balanced field length'][0], new RegExp(`^${Math.ceil(t.result.balanced_field_length_ft).toLocaleString('en-US')} ft of 3,200 ft available: `));
+    assert.equal(h.posted.length, sent, 'switching back sends nothing');
+    await page.getByTestId('unpin').click();
   });
 
   test('the TOLD card on a declared TORA is the server\'s: S1, refusal, minimum go and CFL as it prints them, one page; no S1 said in words', T, async () => {
