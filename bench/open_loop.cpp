@@ -174,9 +174,13 @@ int main(int argc, char** argv) {
     const bool in_flight = std::any_of(connections.begin(), connections.end(), [](const Connection& c) { return c.busy; });
     if (now >= end && waiting.empty() && !in_flight) break;
     const auto next = now >= end ? now + std::chrono::milliseconds(10) : due_of(scheduled);
-    const int wait_ms = static_cast<int>(std::max<long long>(
-        0, std::chrono::duration_cast<std::chrono::milliseconds>(next - Clock::now()).count()));
-    const int n = epoll_wait(epoll_fd, events.data(), static_cast<int>(events.size()), wait_ms);
+    // Sleep to the next due time to the microsecond: a millisecond timeout
+    // rounds a 0.25 ms gap down to 0, and the generator would spin a whole
+    // core that the server needs.
+    const long long wait_ns = std::max<long long>(
+        0, std::chrono::duration_cast<std::chrono::nanoseconds>(next - Clock::now()).count());
+    const timespec timeout{static_cast<time_t>(wait_ns / 1000000000), static_cast<long>(wait_ns % 1000000000)};
+    const int n = epoll_pwait2(epoll_fd, events.data(), static_cast<int>(events.size()), &timeout, nullptr);
     for (int i = 0; i < n; ++i) {
       Connection& c = connections[events[static_cast<size_t>(i)].data.u64];
       char chunk[65536];
