@@ -1,5 +1,4 @@
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -29,6 +28,8 @@ add_library(milstol_http STATIC
   src/response_format.cpp
   src/config.cpp
   src/connection_front.cpp
+  src/http_request.cpp
+  src/http_response.cpp
   src/http_server.cpp
   src/metrics.cpp
   src/request_framing.cpp
@@ -40,7 +41,7 @@ add_library(milstol_http STATIC
 target_include_directories(milstol_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 find_package(ZLIB REQUIRED)
 pkg_check_modules(BROTLIENC REQUIRED IMPORTED_TARGET libbrotlienc)
-target_link_libraries(milstol_http PUBLIC milstol::api PkgConfig::HTTPLIB spdlog::spdlog Threads::Threads
+target_link_libraries(milstol_http PUBLIC milstol::api spdlog::spdlog Threads::Threads
                                    PRIVATE ZLIB::ZLIB PkgConfig::BROTLIENC)
 
 add_executable(milstol-server src/main.cpp)

@@ -170,6 +170,7 @@ void ConnectionFront::run(int listen_fd) {
     take_completions();
     if (Clock::now() >= next_scan) {
       check_deadlines();
+      handler_.tick();
       next_scan = Clock::now() + scan_interval;
       if (released_since_trim_ >= trim_after_body_bytes && body_bytes_in_flight_.load() == 0) {
         malloc_trim(0);

@@ -57,6 +57,8 @@ class RequestHandler {
   // True for requests cheap enough to answer on the front's own thread,
   // never queued behind work (the health probes).
   virtual bool answer_inline(const RequestHead& head) const = 0;
+  // Called on the front's thread about every 0.1 s.
+  virtual void tick() {}
 };
 
 struct FrontStats {

@@ -16,17 +16,14 @@
 #include "milstol/api/service.hpp"
 #include "route_table.hpp"
 
-namespace httplib {
-struct Response;
-}
-
 namespace spdlog {
 class logger;
 }
 
 namespace milstol::server {
 
-class Router;
+class HttpRequest;
+struct HttpResponse;
 
 class HttpServer final : private RequestHandler, private ServerState {
  public:
@@ -52,22 +49,22 @@ class HttpServer final : private RequestHandler, private ServerState {
   bool handle(const FramedRequest& request, std::string& out) override;
   std::string refusal(const Refusal& refusal) override;
   bool answer_inline(const RequestHead& head) const override;
+  void tick() override;  // the request log's buffer goes out
   // ServerState: what the routes read.
   bool draining() const override { return draining_; }
   std::string metrics_text() const override;
   api::Response asset(const std::string& path) const override;
 
-  void install_routes();
-  void set_body(httplib::Response& res, const api::Response& r);
-  void install_hooks();
+  void respond(const HttpRequest& req, std::string_view accept_encoding, HttpResponse& res, std::string& route);
+  void set_body(HttpResponse& res, const api::Response& r, ContentCoding coding);
 
   const ServerConfig& config_;
   api::Service& service_;
   std::shared_ptr<spdlog::logger> log_;
-  std::unique_ptr<Router> router_;
   std::unique_ptr<ConnectionFront> front_;
   Metrics metrics_;
   CompressionCache compression_;
+  const std::string keep_alive_headers_;  // on an answer after which the connection stays open
   std::atomic<size_t> in_flight_{0};
   std::atomic<bool> draining_{false};
   int listen_fd_ = -1;

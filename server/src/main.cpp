@@ -44,7 +44,12 @@ int main(int argc, char** argv) {
   auto log = spdlog::stdout_logger_mt("milstol");
   log->set_pattern("%v");
   log->set_level(spdlog::level::from_str(config.log_level));
-  log->flush_on(spdlog::level::info);
+  // A request line goes out when the buffer fills or at the front's next
+  // tick (HttpServer::tick, every 0.1 s), not with a write of its own: a
+  // write per request, under the sink's lock, cost the cached takeoff a fifth
+  // of its throughput. Warnings and errors go out at once, and the lifecycle
+  // events flush themselves.
+  log->flush_on(spdlog::level::warn);
 
   // A client that goes away mid-response must not kill the server.
   std::signal(SIGPIPE, SIG_IGN);

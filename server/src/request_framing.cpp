@@ -164,6 +164,10 @@ Progress read_headers(std::string_view input, size_t& at, const FramingLimits& l
       return Progress::refused;
     }
     if (line.empty()) break;
+    if (line.size() > limits.max_header_line_bytes) {
+      error = bad_framing("a header field is longer than " + std::to_string(limits.max_header_line_bytes) + " bytes");
+      return Progress::refused;
+    }
     if (line[0] == ' ' || line[0] == '\t') {
       error = bad_framing("obsolete line folding is not accepted (RFC 9112 section 5.2)");
       return Progress::refused;
@@ -222,17 +226,6 @@ Progress read_headers(std::string_view input, size_t& at, const FramingLimits& l
 std::string_view RequestHead::path() const {
   const std::string_view t(target);
   return t.substr(0, t.find('?'));
-}
-
-std::string RequestHead::normalized(size_t body_bytes) const {
-  std::string out = method + " " + target + " " + version + "\r\n";
-  for (const auto& [name, value] : headers) {
-    const std::string key = lower(name);
-    if (key == "content-length" || key == "transfer-encoding" || key == "expect" || key == "accept-encoding") continue;
-    out += name + ": " + value + "\r\n";
-  }
-  if (body_bytes > 0 || content_length || chunked) out += "Content-Length: " + std::to_string(body_bytes) + "\r\n";
-  return out + "\r\n";
 }
 
 Progress parse_head(std::string_view input, const FramingLimits& limits, RequestHead& head, FramingError& error) {
@@ -362,8 +355,7 @@ RequestAssembler::Step RequestAssembler::step(std::string& in, FramingError& err
 
 FramedRequest RequestAssembler::take() {
   FramedRequest request;
-  request.text = head_.normalized(body_.size());
-  request.text += body_;
+  request.body = std::move(body_);
   request.head = std::move(head_);
   head_ = RequestHead{};
   body_ = std::string();

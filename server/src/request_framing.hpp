@@ -2,8 +2,8 @@
 // HTTP/1.1 request framing (RFC 9112), before any worker sees a request:
 // where a request's head ends, how long its body is, and whether the
 // framing is one this server accepts. The connection front reads a whole
-// request with it, then hands the normalized request (one Content-Length,
-// no Transfer-Encoding, no Expect) to cpp-httplib for routing.
+// request with it (a chunked body decoded, Expect answered) and hands the
+// head and the body to a worker.
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -15,6 +15,7 @@ namespace milstol::server {
 
 struct FramingLimits {
   size_t max_request_line_bytes = 8192;  // beyond it: 414
+  size_t max_header_line_bytes = 8192;   // one header field; beyond it: 400
   size_t max_head_bytes = 32768;         // request line and headers; beyond it: 431
   size_t max_header_count = 100;         // beyond it: 431
   size_t max_body_bytes = 2u << 20;      // beyond it: 413
@@ -39,10 +40,6 @@ struct RequestHead {
 
   // The path of the target, without its query (undecoded).
   std::string_view path() const;
-  // The head again with one Content-Length of `body_bytes` (when there is a
-  // body or one was declared), no Transfer-Encoding, no Expect and no
-  // Accept-Encoding (cpp-httplib would compress at its own level).
-  std::string normalized(size_t body_bytes) const;
 };
 
 enum class Progress { incomplete, complete, refused };
@@ -67,10 +64,10 @@ class ChunkedDecoder {
   size_t max_body_bytes_;
 };
 
-// One request read whole, normalized for cpp-httplib.
+// One request read whole.
 struct FramedRequest {
   RequestHead head;
-  std::string text;  // normalized head and the body
+  std::string body;  // as its Content-Length framed it, or decoded from its chunks
   std::string remote_ip;
   int remote_port = 0;
   bool last = false;  // the connection closes after it (keep-alive count reached, or stopping)
@@ -92,8 +89,8 @@ class RequestAssembler {
   bool reading_body() const { return in_body_; }
   size_t body_bytes() const { return body_.size(); }       // decoded so far
   size_t body_bytes_received() const { return received_; }  // as sent, since the head
-  // After `request_ready`: the request, normalized; the assembler is ready
-  // for the next one.
+  // After `request_ready`: the request; the assembler is ready for the next
+  // one.
   FramedRequest take();
 
  private:

@@ -49,6 +49,7 @@ void log_event(spdlog::logger& log, const std::string& event, const std::string&
   line["time"] = timestamp();
   line["event"] = event;
   log.info(line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  log.flush();  // rare, and what watches the log waits for them ("listening")
 }
 
 }  // namespace milstol::server

@@ -1,7 +1,5 @@
 #include "response_format.hpp"
 
-#include <httplib.h>
-
 #include <algorithm>
 #include <string>
 #include <utility>
@@ -46,15 +44,15 @@ api::Problem invalid_query(const std::string& detail) {
 }
 
 // Whether the request asks for the route's other format than JSON.
-bool other_format(const httplib::Request& req, const std::string& name, const std::string& media_type) {
+bool other_format(const HttpRequest& req, const std::string& name, const std::string& media_type) {
   if (req.has_param("format")) {
-    const std::string format = req.get_param_value("format");
+    const std::string format = req.param("format");
     if (format != "json" && format != name)
       throw invalid_query("?format=" + api::quoted_for_message(format) + ": must be json or " + name);
     return format == name;
   }
   double other_q = 0.0, json_q = -1.0;
-  for (const auto& [type, q] : accepted(req.get_header_value("Accept"))) {
+  for (const auto& [type, q] : accepted(req.header("Accept"))) {
     if (type == media_type) other_q = std::max(other_q, q);
     if (type == "application/json") json_q = std::max(json_q, q);
   }
@@ -63,9 +61,9 @@ bool other_format(const httplib::Request& req, const std::string& name, const st
 
 }  // namespace
 
-api::ChartFormat chart_format(const httplib::Request& req) {
+api::ChartFormat chart_format(const HttpRequest& req) {
   const bool csv = other_format(req, "csv", "text/csv");
-  const std::string table = req.has_param("table") ? req.get_param_value("table") : "points";
+  const std::string table = req.has_param("table") ? req.param("table") : "points";
   if (table != "points" && table != "weight-limits")
     throw invalid_query("?table=" + api::quoted_for_message(table) + ": must be points or weight-limits");
   if (!csv && table != "points")
@@ -74,7 +72,7 @@ api::ChartFormat chart_format(const httplib::Request& req) {
   return table == "points" ? api::ChartFormat::csv_points : api::ChartFormat::csv_weight_limits;
 }
 
-api::ToldFormat told_format(const httplib::Request& req) {
+api::ToldFormat told_format(const HttpRequest& req) {
   return other_format(req, "text", "text/plain") ? api::ToldFormat::text : api::ToldFormat::json;
 }
 

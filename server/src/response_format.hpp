@@ -1,9 +1,6 @@
 #pragma once
+#include "http_request.hpp"
 #include "milstol/api/service.hpp"
-
-namespace httplib {
-struct Request;
-}
 
 namespace milstol::server {
 
@@ -13,8 +10,8 @@ namespace milstol::server {
 // take is a 400.
 
 // Charts: json or csv (text/csv), and ?table=points|weight-limits for the CSV.
-api::ChartFormat chart_format(const httplib::Request& req);
+api::ChartFormat chart_format(const HttpRequest& req);
 // The TOLD card: json or text (text/plain), the card a crew prints.
-api::ToldFormat told_format(const httplib::Request& req);
+api::ToldFormat told_format(const HttpRequest& req);
 
 }  // namespace milstol::server

@@ -1,7 +1,5 @@
 #include "route_table.hpp"
 
-#include <httplib.h>
-
 #include <algorithm>
 
 #include "response_format.hpp"
@@ -25,7 +23,7 @@ Response metrics(RouteContext& x, const Call&) {
 }
 
 Response asset(RouteContext& x, const Call& c) {
-  return x.state.asset(c.request.path == "/" ? "/index.html" : c.request.path);
+  return x.state.asset(c.request.path() == "/" ? "/index.html" : c.request.path());
 }
 
 Response field_schema(RouteContext&, const Call&) {
@@ -36,7 +34,7 @@ Response field_schema(RouteContext&, const Call&) {
 
 Response list_aircraft(RouteContext& x, const Call&) { return x.service.list_aircraft(); }
 Response get_aircraft(RouteContext& x, const Call& c) {
-  return x.service.get_aircraft(c.id, c.request.get_header_value("If-None-Match"));
+  return x.service.get_aircraft(c.id, c.request.header("If-None-Match"));
 }
 Response post_aircraft(RouteContext& x, const Call& c) { return x.service.post_aircraft(c.body); }
 Response takeoff(RouteContext& x, const Call& c) { return x.service.takeoff(c.body, c.id); }

@@ -6,11 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include "http_request.hpp"
 #include "milstol/api/service.hpp"
-
-namespace httplib {
-struct Request;
-}
 
 namespace milstol::server {
 
@@ -20,7 +17,7 @@ enum class BodyKind { none, json, deck };
 
 // What a handler is given: the request, its body, the {id} of the path.
 struct Call {
-  const httplib::Request& request;
+  const HttpRequest& request;
   std::string_view body;
   std::string id;
 };

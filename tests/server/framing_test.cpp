@@ -19,14 +19,15 @@ Parsed head_of(const std::string& text, FramingLimits limits = {}) {
   return p;
 }
 
-TEST(Framing, ASimpleRequestAndItsNormalizedForm) {
+TEST(Framing, ASimpleRequest) {
   const Parsed p = head_of("POST /v1/takeoff?x=1 HTTP/1.1\r\nHost: a\r\nContent-Length: 2\r\n\r\n{}");
   ASSERT_EQ(p.progress, Progress::complete);
   EXPECT_EQ(p.head.method, "POST");
   EXPECT_EQ(p.head.path(), "/v1/takeoff");
   EXPECT_EQ(p.head.content_length, 2u);
   EXPECT_EQ(p.head.head_bytes, 61u);
-  EXPECT_EQ(p.head.normalized(2), "POST /v1/takeoff?x=1 HTTP/1.1\r\nHost: a\r\nContent-Length: 2\r\n\r\n");
+  ASSERT_EQ(p.head.headers.size(), 2u);
+  EXPECT_EQ(p.head.headers[0], std::make_pair(std::string("Host"), std::string("a")));
 }
 
 TEST(Framing, IncompleteUntilTheBlankLine) {
@@ -65,7 +66,7 @@ TEST(Framing, TransferEncodingRules) {
   const Parsed p = head_of("POST / HTTP/1.1\r\nHost: a\r\nTransfer-Encoding: Chunked\r\n\r\n");
   ASSERT_EQ(p.progress, Progress::complete);
   EXPECT_TRUE(p.head.chunked);
-  EXPECT_EQ(p.head.normalized(7), "POST / HTTP/1.1\r\nHost: a\r\nContent-Length: 7\r\n\r\n");
+  EXPECT_FALSE(p.head.content_length.has_value());
 }
 
 TEST(Framing, MalformedHeadsAreRefusedWithTheirStatus) {
@@ -87,6 +88,8 @@ TEST(Framing, MalformedHeadsAreRefusedWithTheirStatus) {
   for (int i = 0; i < 101; ++i) many += "X-" + std::to_string(i) + ": v\r\n";
   EXPECT_EQ(status(many + "\r\n"), 431);
   EXPECT_EQ(status("GET / HTTP/1.1\r\nHost: a\r\nX: " + std::string(40000, 'v')), 431);
+  EXPECT_EQ(status("GET / HTTP/1.1\r\nHost: a\r\nX: " + std::string(9000, 'v') + "\r\n\r\n"), 400);  // one field over 8 KiB
+  EXPECT_EQ(head_of("GET / HTTP/1.1\r\nHost: a\r\nX: " + std::string(8000, 'v') + "\r\n\r\n").progress, Progress::complete);
   // A Latin-1 byte is allowed by the grammar (obs-text); UTF-8 is checked after routing.
   EXPECT_EQ(head_of("GET / HTTP/1.1\r\nHost: a\r\nX: \xE9\r\n\r\n").progress, Progress::complete);
 }
@@ -132,18 +135,21 @@ TEST(Framing, TheAssemblerSplitsPipelinedRequests) {
       "POST /a HTTP/1.1\r\nHost: h\r\nContent-Length: 3\r\n\r\nabc"
       "POST /b HTTP/1.1\r\nHost: h\r\nTransfer-Encoding: chunked\r\n\r\n2\r\nxy\r\n0\r\n\r\n"
       "GET /c HTTP/1.1\r\nHost: h\r\n\r\n";
-  std::vector<std::string> texts;
+  std::vector<FramedRequest> requests;
   for (;;) {
     FramingError error;
     const auto step = a.step(in, error);
     ASSERT_NE(step, RequestAssembler::Step::refused) << error.detail;
     if (step == RequestAssembler::Step::need_more) break;
-    if (step == RequestAssembler::Step::request_ready) texts.push_back(a.take().text);
+    if (step == RequestAssembler::Step::request_ready) requests.push_back(a.take());
   }
-  ASSERT_EQ(texts.size(), 3u);
-  EXPECT_EQ(texts[0], "POST /a HTTP/1.1\r\nHost: h\r\nContent-Length: 3\r\n\r\nabc");
-  EXPECT_EQ(texts[1], "POST /b HTTP/1.1\r\nHost: h\r\nContent-Length: 2\r\n\r\nxy");
-  EXPECT_EQ(texts[2], "GET /c HTTP/1.1\r\nHost: h\r\n\r\n");
+  ASSERT_EQ(requests.size(), 3u);
+  EXPECT_EQ(requests[0].head.target, "/a");
+  EXPECT_EQ(requests[0].body, "abc");
+  EXPECT_EQ(requests[1].head.target, "/b");
+  EXPECT_EQ(requests[1].body, "xy");  // decoded from its chunks
+  EXPECT_EQ(requests[2].head.method, "GET");
+  EXPECT_EQ(requests[2].body, "");
 }
 
 }  // namespace

@@ -1,0 +1,106 @@
+#include "http_request.hpp"
+
+#include <algorithm>
+
+namespace milstol::server {
+namespace {
+
+int hex_value(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if ((c | 0x20) >= 'a' && (c | 0x20) <= 'f') return (c | 0x20) - 'a' + 10;
+  return -1;
+}
+
+char ascii_lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c | 0x20) : c; }
+
+bool same_without_case(std::string_view a, std::string_view b) {
+  return a.size() == b.size() &&
+         std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) { return ascii_lower(x) == ascii_lower(y); });
+}
+
+// Whether a comma-separated header value lists `token` (without case).
+bool lists_token(std::string_view value, std::string_view token) {
+  size_t start = 0;
+  while (start <= value.size()) {
+    size_t end = value.find(',', start);
+    if (end == std::string_view::npos) end = value.size();
+    std::string_view item = value.substr(start, end - start);
+    while (!item.empty() && (item.front() == ' ' || item.front() == '\t')) item.remove_prefix(1);
+    while (!item.empty() && (item.back() == ' ' || item.back() == '\t')) item.remove_suffix(1);
+    if (same_without_case(item, token)) return true;
+    start = end + 1;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::string percent_decode(std::string_view text, bool plus_is_space) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '%' && i + 2 < text.size()) {
+      const int high = hex_value(text[i + 1]), low = hex_value(text[i + 2]);
+      if (high >= 0 && low >= 0) {
+        out.push_back(static_cast<char>(high * 16 + low));
+        i += 2;
+        continue;
+      }
+    }
+    out.push_back(plus_is_space && c == '+' ? ' ' : c);
+  }
+  return out;
+}
+
+HttpRequest::HttpRequest(const FramedRequest& framed) : framed_(framed) {
+  const std::string_view target(framed.head.target);
+  const size_t question = target.find('?');
+  path_ = percent_decode(target.substr(0, question), false);
+  if (question == std::string_view::npos) return;
+  const std::string_view query = target.substr(question + 1);
+  size_t start = 0;
+  while (start < query.size()) {
+    size_t end = query.find('&', start);
+    if (end == std::string_view::npos) end = query.size();
+    const std::string_view item = query.substr(start, end - start);
+    start = end + 1;
+    if (item.empty()) continue;
+    const size_t equals = item.find('=');
+    params_.emplace_back(percent_decode(item.substr(0, equals), true),
+                         equals == std::string_view::npos ? std::string() : percent_decode(item.substr(equals + 1), true));
+  }
+}
+
+std::string HttpRequest::header(std::string_view name) const {
+  for (const auto& [key, value] : framed_.head.headers)
+    if (same_without_case(key, name)) return value;
+  return {};
+}
+
+bool HttpRequest::has_header(std::string_view name) const {
+  return std::any_of(framed_.head.headers.begin(), framed_.head.headers.end(),
+                     [&](const auto& h) { return same_without_case(h.first, name); });
+}
+
+std::string HttpRequest::param(std::string_view name) const {
+  for (const auto& [key, value] : params_)
+    if (key == name) return value;
+  return {};
+}
+
+bool HttpRequest::has_param(std::string_view name) const {
+  return std::any_of(params_.begin(), params_.end(), [&](const auto& p) { return p.first == name; });
+}
+
+bool HttpRequest::closes_connection() const {
+  bool close = false, keep_alive = false;
+  for (const auto& [key, value] : framed_.head.headers)
+    if (same_without_case(key, "Connection")) {
+      close = close || lists_token(value, "close");
+      keep_alive = keep_alive || lists_token(value, "keep-alive");
+    }
+  return close || (http_1_0() && !keep_alive);
+}
+
+}  // namespace milstol::server
