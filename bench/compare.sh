@@ -74,7 +74,7 @@ row "milstol deck --json, marginal per case / the same cases solved alone" \
 
 # The server, on loopback, with the request log on at info (the default).
 start_server() {
-  "$build/server/milstol-server" --port 0 --host 127.0.0.1 --threads 128 --log-level info >"$work/server.log" 2>&1 &
+  "$build/server/milstol-server" --port 0 --host 127.0.0.1 --log-level info >"$work/server.log" 2>&1 &
   server_pid=$!
   for _ in $(seq 100); do grep -q '"event":"listening"' "$work/server.log" && break; sleep 0.05; done
   port=$(grep -o '"port":[0-9]*' "$work/server.log" | head -1 | cut -d: -f2)

@@ -12,7 +12,7 @@ command -v wrk >/dev/null || { echo "load.sh: wrk is missing (apt-get install wr
 
 work=$(mktemp -d)
 log="$work/server.log"
-"$server" --port 0 --host 127.0.0.1 --threads 128 >"$log" 2>&1 &
+"$server" --port 0 --host 127.0.0.1 >"$log" 2>&1 &
 pid=$!
 trap 'kill $pid 2>/dev/null; wait $pid 2>/dev/null; rm -rf "$work"' EXIT
 for _ in $(seq 100); do grep -q '"event":"listening"' "$log" && break; sleep 0.05; done

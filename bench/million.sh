@@ -9,7 +9,7 @@ requests=${REQUESTS:-1000000}
 cache_mib=${CACHE_MIB:-64}
 port=$(( 20000 + RANDOM % 20000 ))
 work=$(mktemp -d)
-"$server" --port "$port" --host 127.0.0.1 --threads 128 --log-level warn --result-cache-bytes $((cache_mib << 20)) >"$work/log" 2>&1 &
+"$server" --port "$port" --host 127.0.0.1 --log-level warn --result-cache-bytes $((cache_mib << 20)) >"$work/log" 2>&1 &
 pid=$!
 trap 'kill $pid 2>/dev/null; wait $pid 2>/dev/null; rm -rf "$work"' EXIT
 for _ in $(seq 100); do curl -sf "http://127.0.0.1:$port/healthz" >/dev/null && break; sleep 0.05; done

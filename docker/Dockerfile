@@ -50,7 +50,8 @@ COPY --from=build /out/usr/local/bin/ /usr/local/bin/
 # them; override any with -e. The server also takes each as a --flag.
 ENV MILSTOL_HOST=0.0.0.0 \
     MILSTOL_PORT=8080 \
-    MILSTOL_THREADS=16 \
+    MILSTOL_THREADS=0 \
+    MILSTOL_GRID_THREADS=0 \
     MILSTOL_MAX_BODY_BYTES=4194304 \
     MILSTOL_MAX_BODY_BYTES_IN_FLIGHT=16777216 \
     MILSTOL_MAX_IN_FLIGHT=512 \

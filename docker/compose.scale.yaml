@@ -18,7 +18,8 @@ x-milstol: &milstol
   image: milstol:latest
   environment:
     MILSTOL_PORT: "8080"
-    MILSTOL_THREADS: "16"
+    MILSTOL_THREADS: "4"
+    MILSTOL_GRID_THREADS: "2"
     MILSTOL_AIRCRAFT_CACHE_BYTES: "67108864"
     MILSTOL_RESULT_CACHE_BYTES: "67108864"
     MILSTOL_LOG_LEVEL: info

@@ -55,8 +55,11 @@ spec:
               value: "127.0.0.1"
             - name: MILSTOL_PORT
               value: "8081"
+            # Two quick workers and one grid worker per core of the limit below.
             - name: MILSTOL_THREADS
-              value: "16"
+              value: "4"
+            - name: MILSTOL_GRID_THREADS
+              value: "2"
             - name: MILSTOL_MAX_IN_FLIGHT
               value: "512"
             - name: MILSTOL_MAX_BODY_BYTES

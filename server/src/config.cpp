@@ -1,8 +1,10 @@
 #include "config.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 #include <string_view>
+#include <thread>
 
 namespace milstol::server {
 namespace {
@@ -35,9 +37,13 @@ const Setting settings[] = {
      [](ServerConfig& c, const std::string& n, const std::string& v) {
        c.port = static_cast<int>(parse_integer(n, v, 0, 65535));
      }},
-    {"--threads", "MILSTOL_THREADS", "worker threads, each handling one whole request at a time (16)",
+    {"--threads", "MILSTOL_THREADS", "workers for quick requests (one run each), each handling one whole request at a time (0: two per core)",
      [](ServerConfig& c, const std::string& n, const std::string& v) {
-       c.threads = static_cast<int>(parse_integer(n, v, 1, 4096));
+       c.threads = static_cast<int>(parse_integer(n, v, 0, 4096));
+     }},
+    {"--grid-threads", "MILSTOL_GRID_THREADS", "workers for grids: matrices, decks, charts, weight limits, sensitivities, TOLD (0: one per core)",
+     [](ServerConfig& c, const std::string& n, const std::string& v) {
+       c.grid_threads = static_cast<int>(parse_integer(n, v, 0, 4096));
      }},
     {"--max-body-bytes", "MILSTOL_MAX_BODY_BYTES", "largest request body (4194304)",
      [](ServerConfig& c, const std::string& n, const std::string& v) {
@@ -107,6 +113,10 @@ const Setting settings[] = {
 
 }  // namespace
 
+int threads_or_per_core(int configured, int per_core) {
+  return configured > 0 ? configured : per_core * static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 std::string usage() {
   std::string text = "usage: milstol-server [options]\n";
   for (const Setting& s : settings)
@@ -137,6 +147,8 @@ ServerConfig load_config(int argc, char** argv) {
     if (!match) throw std::invalid_argument("unknown option " + arg + "\n" + usage());
     match->apply(c, match->flag, value);
   }
+  c.threads = threads_or_per_core(c.threads, 2);
+  c.grid_threads = threads_or_per_core(c.grid_threads, 1);
   return c;
 }
 

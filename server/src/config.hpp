@@ -12,7 +12,11 @@ namespace milstol::server {
 struct ServerConfig {
   std::string host = "0.0.0.0";
   int port = 8080;
-  int threads = 16;                  // workers: each handles one whole request at a time
+  // Workers, each handling one whole request at a time: for quick requests
+  // (one run each) and for grids (route_table.hpp, Lane). 0: two per core,
+  // and one per core. docs/performance.md ("Threads") has why so few.
+  int threads = 0;
+  int grid_threads = 0;
   size_t max_body_bytes = 4u << 20;  // request body limit, chunked or not (docs/api.md, "Limits")
   size_t max_body_bytes_in_flight = 16u << 20;  // bodies held at once; beyond it: 503
   size_t max_in_flight = 512;        // requests queued or being handled; beyond it: 503 with Retry-After
@@ -30,7 +34,10 @@ struct ServerConfig {
 };
 
 // Throws std::invalid_argument with a message naming the flag or variable.
+// The thread counts come back resolved (never 0).
 ServerConfig load_config(int argc, char** argv);
+// A thread count as configured, or `per_core` per core when it is 0.
+int threads_or_per_core(int configured, int per_core);
 std::string usage();
 
 }  // namespace milstol::server

@@ -96,7 +96,8 @@ ConnectionFront::ConnectionFront(const FrontConfig& config, RequestHandler& hand
   e.events = EPOLLIN;
   e.data.u64 = wake_id;
   epoll_ctl(epoll_fd_, EPOLL_CTL_ADD, wake_fd_, &e);
-  for (unsigned i = 0; i < std::max(1u, config_.workers); ++i) workers_.emplace_back([this] { worker_loop(); });
+  for (unsigned i = 0; i < std::max(1u, config_.workers); ++i) workers_.emplace_back([this] { worker_loop(0); });
+  for (unsigned i = 0; i < std::max(1u, config_.grid_workers); ++i) workers_.emplace_back([this] { worker_loop(1); });
 }
 
 ConnectionFront::~ConnectionFront() {
@@ -104,7 +105,7 @@ ConnectionFront::~ConnectionFront() {
     std::lock_guard lock(jobs_mutex_);
     workers_stop_ = true;
   }
-  jobs_ready_.notify_all();
+  for (std::condition_variable& ready : jobs_ready_) ready.notify_all();
   for (std::thread& t : workers_) t.join();
   for (auto& [id, c] : connections_) ::close(c->fd);
   ::close(wake_fd_);
@@ -342,22 +343,24 @@ void ConnectionFront::dispatch(Connection& c, FramedRequest request) {
   }
   c.phase = Connection::Phase::busy;  // disarmed since its event: no event until it is settled
   ++dispatched_;
+  const size_t lane = handler_.grid(request.head) ? 1 : 0;
   {
     std::lock_guard lock(jobs_mutex_);
-    jobs_.push_back({&c, std::move(request), c.reserved});
+    jobs_[lane].push_back({&c, std::move(request), c.reserved});
   }
-  jobs_ready_.notify_one();
+  jobs_ready_[lane].notify_one();
 }
 
-void ConnectionFront::worker_loop() {
+void ConnectionFront::worker_loop(size_t lane) {
+  std::deque<Job>& jobs = jobs_[lane];
   for (;;) {
     Job job;
     {
       std::unique_lock lock(jobs_mutex_);
-      jobs_ready_.wait(lock, [&] { return workers_stop_ || !jobs_.empty(); });
-      if (jobs_.empty()) return;
-      job = std::move(jobs_.front());
-      jobs_.pop_front();
+      jobs_ready_[lane].wait(lock, [&] { return workers_stop_ || !jobs.empty(); });
+      if (jobs.empty()) return;
+      job = std::move(jobs.front());
+      jobs.pop_front();
     }
     Connection& c = *job.connection;
     std::string out;

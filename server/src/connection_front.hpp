@@ -3,8 +3,10 @@
 // each request whole (head and body) before a worker sees it, with deadlines
 // on the head, a minimum body rate and an idle keep-alive timeout, so a slow
 // or idle client costs a little memory and never a worker. Complete requests
-// go to a fixed pool of workers; responses are written back without blocking
-// a worker on a slow reader. What is over a limit (connections, requests in
+// go to one of two fixed pools of workers, one for quick requests and one
+// for grids (many runs each), so that quick requests never queue behind
+// grids; responses are written back without blocking a worker on a slow
+// reader. What is over a limit (connections, requests in
 // flight, body bytes in flight) is answered at once with a 503 instead of
 // waiting; framing the server refuses is answered with a 4xx/5xx problem.
 #include <sys/types.h>
@@ -27,7 +29,8 @@ namespace milstol::server {
 
 struct FrontConfig {
   FramingLimits framing;
-  unsigned workers = 8;
+  unsigned workers = 4;       // for quick requests
+  unsigned grid_workers = 2;  // for grids
   size_t max_connections = 4096;         // beyond it a new connection gets 503 and is closed
   size_t max_in_flight = 512;            // requests queued or being handled; beyond it: 503
   size_t max_body_bytes_in_flight = 16u << 20;  // bodies held at once; beyond it: 503
@@ -57,6 +60,8 @@ class RequestHandler {
   // True for requests cheap enough to answer on the front's own thread,
   // never queued behind work (the health probes).
   virtual bool answer_inline(const RequestHead& head) const = 0;
+  // True for requests that go to the grid workers.
+  virtual bool grid(const RequestHead&) const { return false; }
   // Called on the front's thread about every 0.1 s.
   virtual void tick() {}
 };
@@ -98,7 +103,7 @@ class ConnectionFront {
   void settle(uint64_t id);
   void check_deadlines();
   void take_completions();
-  void worker_loop();
+  void worker_loop(size_t lane);
   bool reserve_body_bytes(size_t bytes);
   void release_body_bytes(size_t bytes);
 
@@ -114,8 +119,8 @@ class ConnectionFront {
   std::atomic<size_t> connection_count_{0}, dispatched_{0}, body_bytes_in_flight_{0};
 
   std::mutex jobs_mutex_;
-  std::condition_variable jobs_ready_;
-  std::deque<Job> jobs_;
+  std::condition_variable jobs_ready_[2];  // by lane: quick, grid
+  std::deque<Job> jobs_[2];
   bool workers_stop_ = false;
   std::vector<std::thread> workers_;
 

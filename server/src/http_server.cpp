@@ -130,7 +130,8 @@ HttpServer::HttpServer(const ServerConfig& config, api::Service& service, std::s
                           "\r\n") {
   FrontConfig front;
   front.framing.max_body_bytes = config.max_body_bytes;
-  front.workers = static_cast<unsigned>(config.threads);
+  front.workers = static_cast<unsigned>(threads_or_per_core(config.threads, 2));
+  front.grid_workers = static_cast<unsigned>(threads_or_per_core(config.grid_threads, 1));
   front.max_connections = config.max_connections;
   front.max_in_flight = config.max_in_flight;
   front.max_body_bytes_in_flight = std::max(config.max_body_bytes_in_flight, config.max_body_bytes);
@@ -264,6 +265,8 @@ bool HttpServer::answer_inline(const RequestHead& head) const {
   const std::string_view path = head.path();
   return path == "/healthz" || path == "/readyz" || path == "/metrics";
 }
+
+bool HttpServer::grid(const RequestHead& head) const { return lane_of(head.method, head.path()) == Lane::grid; }
 
 void HttpServer::tick() {
   try {

@@ -49,6 +49,7 @@ class HttpServer final : private RequestHandler, private ServerState {
   bool handle(const FramedRequest& request, std::string& out) override;
   std::string refusal(const Refusal& refusal) override;
   bool answer_inline(const RequestHead& head) const override;
+  bool grid(const RequestHead& head) const override;
   void tick() override;  // the request log's buffer goes out
   // ServerState: what the routes read.
   bool draining() const override { return draining_; }

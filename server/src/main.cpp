@@ -72,7 +72,8 @@ int main(int argc, char** argv) {
   });
   server::log_event(*log, "listening",
                     "{\"host\":\"" + config.host + "\",\"port\":" + std::to_string(port) +
-                        ",\"threads\":" + std::to_string(config.threads) + ",\"sample_aircraft\":\"" +
+                        ",\"threads\":" + std::to_string(config.threads) +
+                        ",\"grid_threads\":" + std::to_string(config.grid_threads) + ",\"sample_aircraft\":\"" +
                         api::Service::sample_aircraft_id + "\"}");
   const bool ok = http.run();
   server::log_event(*log, "stopped", ok ? "{}" : "{\"error\":true}");

@@ -69,19 +69,20 @@ const std::vector<Route>& route_table() {
       {"GET", "/v1/aircraft/{id}", BodyKind::none, get_aircraft},
       {"POST", "/v1/takeoff", BodyKind::json, takeoff, "/v1/aircraft/{id}/takeoff"},
       {"POST", "/v1/landing", BodyKind::json, landing, "/v1/aircraft/{id}/landing"},
-      {"POST", "/v1/performance/matrix", BodyKind::json, matrix, "/v1/aircraft/{id}/matrix"},
+      {"POST", "/v1/performance/matrix", BodyKind::json, matrix, "/v1/aircraft/{id}/matrix", Lane::grid},
       {"POST", "/v1/takeoff/weight-limit", BodyKind::json, takeoff_weight_limit,
-       "/v1/aircraft/{id}/takeoff/weight-limit"},
+       "/v1/aircraft/{id}/takeoff/weight-limit", Lane::grid},
       {"POST", "/v1/landing/weight-limit", BodyKind::json, landing_weight_limit,
-       "/v1/aircraft/{id}/landing/weight-limit"},
+       "/v1/aircraft/{id}/landing/weight-limit", Lane::grid},
       {"POST", "/v1/takeoff/sensitivities", BodyKind::json, takeoff_sensitivities,
-       "/v1/aircraft/{id}/takeoff/sensitivities"},
+       "/v1/aircraft/{id}/takeoff/sensitivities", Lane::grid},
       {"POST", "/v1/landing/sensitivities", BodyKind::json, landing_sensitivities,
-       "/v1/aircraft/{id}/landing/sensitivities"},
-      {"POST", "/v1/charts", BodyKind::json, charts, "/v1/aircraft/{id}/charts"},
-      {"POST", "/v1/told", BodyKind::json, told, "/v1/aircraft/{id}/told"},
-      {"POST", "/v1/told/weight-limit", BodyKind::json, told_weight_limit, "/v1/aircraft/{id}/told/weight-limit"},
-      {"POST", "/v1/decks", BodyKind::deck, deck},
+       "/v1/aircraft/{id}/landing/sensitivities", Lane::grid},
+      {"POST", "/v1/charts", BodyKind::json, charts, "/v1/aircraft/{id}/charts", Lane::grid},
+      {"POST", "/v1/told", BodyKind::json, told, "/v1/aircraft/{id}/told", Lane::grid},
+      {"POST", "/v1/told/weight-limit", BodyKind::json, told_weight_limit, "/v1/aircraft/{id}/told/weight-limit",
+       Lane::grid},
+      {"POST", "/v1/decks", BodyKind::deck, deck, nullptr, Lane::grid},
   };
   return table;
 }
@@ -90,8 +91,8 @@ std::vector<RouteEntry> expanded_routes() {
   std::vector<RouteEntry> out;
   for (const Route& r : route_table()) {
     const bool id_in_path = std::string_view(r.path).find("{id}") != std::string_view::npos;
-    out.push_back({r.method, r.path, r.body, r.handler, id_in_path});
-    if (r.by_id_path) out.push_back({r.method, r.by_id_path, r.body, r.handler, true});
+    out.push_back({r.method, r.path, r.body, r.handler, id_in_path, r.lane});
+    if (r.by_id_path) out.push_back({r.method, r.by_id_path, r.body, r.handler, true, r.lane});
   }
   return out;
 }
@@ -164,6 +165,12 @@ PathMatch match_path(std::string_view path) {
     if (matches) return {c.path_template, c.allow, std::string(id), c.get, c.post};
   }
   return {};
+}
+
+Lane lane_of(std::string_view method, std::string_view path) {
+  if (method != "POST") return Lane::quick;
+  const PathMatch match = match_path(path);
+  return match.post ? match.post->lane : Lane::quick;
 }
 
 }  // namespace milstol::server

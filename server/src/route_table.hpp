@@ -39,6 +39,12 @@ struct RouteContext {
 
 using RouteHandler = api::Response (*)(RouteContext&, const Call&);
 
+// Which workers take a route's requests: one run each (quick), or many runs
+// each (grid: a matrix, a deck, charts, weight limits, sensitivities, a TOLD
+// card's speeds). Each lane has workers of its own, so quick requests never
+// wait behind grids.
+enum class Lane { quick, grid };
+
 struct Route {
   const char* method;  // GET (which also answers HEAD) or POST
   const char* path;    // an OpenAPI path template: /v1/aircraft/{id}
@@ -47,6 +53,7 @@ struct Route {
   // The same handler under /v1/aircraft/{id}/... (so that a balancer hashing
   // on the path's id sends it where the aircraft is), or nullptr.
   const char* by_id_path = nullptr;
+  Lane lane = Lane::quick;
 };
 
 // The routes, by-id twins not expanded. Health, readiness and metrics come
@@ -59,6 +66,7 @@ struct RouteEntry {
   BodyKind body;
   RouteHandler handler;
   bool by_id;  // the {id} is the aircraft's, taken from the path
+  Lane lane;
 };
 std::vector<RouteEntry> expanded_routes();
 
@@ -74,5 +82,8 @@ struct PathMatch {
   const RouteEntry* post = nullptr;
 };
 PathMatch match_path(std::string_view path);
+// The lane of a request, from its method and its path as sent: grid when it
+// goes to a grid route, else quick (unrouted requests too).
+Lane lane_of(std::string_view method, std::string_view path);
 
 }  // namespace milstol::server

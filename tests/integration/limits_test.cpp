@@ -83,6 +83,43 @@ TEST(Limits, ComputeDeadlineEndsASolveWithAStatusNotAStuckWorker) {
 
 namespace {
 
+// Quick requests have workers of their own: with one worker in each lane,
+// takeoffs sent while two 2,000-case grids run (one solving, one queued)
+// are all answered before the first grid is.
+TEST(Limits, QuickRequestsDoNotQueueBehindGrids) {
+  ServerProcess server({"--threads", "1", "--grid-threads", "1"});
+  json grid = {{"aircraft_id", "milstol-1973-sample"},
+               {"weights_lb", json::array()},
+               {"runway_altitudes_ft", json::array()},
+               {"atmospheres", {{{"day", "hot"}}}},
+               {"takeoff_rules", {{"vmcg_kt", 65}, {"vmca_kt", 85}}},
+               {"landing_rules", {{"flap_deg", 50}, {"max_sink_rate_fps", 12}}}};
+  for (int i = 0; i < 40; ++i) grid["weights_lb"].push_back(110000 + 500 * i);
+  for (int i = 0; i < 50; ++i) grid["runway_altitudes_ft"].push_back(100 * i);
+  using Clock = std::chrono::steady_clock;
+  const auto run_grid = [&] {
+    auto r = server.client().Post("/v1/performance/matrix", grid.dump(), "application/json");
+    EXPECT_TRUE(r && r->status == 200) << (r ? r->body.substr(0, 300) : "no answer");
+    return Clock::now();
+  };
+  auto first = std::async(std::launch::async, run_grid);
+  auto second = std::async(std::launch::async, run_grid);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // both grids sent
+  httplib::Client quick = server.client();
+  Clock::time_point last_quick;
+  for (int i = 0; i < 5; ++i) {
+    json takeoff = json::parse(sample_takeoff);
+    takeoff["conditions"]["weight_lb"] = 120000 + i;  // solved, not cached
+    auto r = quick.Post("/v1/takeoff", takeoff.dump(), "application/json");
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, 200);
+    last_quick = Clock::now();
+  }
+  const Clock::time_point first_grid = std::min(first.get(), second.get());
+  EXPECT_LT(last_quick, first_grid) << "a takeoff waited for a grid";
+  EXPECT_EQ(server.stop(), 0);
+}
+
 // Idle keep-alive connections hold no worker: the front keeps them, and a
 // worker only ever handles a request already read whole.
 TEST(Limits, IdleKeepAliveConnectionsHoldNoWorker) {
