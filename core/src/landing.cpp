@@ -266,30 +266,15 @@ Next LandingRun::nose_down() {
 // 300-340: dumpers, brakes and reverse thrust after their delays from
 // touchdown, to a stop.
 Next LandingRun::nosedown_to_stop() {
-  s_.integrate = Integrate::speed_distance;
-  s_.step_s = rollout_step_s;
-  s_.time_s = s_.xe_ft = s_.ze_ft = 0.0;
-  s_.theta_rad = 0.0;
-  s_.ze_dot = 0.0;
-  s_.pitch_rate_rps = 0.0;
-  s_.xe_dot = s_.airspeed_fps;
-  s_.gill_pass = 1;
-  log_.start_segment();
+  start_roll_to_stop(rollout_step_s, s_.airspeed_fps);
   if (converged()) return converged_nosedown_to_stop();
-  double previous_fps;
-  do {
-    previous_fps = s_.airspeed_fps;
+  const bool stopped = roll_to_stop(8, [&] {
     const double since_touchdown_s = s_.time_s + nosedown_time_s_;
     switch_rollout_aids([&](double delay_s) { return since_touchdown_s >= delay_s; });
-    if (!step(8)) {
-      fail(LandingStatus::integration_limit, "INTEGRATION_LIMIT", "the landing roll never stopped");
-      return Next::stop;
-    }
-  } while (s_.xe_dot - s_.headwind_fps > 0.0);
-  if (s_.xe_dot - s_.headwind_fps < 0.0) {
-    const double dt = (s_.headwind_fps - s_.xe_dot) / (previous_fps - s_.xe_dot) * s_.step_s;
-    s_.xe_ft += (0.5 * (s_.headwind_fps + s_.xe_dot) - s_.headwind_fps) * dt;
-    s_.time_s -= dt;
+  });
+  if (!stopped) {
+    fail(LandingStatus::integration_limit, "INTEGRATION_LIMIT", "the landing roll never stopped");
+    return Next::stop;
   }
   return stopped_on_runway();
 }

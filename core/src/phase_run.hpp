@@ -134,6 +134,42 @@ class PhaseRun {
     }
   }
 
+  // The start of the 1973 program's rolls to a stop (TAKEOFF 700, LANDING
+  // 300): speed and distance integrated at `step_s` from a new origin of
+  // time and distance, the attitude level and held, XEDOT = `xe_dot`.
+  void start_roll_to_stop(double step_s, double xe_dot) {
+    s_.integrate = Integrate::speed_distance;
+    s_.step_s = step_s;
+    s_.time_s = s_.xe_ft = s_.ze_ft = 0.0;
+    s_.theta_rad = 0.0;
+    s_.ze_dot = 0.0;
+    s_.pitch_rate_rps = 0.0;
+    s_.xe_dot = xe_dot;
+    s_.gill_pass = 1;
+    log_.start_segment();
+  }
+
+  // Faithful mode's roll to a stop, as the listing runs it: steps of
+  // `segment` while the ground speed (XEDOT - VWF) is positive,
+  // `switch_aids()` before each; then the last step, which took the ground
+  // speed below zero, cut back to where it was zero. False when a step
+  // failed (the caller says what did not stop).
+  template <typename SwitchAids>
+  bool roll_to_stop(int segment, SwitchAids switch_aids) {
+    double previous_fps;
+    do {
+      previous_fps = s_.airspeed_fps;
+      switch_aids();
+      if (!step(EomMode::ground, segment)) return false;
+    } while (s_.xe_dot - s_.headwind_fps > 0.0);
+    if (s_.xe_dot - s_.headwind_fps < 0.0) {
+      const double dt = (s_.headwind_fps - s_.xe_dot) / (previous_fps - s_.xe_dot) * s_.step_s;
+      s_.xe_ft += (0.5 * (s_.headwind_fps + s_.xe_dot) - s_.headwind_fps) * dt;
+      s_.time_s -= dt;
+    }
+    return true;
+  }
+
   // The time limit that never comes, in the direction of the current step.
   double no_time_limit() const {
     return s_.step_s < 0.0 ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();

@@ -328,32 +328,16 @@ Next TakeoffRun::acceleration_vr_to_v1() {
 // 700-740: from V1 to stop: engine-out thrust for the reaction time, then
 // idle; brakes, reverse thrust and lift dumpers after the braking delay.
 Next TakeoffRun::abort_to_stop() {
-  s_.time_s = 0.0;
-  s_.integrate = Integrate::speed_distance;
-  s_.step_s = abort_step_s;
-  s_.xe_ft = s_.ze_ft = 0.0;
-  s_.theta_rad = 0.0;
-  s_.ze_dot = 0.0;
-  s_.pitch_rate_rps = 0.0;
-  s_.xe_dot = v1_fps_;
-  s_.gill_pass = 1;
   s_.airspeed_fps = v1_fps_;
-  log_.start_segment();
+  start_roll_to_stop(abort_step_s, v1_fps_);
   if (converged()) return converged_abort_to_stop();
-  double previous_fps;
-  do {
-    previous_fps = s_.airspeed_fps;
+  const bool stopped = roll_to_stop(8, [&] {
     if (s_.time_s + 0.1 * s_.step_s >= rules_.reaction_time_s) idle_after_reaction();
     if (s_.time_s + 0.1 * s_.step_s >= rules_.reaction_time_s + rules_.braking_delay_s) brake_after_delay();
-    if (!step(EomMode::ground, 8)) {
-      fail(TakeoffStatus::integration_limit, "INTEGRATION_LIMIT", "the aborted takeoff never stopped");
-      return Next::stop;
-    }
-  } while (s_.xe_dot - s_.headwind_fps > 0.0);
-  if (s_.xe_dot - s_.headwind_fps < 0.0) {
-    const double dt = (s_.headwind_fps - s_.xe_dot) / (previous_fps - s_.xe_dot) * s_.step_s;
-    s_.xe_ft += (0.5 * (s_.headwind_fps + s_.xe_dot) - s_.headwind_fps) * dt;
-    s_.time_s -= dt;
+  });
+  if (!stopped) {
+    fail(TakeoffStatus::integration_limit, "INTEGRATION_LIMIT", "the aborted takeoff never stopped");
+    return Next::stop;
   }
   return stopped_after_abort();
 }
