@@ -28,6 +28,9 @@ RunContext::RunContext(const StoredAircraft& a, const HistoryOptions& h, std::ch
       accuracy_json_(dump_text(to_json(acc))),
       options_key_(dump_text(to_json(h)) + "\n" + accuracy_json_) {}
 
+bool cut_short(const TakeoffResult& r) { return r.status == TakeoffStatus::deadline_exceeded; }
+bool cut_short(const LandingResult& r) { return r.status == LandingStatus::deadline_exceeded; }
+
 namespace {
 
 TakeoffResult solve(const Aircraft& a, const Conditions& c, const TakeoffRules& rules, const SolveOptions& o) {
@@ -36,8 +39,6 @@ TakeoffResult solve(const Aircraft& a, const Conditions& c, const TakeoffRules& 
 LandingResult solve(const Aircraft& a, const Conditions& c, const LandingRules& rules, const SolveOptions& o) {
   return solve_landing(a, c, rules, o);
 }
-bool cut_short(const TakeoffResult& r) { return r.status == TakeoffStatus::deadline_exceeded; }
-bool cut_short(const LandingResult& r) { return r.status == LandingStatus::deadline_exceeded; }
 
 template <typename Rules>
 std::shared_ptr<const std::string> cached_case(ServiceState& state, const char* phase, const RunContext& q,

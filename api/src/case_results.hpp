@@ -43,6 +43,11 @@ struct RunContext {
   std::string accuracy_json_, options_key_;
 };
 
+// Whether the run was stopped by the compute deadline (then its answer is
+// not cached).
+bool cut_short(const TakeoffResult& r);
+bool cut_short(const LandingResult& r);
+
 // "rules" of a one-phase request: a takeoff's are required (at least
 // "vmcg_kt"), a landing's default to the 1973 program's.
 TakeoffRules read_takeoff_rules(ObjectReader& r);
