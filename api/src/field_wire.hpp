@@ -57,6 +57,21 @@ void write_choice(nlohmann::json& j, const Struct& s, const input::ChoiceField<S
   if (input::echoed(s, f)) j[f.name] = input::choice_name(f.choices, *input::value_of(s, f.member));
 }
 
+// The fields taken only with one choice of `choice` (their only_with): read
+// when `s` has that choice, refused naming it when `s` has another.
+template <class Struct, class Enum>
+void read_fields_only_with(ObjectReader& r, Struct& s, const input::ChoiceField<Struct, Enum>& choice, Enum with,
+                           std::span<const input::NumberField<Struct>> fields) {
+  if (input::value_of(s, choice.member) == with) {
+    read_fields(r, s, fields);
+    return;
+  }
+  for (const input::NumberField<Struct>& f : fields)
+    if (r.has(f.name))
+      throw invalid_field(r.pointer_of(f.name), std::string("is only for \"") + choice.name + "\": \"" +
+                                                    input::choice_name(choice.choices, with) + "\"");
+}
+
 // The object under `key` when given (not null), read by `fill` and closed.
 template <class Sub, class Fill>
 std::optional<Sub> read_object(ObjectReader& parent, const char* key, Fill&& fill) {

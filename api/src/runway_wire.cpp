@@ -220,8 +220,7 @@ void read_rule_set(ObjectReader& r, TakeoffRules& t) {
     t.wind_factors = *f;
   if (auto v1 = read_object<V1Selection>(r, "v1", [](ObjectReader& rv, V1Selection& v) {
         read_choice(rv, v, input::v1_choice_field());
-        if (v.choice == V1Choice::given) read_fields(rv, v, input::v1_fields());
-        else if (rv.has("speed_kt")) throw invalid_field(rv.pointer_of("speed_kt"), "is only for \"choice\": \"given\"");
+        read_fields_only_with(rv, v, input::v1_choice_field(), V1Choice::given, input::v1_fields());
       }))
     t.v1 = *v1;
   t.rotation_speed = read_object<RotationSpeed>(r, "rotation_speed", [](ObjectReader& rs, RotationSpeed& s) {

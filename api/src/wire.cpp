@@ -132,11 +132,7 @@ AtmosphereSpec parse_atmosphere(const json& j, const std::string& pointer) {
   ObjectReader r(j, pointer);
   AtmosphereSpec a;
   read_choice(r, a, input::day_field());
-  if (a.day == DayType::user_temperature) {
-    read_fields(r, a, input::atmosphere_fields());
-  } else if (r.has("temperature_F")) {
-    throw invalid_field(r.pointer_of("temperature_F"), "is only for \"day\": \"temperature\"");
-  }
+  read_fields_only_with(r, a, input::day_field(), DayType::user_temperature, input::atmosphere_fields());
   r.finish();
   return a;
 }
@@ -209,11 +205,7 @@ AccuracyOptions parse_accuracy(const json& j, const std::string& pointer) {
   ObjectReader r(j, pointer);
   AccuracyOptions a;
   read_choice(r, a, input::accuracy_mode_field());
-  if (a.mode == Accuracy::converged) {
-    read_fields(r, a, input::accuracy_fields());
-  } else if (r.has("tolerance")) {
-    throw invalid_field(r.pointer_of("tolerance"), "is only for \"mode\": \"converged\"");
-  }
+  read_fields_only_with(r, a, input::accuracy_mode_field(), Accuracy::converged, input::accuracy_fields());
   r.finish();
   validated(pointer, [&] { validate(a); });
   return a;
