@@ -165,24 +165,28 @@ Conditions parse_conditions_without_weight(const json& j, const std::string& poi
   return read_conditions(j, pointer, weight_rule);
 }
 
-TakeoffRules parse_takeoff_rules(const json& j, const std::string& pointer) {
+namespace {
+
+// A phase's rules: its listed numbers, then its rule set's objects; checked.
+template <class Rules>
+Rules parse_rules(const json& j, const std::string& pointer, std::span<const input::NumberField<Rules>> fields) {
   ObjectReader r(j, pointer);
-  TakeoffRules t;
-  read_fields(r, t, input::takeoff_rule_fields());
-  read_rule_set(r, t);
+  Rules rules;
+  read_fields(r, rules, fields);
+  read_rule_set(r, rules);
   r.finish();
-  validated(pointer, [&] { validate(t); });
-  return t;
+  validated(pointer, [&] { validate(rules); });
+  return rules;
+}
+
+}  // namespace
+
+TakeoffRules parse_takeoff_rules(const json& j, const std::string& pointer) {
+  return parse_rules(j, pointer, input::takeoff_rule_fields());
 }
 
 LandingRules parse_landing_rules(const json& j, const std::string& pointer) {
-  ObjectReader r(j, pointer);
-  LandingRules l;
-  read_fields(r, l, input::landing_rule_fields());
-  read_rule_set(r, l);
-  r.finish();
-  validated(pointer, [&] { validate(l); });
-  return l;
+  return parse_rules(j, pointer, input::landing_rule_fields());
 }
 
 HistoryOptions parse_history_options(const json& j, const std::string& pointer) {
