@@ -43,6 +43,17 @@ inline bool crosswind_exceeded(const std::optional<RunwayReport>& runway) {
   return runway && runway->crosswind_within_limit && !*runway->crosswind_within_limit;
 }
 
+// What fails a run before its limits are judged: a crosswind beyond the
+// aircraft's limit, then a run that did not solve (`unsolved` binds then).
+// Without a failure the caller judges the limits.
+inline Verdict first_verdict(const Reading& reading, const std::optional<RunwayReport>& runway,
+                             BindingConstraint unsolved) {
+  Verdict v{reading, std::nullopt};
+  if (crosswind_exceeded(runway)) v.failure = BindingConstraint::crosswind;
+  else if (!v.reading.solved) v.failure = unsolved;
+  return v;
+}
+
 // The distance a takeoff's field length is held against, and what it is called.
 struct Available {
   double distance_ft = 0;
@@ -61,16 +72,10 @@ inline Available landing_available(const WeightLimitQuery& q) {
 }
 
 inline Verdict judge(const TakeoffResult& r, const WeightLimitQuery& q) {
-  Verdict v{read(r), std::nullopt};
-  if (crosswind_exceeded(r.runway)) {
-    v.failure = BindingConstraint::crosswind;
-    return v;
-  }
-  if (!v.reading.solved) {
-    v.failure = r.status == TakeoffStatus::screen_not_reached ? BindingConstraint::climb_gradient
-                                                              : BindingConstraint::solver_status;
-    return v;
-  }
+  Verdict v = first_verdict(read(r), r.runway,
+                            r.status == TakeoffStatus::screen_not_reached ? BindingConstraint::climb_gradient
+                                                                          : BindingConstraint::solver_status);
+  if (v.failure) return v;
   if (r.far25 && r.far25->declared_fit) {
     const Far25Takeoff::DeclaredFit& fit = *r.far25->declared_fit;
     v.set(BindingConstraint::takeoff_run_available, fit.takeoff_run_excess_ft, true);
@@ -99,15 +104,8 @@ inline Verdict judge(const TakeoffResult& r, const WeightLimitQuery& q) {
 }
 
 inline Verdict judge(const LandingResult& r, const WeightLimitQuery& q) {
-  Verdict v{read(r), std::nullopt};
-  if (crosswind_exceeded(r.runway)) {
-    v.failure = BindingConstraint::crosswind;
-    return v;
-  }
-  if (!v.reading.solved) {
-    v.failure = BindingConstraint::solver_status;
-    return v;
-  }
+  Verdict v = first_verdict(read(r), r.runway, BindingConstraint::solver_status);
+  if (v.failure) return v;
   const Available field = landing_available(q);
   const double required_ft = r.far25 ? r.far25->required_landing_distance_ft : v.reading.distance_ft;
   v.set(field.name, required_ft - field.distance_ft, true);

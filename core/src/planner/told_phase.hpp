@@ -24,15 +24,8 @@ inline Reading read(const ToldCard& card) {
 
 // The decision speed's excess is lower - upper (kt): > 0 without an S1.
 inline Verdict judge(const ToldCard& card, const WeightLimitQuery& q) {
-  Verdict v{read(card), std::nullopt};
-  if (crosswind_exceeded(card.runway)) {
-    v.failure = BindingConstraint::crosswind;
-    return v;
-  }
-  if (!v.reading.solved) {
-    v.failure = BindingConstraint::solver_status;
-    return v;
-  }
+  Verdict v = first_verdict(read(card), card.runway, BindingConstraint::solver_status);
+  if (v.failure) return v;
   const DecisionSpeed& d = card.takeoff.decision;
   v.set(BindingConstraint::decision_speed, d.status == DecisionStatus::exists ? d.lower.kt - d.upper.kt : d.shortfall_kt,
         false);
