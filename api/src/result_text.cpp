@@ -21,20 +21,66 @@ void write_warnings(JsonText& out, const std::vector<Warning>& warnings) {
   out.end_array();
 }
 
+// A phase's history segments by number: the 1973 program's, and ours
+// beyond it.
+struct SegmentNames {
+  json of_1973;
+  json beyond_1973;
+};
+
+const SegmentNames& takeoff_segment_names() {
+  static const SegmentNames names{{{"1", "liftoff alpha"},
+                                   {"2", "VLO increased to avoid ground contact"},
+                                   {"3", "R/C available at liftoff, one engine out"},
+                                   {"4", "VLO to VR integration step"},
+                                   {"5", "conditions after VLO to VR"},
+                                   {"6", "VR to V1 integration step"},
+                                   {"7", "conditions after VR to V1"},
+                                   {"8", "V1 to stop integration step"},
+                                   {"9", "conditions after V1 to stop"},
+                                   {"10", "V=0 to V1 integration step"},
+                                   {"11", "conditions after the ground run to V1"}},
+                                  {{"20", "all engines from rest, integration step"},
+                                   {"21", "V1 to VR engine out, integration step"},
+                                   {"22", "VR to liftoff, integration step"},
+                                   {"23", "liftoff to the screen height, integration step"},
+                                   {"24", "V1 to rest, integration step"}}};
+  return names;
+}
+
+const SegmentNames& landing_segment_names() {
+  static const SegmentNames names{{{"1", "touchdown alpha"},
+                                   {"2", "R/C available at touchdown, one engine out"},
+                                   {"3", "obstacle alpha"},
+                                   {"4", "R/C available at the obstacle, one engine out"},
+                                   {"5", "obstacle to touchdown"},
+                                   {"6", "touchdown to nosedown integration step"},
+                                   {"7", "conditions at nosedown"},
+                                   {"8", "nosedown to stop integration step"},
+                                   {"9", "conditions at stop"}},
+                                  {{"30", "far-25 glide from the screen, integration step"},
+                                   {"31", "far-25 flare, integration step"},
+                                   {"32", "far-25 nose lowering, integration step"},
+                                   {"33", "far-25 landing roll, integration step"}}};
+  return names;
+}
+
 // The 1973 segments' names, and the names of the segments beyond the 1973
 // program that the history holds (so a 1973 run's history reads as it did).
-json with_segments_used(const json& names, const json& beyond_1973, const std::vector<HistoryRow>& rows) {
-  json out = names;
+json with_segments_used(const SegmentNames& segments, const std::vector<HistoryRow>& rows) {
+  json out = segments.of_1973;
   for (const HistoryRow& r : rows) {
     const std::string key = std::to_string(r.segment);
-    if (!out.contains(key) && beyond_1973.contains(key)) out[key] = beyond_1973[key];
+    if (!out.contains(key) && segments.beyond_1973.contains(key)) out[key] = segments.beyond_1973[key];
   }
   return out;
 }
 
+// "history", when the request asked for one.
 void write_history(JsonText& out, const std::vector<HistoryRow>& rows, const HistoryOptions& history,
-                   const json& names, const json& beyond_1973) {
-  out.key("history").raw(dump_text(history_json(rows, history, with_segments_used(names, beyond_1973, rows))));
+                   const SegmentNames& segments) {
+  if (history.detail == HistoryDetail::none) return;
+  out.key("history").raw(dump_text(history_json(rows, history, with_segments_used(segments, rows))));
 }
 
 // What write_runway_results() adds for a run with a runway, a wind or a
@@ -79,25 +125,7 @@ std::string result_text(const TakeoffResult& r, const HistoryOptions& history) {
       .member("continued_time_s", r.continued_time_s);
   runway.write(out, "engine_out_path");
   runway.write(out, "far25");
-  if (history.detail != HistoryDetail::none) {
-    static const json names = {{"1", "liftoff alpha"},
-                               {"2", "VLO increased to avoid ground contact"},
-                               {"3", "R/C available at liftoff, one engine out"},
-                               {"4", "VLO to VR integration step"},
-                               {"5", "conditions after VLO to VR"},
-                               {"6", "VR to V1 integration step"},
-                               {"7", "conditions after VR to V1"},
-                               {"8", "V1 to stop integration step"},
-                               {"9", "conditions after V1 to stop"},
-                               {"10", "V=0 to V1 integration step"},
-                               {"11", "conditions after the ground run to V1"}};
-    static const json beyond_1973 = {{"20", "all engines from rest, integration step"},
-                                     {"21", "V1 to VR engine out, integration step"},
-                                     {"22", "VR to liftoff, integration step"},
-                                     {"23", "liftoff to the screen height, integration step"},
-                                     {"24", "V1 to rest, integration step"}};
-    write_history(out, r.history, history, names, beyond_1973);
-  }
+  write_history(out, r.history, history, takeoff_segment_names());
   out.key("liftoff")
       .begin_object()
       .member("alpha_deg", r.liftoff_alpha_deg)
@@ -144,22 +172,7 @@ std::string result_text(const LandingResult& r, const HistoryOptions& history) {
   out.member("glide_slope_deg", r.glide_slope_deg)
       .member("ground_distance_ft", r.ground_distance_ft)
       .member("ground_time_s", r.ground_time_s);
-  if (history.detail != HistoryDetail::none) {
-    static const json names = {{"1", "touchdown alpha"},
-                               {"2", "R/C available at touchdown, one engine out"},
-                               {"3", "obstacle alpha"},
-                               {"4", "R/C available at the obstacle, one engine out"},
-                               {"5", "obstacle to touchdown"},
-                               {"6", "touchdown to nosedown integration step"},
-                               {"7", "conditions at nosedown"},
-                               {"8", "nosedown to stop integration step"},
-                               {"9", "conditions at stop"}};
-    static const json beyond_1973 = {{"30", "far-25 glide from the screen, integration step"},
-                                     {"31", "far-25 flare, integration step"},
-                                     {"32", "far-25 nose lowering, integration step"},
-                                     {"33", "far-25 landing roll, integration step"}};
-    write_history(out, r.history, history, names, beyond_1973);
-  }
+  write_history(out, r.history, history, landing_segment_names());
   out.key("obstacle")
       .begin_object()
       .member("alpha_deg", r.obstacle_alpha_deg)
