@@ -2,7 +2,7 @@
 // weight the distance available takes (POST /v1/takeoff/weight-limit,
 // /v1/landing/weight-limit) and how the field length moves with each
 // condition (/v1/takeoff/sensitivities, /v1/landing/sensitivities). Takeoff
-// and landing share each route's code through their phase's traits.
+// and landing share each route's code through their phase's PhaseRoutes.
 #include "milstol/api/service.hpp"
 
 #include <cmath>
