@@ -5,6 +5,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <random>
@@ -303,7 +304,10 @@ void HttpServer::set_body(HttpResponse& res, const api::Response& r, ContentCodi
   const bool text = is_text(r.content_type);
   if (text) res.set_header("Vary", "Accept-Encoding");
   if (text && coding != ContentCoding::identity && r.body.size() >= min_compressed_bytes) {
-    auto compressed = compression_.compressed(r.body, coding);
+    const bool fresh = std::any_of(r.headers.begin(), r.headers.end(), [](const auto& h) {
+      return h.first == "X-Cache" && h.second == "miss";  // solved for this request
+    });
+    auto compressed = compression_.compressed(r.body, coding, fresh);
     if (!compressed->empty() && compressed->size() < r.body.size()) {
       res.set_header("Content-Encoding", coding_name(coding));
       res.set_header("Content-Type", r.content_type);

@@ -18,12 +18,14 @@ std::string lower_trimmed(std::string_view s) {
   return out;
 }
 
-// The fast end of each coding, at every size (measured on this service's
-// answers, docs/performance.md "Side by side"): brotli's quality 4 and gzip's
-// level 6 took 3-5x and 2x the time of quality 1 and level 1 on answers of
-// 2 to 93 KB for 8-20 % fewer bytes, and compressing is to add little to a
-// request the service answers in a millisecond or two.
-int brotli_quality(size_t) { return 1; }
+// The fast end of each coding (measured on this service's answers,
+// docs/performance.md "Side by side"): brotli's quality 4 and gzip's level 6
+// took 3-5x and 2x the time of quality 1 and level 1 on answers of 2 to
+// 93 KB for 8-20 % fewer bytes, and compressing is to add little to a
+// request the service answers in a millisecond or two. From 16 KiB (answers
+// with a history) brotli goes to quality 0: on the 76 KB sample history
+// 0.21 ms against 0.44 ms, for 12 % more bytes (19,847 against 17,676).
+int brotli_quality(size_t bytes) { return bytes >= (16u << 10) ? 0 : 1; }
 int gzip_level(size_t) { return 1; }
 
 std::string brotli(std::string_view in) {
@@ -95,7 +97,9 @@ std::string compress(std::string_view body, ContentCoding coding) {
   return std::string(body);
 }
 
-std::shared_ptr<const std::string> CompressionCache::compressed(const std::string& body, ContentCoding coding) {
+std::shared_ptr<const std::string> CompressionCache::compressed(const std::string& body, ContentCoding coding,
+                                                                bool fresh) {
+  if (fresh) return std::make_shared<const std::string>(compress(body, coding));
   const std::string key = std::string(coding_name(coding)) + ":" + api::sha256_hex(body);
   if (auto found = cache_.find(key)) return found;
   auto out = std::make_shared<const std::string>(compress(body, coding));

@@ -87,6 +87,18 @@ TEST_F(Compression, GzipAndBrotliDecodeToThePlainAnswerAndVaryIsSet) {
     EXPECT_NE(br_head.find("Content-Encoding: br"), std::string::npos) << br_head;
     EXPECT_EQ(unbrotli(brotlied), plain);
   }
+  // A result solved for this very request (X-Cache: miss) is compressed too,
+  // and gzip's the same way.
+  for (const std::string coding : {"br", "gzip"}) {
+    std::string fresh = history_takeoff;
+    fresh.replace(fresh.find("135000"), 6, coding == "br" ? "135001" : "135002");
+    const auto [fresh_head, compressed] = post(fresh, coding);
+    EXPECT_NE(fresh_head.find("X-Cache: miss"), std::string::npos) << fresh_head;
+    EXPECT_NE(fresh_head.find("Content-Encoding: " + coding), std::string::npos) << fresh_head;
+    const auto [again_head, again] = post(fresh, "");
+    EXPECT_NE(again_head.find("X-Cache: hit"), std::string::npos) << again_head;
+    EXPECT_EQ(coding == "br" ? unbrotli(compressed) : gunzip(compressed), again);
+  }
   // q=0 refuses a coding.
   const auto [refused_head, refused] = post(history_takeoff, "br;q=0, gzip;q=0");
   EXPECT_EQ(refused_head.find("Content-Encoding"), std::string::npos);
