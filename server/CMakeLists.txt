@@ -36,6 +36,7 @@ add_library(milstol_http STATIC
   src/request_log.cpp
   src/response_encoding.cpp
   src/route_table.cpp
+  src/text_lists.cpp
   ${embedded_cpp}
 )
 target_include_directories(milstol_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

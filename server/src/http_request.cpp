@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "text_lists.hpp"
+
 namespace milstol::server {
 namespace {
 
@@ -20,17 +22,13 @@ bool same_without_case(std::string_view a, std::string_view b) {
 
 // Whether a comma-separated header value lists `token` (without case).
 bool lists_token(std::string_view value, std::string_view token) {
-  size_t start = 0;
-  while (start <= value.size()) {
-    size_t end = value.find(',', start);
-    if (end == std::string_view::npos) end = value.size();
-    std::string_view item = value.substr(start, end - start);
+  bool listed = false;
+  for_each_piece(value, ',', [&](std::string_view item) {
     while (!item.empty() && (item.front() == ' ' || item.front() == '\t')) item.remove_prefix(1);
     while (!item.empty() && (item.back() == ' ' || item.back() == '\t')) item.remove_suffix(1);
-    if (same_without_case(item, token)) return true;
-    start = end + 1;
-  }
-  return false;
+    listed = listed || same_without_case(item, token);
+  });
+  return listed;
 }
 
 }  // namespace
@@ -58,18 +56,12 @@ HttpRequest::HttpRequest(const FramedRequest& framed) : framed_(framed) {
   const size_t question = target.find('?');
   path_ = percent_decode(target.substr(0, question), false);
   if (question == std::string_view::npos) return;
-  const std::string_view query = target.substr(question + 1);
-  size_t start = 0;
-  while (start < query.size()) {
-    size_t end = query.find('&', start);
-    if (end == std::string_view::npos) end = query.size();
-    const std::string_view item = query.substr(start, end - start);
-    start = end + 1;
-    if (item.empty()) continue;
+  for_each_piece(target.substr(question + 1), '&', [&](std::string_view item) {
+    if (item.empty()) return;
     const size_t equals = item.find('=');
     params_.emplace_back(percent_decode(item.substr(0, equals), true),
                          equals == std::string_view::npos ? std::string() : percent_decode(item.substr(equals + 1), true));
-  }
+  });
 }
 
 std::string HttpRequest::header(std::string_view name) const {

@@ -6,17 +6,10 @@
 #include <cstdlib>
 
 #include "milstol/api/hashing.hpp"
+#include "text_lists.hpp"
 
 namespace milstol::server {
 namespace {
-
-std::string lower_trimmed(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 // The fast end of each coding (measured on this service's answers,
 // docs/performance.md "Side by side"): brotli's quality 4 and gzip's level 6
@@ -57,19 +50,7 @@ std::string gzip(std::string_view in) {
 ContentCoding accepted_coding(std::string_view header) {
   double brotli_q = 0, gzip_q = 0, any_q = 0;
   bool brotli_named = false, gzip_named = false;
-  size_t start = 0;
-  while (start < header.size()) {
-    size_t end = header.find(',', start);
-    if (end == std::string_view::npos) end = header.size();
-    const std::string_view item = header.substr(start, end - start);
-    start = end + 1;
-    const size_t semicolon = item.find(';');
-    const std::string coding = lower_trimmed(item.substr(0, semicolon));
-    double q = 1.0;
-    if (semicolon != std::string_view::npos) {
-      const std::string params = lower_trimmed(item.substr(semicolon + 1));
-      if (params.rfind("q=", 0) == 0) q = std::strtod(params.c_str() + 2, nullptr);
-    }
+  for (const auto& [coding, q] : weighted_items(header)) {
     if (coding == "br") brotli_q = q, brotli_named = true;
     else if (coding == "gzip" || coding == "x-gzip") gzip_q = q, gzip_named = true;
     else if (coding == "*") any_q = q;

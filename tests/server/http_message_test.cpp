@@ -4,6 +4,7 @@
 
 #include "http_request.hpp"
 #include "http_response.hpp"
+#include "text_lists.hpp"
 
 namespace milstol::server {
 namespace {
@@ -68,6 +69,23 @@ TEST(HttpRequest, WhetherTheConnectionCloses) {
   EXPECT_FALSE(closes("HTTP/1.1", {{"Connection", "closed"}}));  // a token, not a prefix
   EXPECT_TRUE(closes("HTTP/1.0", {}));
   EXPECT_FALSE(closes("HTTP/1.0", {{"Connection", "Keep-Alive"}}));
+}
+
+TEST(TextLists, PiecesBetweenSeparators) {
+  std::vector<std::string> pieces;
+  for_each_piece("a,,b ,", ',', [&](std::string_view p) { pieces.emplace_back(p); });
+  EXPECT_EQ(pieces, (std::vector<std::string>{"a", "", "b "}));
+  pieces.clear();
+  for_each_piece("", ',', [&](std::string_view p) { pieces.emplace_back(p); });
+  EXPECT_TRUE(pieces.empty());
+}
+
+TEST(TextLists, WeightedItemsOfAnAcceptHeader) {
+  using Items = std::vector<std::pair<std::string, double>>;
+  EXPECT_EQ(weighted_items("Text/CSV;q=0.5, application/json"), (Items{{"text/csv", 0.5}, {"application/json", 1.0}}));
+  EXPECT_EQ(weighted_items("gzip; level=1; Q=0.25 ,, br;q=0"), (Items{{"gzip", 0.25}, {"br", 0.0}}));
+  EXPECT_EQ(weighted_items("br;q=abc, gzip;q=-1, x;q=0.5x"), (Items{{"br", 0.0}, {"gzip", 0.0}, {"x", 0.0}}));
+  EXPECT_TRUE(weighted_items(" , ;q=1").empty());
 }
 
 TEST(HttpResponse, StatusLineHeadersLengthAndBody) {

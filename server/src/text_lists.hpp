@@ -1,0 +1,30 @@
+#pragma once
+// Lists in request text: a header's comma-separated items, a query's
+// '&'-separated parameters.
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace milstol::server {
+
+// Calls `each` with every piece of `text` between two `separator`s, as it
+// is (untrimmed; an empty piece too, but none after a final separator).
+template <typename Each>
+void for_each_piece(std::string_view text, char separator, Each&& each) {
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = text.find(separator, start);
+    if (end == std::string_view::npos) end = text.size();
+    each(text.substr(start, end - start));
+    start = end + 1;
+  }
+}
+
+// The items of an Accept-style header (RFC 9110 section 12.4.2), each
+// lowercased and trimmed, with its q parameter (1 when it has none, 0 when
+// it cannot be read); empty items are left out.
+std::vector<std::pair<std::string, double>> weighted_items(std::string_view header);
+
+}  // namespace milstol::server
