@@ -40,17 +40,27 @@ bool valid_request_id(const std::string& id) {
   return true;
 }
 
-std::string new_request_id() {
-  thread_local std::mt19937_64 random(std::random_device{}() ^
-                                      static_cast<uint64_t>(Clock::now().time_since_epoch().count()));
-  static const char* hex = "0123456789abcdef";
+// Sixteen hex digits from the n-th request of a server started with `seed`:
+// splitmix64's finalizer is a bijection, so no two requests of one process
+// share an id, and ids do not reveal how many requests came before.
+std::string request_id_of(uint64_t seed, uint64_t n) {
+  uint64_t v = seed + n * 0x9E3779B97F4A7C15ull;
+  v = (v ^ (v >> 30)) * 0xBF58476D1CE4E5B9ull;
+  v = (v ^ (v >> 27)) * 0x94D049BB133111EBull;
+  v ^= v >> 31;
+  static constexpr char hex[] = "0123456789abcdef";
   std::string id(16, '0');
-  uint64_t v = random();
   for (char& c : id) {
     c = hex[v & 15];
     v >>= 4;
   }
   return id;
+}
+
+uint64_t random_seed() {
+  std::random_device device;
+  return (static_cast<uint64_t>(device()) << 32 | device()) ^
+         static_cast<uint64_t>(Clock::now().time_since_epoch().count());
 }
 
 std::string media_type(const HttpRequest& req) {
@@ -128,7 +138,8 @@ HttpServer::HttpServer(const ServerConfig& config, api::Service& service, std::s
       compression_(config.compression_cache_bytes),
       keep_alive_headers_("Keep-Alive: timeout=" +
                           std::to_string(std::chrono::duration_cast<std::chrono::seconds>(config.keep_alive_timeout).count()) +
-                          "\r\n") {
+                          "\r\n"),
+      request_id_seed_(random_seed()) {
   FrontConfig front;
   front.framing.max_body_bytes = config.max_body_bytes;
   front.workers = static_cast<unsigned>(threads_or_per_core(config.threads, 2));
@@ -161,7 +172,8 @@ bool HttpServer::handle(const FramedRequest& framed, std::string& out) {
   HttpResponse res;
   std::string route = "unmatched";
   const std::string given = req.header("X-Request-Id");
-  const std::string request_id = valid_request_id(given) ? given : new_request_id();
+  const std::string request_id =
+      valid_request_id(given) ? given : request_id_of(request_id_seed_, requests_numbered_++);
   res.set_header("X-Request-Id", request_id);
   try {
     respond(req, framed.head.accept_encoding, res, route);
@@ -240,7 +252,7 @@ void HttpServer::respond(const HttpRequest& req, std::string_view accept_encodin
 }
 
 std::string HttpServer::refusal(const Refusal& r) {
-  const std::string id = new_request_id();
+  const std::string id = request_id_of(request_id_seed_, requests_numbered_++);
   HttpResponse res;
   res.status = r.error.status;
   res.set_body(api::problem_response(api::Problem(r.error.status, r.error.type, r.error.title, r.error.detail)).body,

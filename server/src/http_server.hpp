@@ -5,6 +5,7 @@
 // metrics, security headers, and a graceful stop that lets requests in
 // flight finish.
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -66,6 +67,8 @@ class HttpServer final : private RequestHandler, private ServerState {
   Metrics metrics_;
   CompressionCache compression_;
   const std::string keep_alive_headers_;  // on an answer after which the connection stays open
+  const uint64_t request_id_seed_;
+  std::atomic<uint64_t> requests_numbered_{0};  // the ids this server has made
   std::atomic<size_t> in_flight_{0};
   std::atomic<bool> draining_{false};
   int listen_fd_ = -1;

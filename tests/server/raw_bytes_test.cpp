@@ -4,6 +4,9 @@
 #include <spdlog/sinks/null_sink.h>
 #include <spdlog/spdlog.h>
 
+#include <set>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "http_server.hpp"
@@ -126,6 +129,28 @@ TEST_F(RawBytes, PipelinedRequestsAreAnsweredInOrderWithSecurityHeaders) {
   EXPECT_NE(r.find("frame-ancestors 'none'"), std::string::npos);
 }
 
+// Each answer gets an id of its own (sixteen hex digits) unless the client
+// sent a valid one, which is echoed.
+TEST_F(RawBytes, EveryAnswerHasItsOwnRequestId) {
+  std::string requests;
+  for (int i = 0; i < 200; ++i) requests += "GET /healthz HTTP/1.1\r\nHost: t\r\n\r\n";
+  requests += "GET /healthz HTTP/1.1\r\nHost: t\r\nX-Request-Id: mine-1\r\n\r\n";
+  const std::string r = serve(requests);
+  std::set<std::string> ids;
+  std::vector<std::string> order;
+  const std::string header = "X-Request-Id: ";
+  for (size_t at = r.find(header); at != std::string::npos; at = r.find(header, at + 1)) {
+    const size_t start = at + header.size();
+    order.push_back(r.substr(start, r.find("\r\n", start) - start));
+    ids.insert(order.back());
+  }
+  ASSERT_EQ(order.size(), 201u);
+  EXPECT_EQ(ids.size(), 201u);
+  EXPECT_EQ(order.back(), "mine-1");
+  for (size_t i = 0; i + 1 < order.size(); ++i)
+    EXPECT_EQ(order[i].find_first_not_of("0123456789abcdef"), std::string::npos) << order[i];
+  for (size_t i = 0; i + 1 < order.size(); ++i) EXPECT_EQ(order[i].size(), 16u);
+}
 
 // Every route, every kind of client text: a byte that is not UTF-8 in the
 // path's {...} segment, a query parameter, a header, a JSON string and a JSON
