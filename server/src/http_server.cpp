@@ -42,7 +42,7 @@ bool valid_request_id(const std::string& id) {
 
 // Sixteen hex digits from the n-th request of a server started with `seed`:
 // splitmix64's finalizer is a bijection, so no two requests of one process
-// share an id, and ids do not reveal how many requests came before.
+// share an id. The ids are for finding a request in the logs, not secrets.
 std::string request_id_of(uint64_t seed, uint64_t n) {
   uint64_t v = seed + n * 0x9E3779B97F4A7C15ull;
   v = (v ^ (v >> 30)) * 0xBF58476D1CE4E5B9ull;

@@ -46,9 +46,9 @@ int main(int argc, char** argv) {
   log->set_level(spdlog::level::from_str(config.log_level));
   // A request line goes out when the buffer fills or at the front's next
   // tick (HttpServer::tick, every 0.1 s), not with a write of its own: a
-  // write per request, under the sink's lock, cost the cached takeoff a fifth
-  // of its throughput. Warnings and errors go out at once, and the lifecycle
-  // events flush themselves.
+  // write per request, under the sink's lock, cost a cached takeoff some
+  // 15 % of the server's CPU (57 us against 49 us a request). Warnings and
+  // errors go out at once, and the lifecycle events flush themselves.
   log->flush_on(spdlog::level::warn);
 
   // A client that goes away mid-response must not kill the server.
