@@ -13,20 +13,13 @@ int hex_value(char c) {
   return -1;
 }
 
-char ascii_lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c | 0x20) : c; }
-
-bool same_without_case(std::string_view a, std::string_view b) {
-  return a.size() == b.size() &&
-         std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) { return ascii_lower(x) == ascii_lower(y); });
-}
-
 // Whether a comma-separated header value lists `token` (without case).
 bool lists_token(std::string_view value, std::string_view token) {
   bool listed = false;
   for_each_piece(value, ',', [&](std::string_view item) {
     while (!item.empty() && (item.front() == ' ' || item.front() == '\t')) item.remove_prefix(1);
     while (!item.empty() && (item.back() == ' ' || item.back() == '\t')) item.remove_suffix(1);
-    listed = listed || same_without_case(item, token);
+    listed = listed || equal_without_case(item, token);
   });
   return listed;
 }
@@ -66,13 +59,13 @@ HttpRequest::HttpRequest(const FramedRequest& framed) : framed_(framed) {
 
 std::string HttpRequest::header(std::string_view name) const {
   for (const auto& [key, value] : framed_.head.headers)
-    if (same_without_case(key, name)) return value;
+    if (equal_without_case(key, name)) return value;
   return {};
 }
 
 bool HttpRequest::has_header(std::string_view name) const {
   return std::any_of(framed_.head.headers.begin(), framed_.head.headers.end(),
-                     [&](const auto& h) { return same_without_case(h.first, name); });
+                     [&](const auto& h) { return equal_without_case(h.first, name); });
 }
 
 std::string HttpRequest::param(std::string_view name) const {
@@ -88,7 +81,7 @@ bool HttpRequest::has_param(std::string_view name) const {
 bool HttpRequest::closes_connection() const {
   bool close = false, keep_alive = false;
   for (const auto& [key, value] : framed_.head.headers)
-    if (same_without_case(key, "Connection")) {
+    if (equal_without_case(key, "Connection")) {
       close = close || lists_token(value, "close");
       keep_alive = keep_alive || lists_token(value, "keep-alive");
     }

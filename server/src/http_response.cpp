@@ -2,18 +2,10 @@
 
 #include <charconv>
 
+#include "text_lists.hpp"
+
 namespace milstol::server {
 namespace {
-
-bool same_name(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i) {
-    const char x = a[i] >= 'A' && a[i] <= 'Z' ? static_cast<char>(a[i] | 0x20) : a[i];
-    const char y = b[i] >= 'A' && b[i] <= 'Z' ? static_cast<char>(b[i] | 0x20) : b[i];
-    if (x != y) return false;
-  }
-  return true;
-}
 
 // RFC 9110 section 8.6: no Content-Length in a 1xx or 204 response; a 304
 // has no body, and its length would be that of the 200 it stands for.
@@ -23,7 +15,7 @@ bool has_content_length(int status) { return status >= 200 && status != 204 && s
 
 void HttpResponse::set_header(std::string_view name, std::string value) {
   for (auto& [key, old] : headers)
-    if (same_name(key, name)) {
+    if (equal_without_case(key, name)) {
       old = std::move(value);
       return;
     }

@@ -9,6 +9,17 @@
 
 namespace milstol::server {
 
+// Whether two names are the same but for ASCII case (header names, tokens).
+inline bool equal_without_case(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const char x = a[i] >= 'A' && a[i] <= 'Z' ? static_cast<char>(a[i] | 0x20) : a[i];
+    const char y = b[i] >= 'A' && b[i] <= 'Z' ? static_cast<char>(b[i] | 0x20) : b[i];
+    if (x != y) return false;
+  }
+  return true;
+}
+
 // Calls `each` with every piece of `text` between two `separator`s, as it
 // is (untrimmed; an empty piece too, but none after a final separator).
 template <typename Each>
