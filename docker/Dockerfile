@@ -16,7 +16,7 @@ RUN apt-get update \
  && apt-get install -y --no-install-recommends \
       build-essential cmake pkg-config \
       libgtest-dev libgmock-dev libbenchmark-dev libeigen3-dev \
-      nlohmann-json3-dev libspdlog-dev libssl-dev zlib1g-dev libbrotli-dev \
+      nlohmann-json3-dev libspdlog-dev libssl-dev libbrotli-dev libisal-dev \
  && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin
 WORKDIR /src
 COPY . .
@@ -32,13 +32,13 @@ RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DMILSTOL_BUILD_TESTS=OFF \
 FROM ${BASE}
 ARG DEBIAN_FRONTEND=noninteractive
 # ldd milstol-server: libspdlog.so.1.10, libfmt.so.9, libcrypto.so.3 (in
-# libssl3), libz.so.1, libbrotli{dec,enc,common}.so.1 and
+# libssl3), libbrotli{enc,common}.so.1, libisal.so.2 (gzip) and
 # libstdc++/libgcc_s/libc (already in the base). busybox (0.8 MB, libc only)
 # gives the HEALTHCHECK its `wget`; curl would pull ~5 MB of libraries.
 # Only milstol-server is installed: -e MILSTOL_...=... or flags configure it.
 RUN apt-get update \
  && apt-get install -y --no-install-recommends \
-      libspdlog1.10 libfmt9 libssl3 zlib1g libbrotli1 busybox \
+      libspdlog1.10 libfmt9 libssl3 libbrotli1 libisal2 busybox \
  && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin /var/cache/apt/archives/*.deb \
       /var/log/apt /var/log/dpkg.log /var/cache/debconf/*-old \
  && groupadd --gid 10001 milstol \

@@ -26,6 +26,7 @@ add_custom_command(
 # framing tests link it.
 add_library(milstol_http STATIC
   src/response_format.cpp
+  src/compressor.cpp
   src/config.cpp
   src/connection_front.cpp
   src/http_request.cpp
@@ -40,10 +41,10 @@ add_library(milstol_http STATIC
   ${embedded_cpp}
 )
 target_include_directories(milstol_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-find_package(ZLIB REQUIRED)
 pkg_check_modules(BROTLIENC REQUIRED IMPORTED_TARGET libbrotlienc)
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 target_link_libraries(milstol_http PUBLIC milstol::api spdlog::spdlog Threads::Threads
-                                   PRIVATE ZLIB::ZLIB PkgConfig::BROTLIENC)
+                                   PRIVATE PkgConfig::BROTLIENC PkgConfig::ISAL)
 
 add_executable(milstol-server src/main.cpp)
 target_link_libraries(milstol-server PRIVATE milstol_http)

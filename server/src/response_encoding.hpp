@@ -1,19 +1,16 @@
 #pragma once
 // Compression of answers: the content coding a client accepts (RFC 9110
-// section 12.5.3, q-values honoured), at the fast end of each coding so that
-// compressing adds little to a request, and a bounded cache of what was
+// section 12.5.3, q-values honoured), and a bounded cache of what was
 // compressed, so that an answer served again (a cached result) is compressed
-// once. docs/performance.md ("Compression") has the figures the levels come from.
+// once. The coders and their levels are in compressor.hpp.
 #include <memory>
-#include <mutex>
 #include <string>
 #include <string_view>
 
+#include "compressor.hpp"
 #include "milstol/api/lru_cache.hpp"
 
 namespace milstol::server {
-
-enum class ContentCoding { identity, gzip, brotli };
 
 // The coding to answer with: brotli or gzip when accepted with q > 0 (brotli
 // first at equal q), else identity. An empty header accepts only identity.
@@ -22,9 +19,6 @@ const char* coding_name(ContentCoding coding);  // "br", "gzip", ""
 
 // Below this an answer goes as it is: the coding's header would eat the gain.
 inline constexpr size_t min_compressed_bytes = 1024;
-
-// `body` in `coding` (brotli quality 1, gzip level 1).
-std::string compress(std::string_view body, ContentCoding coding);
 
 class CompressionCache {
  public:
@@ -38,6 +32,7 @@ class CompressionCache {
 
  private:
   api::LruCache<std::string> cache_;  // by coding and the SHA-256 of the answer
+  CompressorPool compressors_;
 };
 
 }  // namespace milstol::server
