@@ -16,6 +16,7 @@
 #include "milstol/api/problem.hpp"
 #include "milstol/api/text.hpp"
 #include "request_log.hpp"
+#include "text_lists.hpp"
 
 namespace milstol::server {
 
@@ -64,11 +65,8 @@ uint64_t random_seed() {
 }
 
 std::string media_type(const HttpRequest& req) {
-  std::string type = req.header("Content-Type");
-  type = type.substr(0, type.find(';'));
-  while (!type.empty() && type.back() == ' ') type.pop_back();
-  for (char& c : type) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return type;
+  const std::string type = req.header("Content-Type");
+  return ascii_lower(trim_blanks(std::string_view(type).substr(0, type.find(';'))));
 }
 
 // JSON routes take application/json or any +json type; curl -d sends

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "text_lists.hpp"
+
 namespace milstol::server {
 namespace {
 
@@ -20,18 +22,6 @@ bool is_tchar(unsigned char c) {  // RFC 9110 section 5.6.2
 }
 
 bool is_field_char(unsigned char c) { return c == '\t' || (c >= 0x20 && c != 0x7F); }  // VCHAR, SP, obs-text
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
 
 // The next line of `input` from `at`, without its terminator (CRLF, or a bare
 // LF, which RFC 9112 section 2.2 lets a recipient accept). `end` is where the
@@ -101,7 +91,7 @@ Progress read_content_length(std::string_view value, RequestHead& head, const Fr
   while (start <= value.size()) {
     size_t comma = value.find(',', start);
     if (comma == std::string_view::npos) comma = value.size();
-    const std::string_view item = trim(value.substr(start, comma - start));
+    const std::string_view item = trim_blanks(value.substr(start, comma - start));
     start = comma + 1;
     if (item.empty() || !std::all_of(item.begin(), item.end(), [](char c) { return c >= '0' && c <= '9'; })) {
       error = bad_framing("Content-Length must be a decimal number of bytes");
@@ -127,8 +117,8 @@ Progress read_content_length(std::string_view value, RequestHead& head, const Fr
 }
 
 Progress read_transfer_encoding(std::string_view value, RequestHead& head, FramingError& error) {
-  if (lower(trim(value)) != "chunked" || head.chunked) {
-    const bool ends_chunked = lower(value).find("chunked") != std::string::npos;
+  if (ascii_lower(trim_blanks(value)) != "chunked" || head.chunked) {
+    const bool ends_chunked = ascii_lower(value).find("chunked") != std::string::npos;
     error = ends_chunked ? bad_framing("chunked must be the only transfer coding, given once")
                          : refuse(501, "http-501", "Transfer coding not implemented",
                                   "only Transfer-Encoding: chunked is accepted");
@@ -179,7 +169,7 @@ Progress read_headers(std::string_view input, size_t& at, const FramingLimits& l
       error = bad_framing("a header line is not NAME: VALUE (no space before the colon)");
       return Progress::refused;
     }
-    const std::string_view value = trim(line.substr(colon + 1));
+    const std::string_view value = trim_blanks(line.substr(colon + 1));
     if (!std::all_of(value.begin(), value.end(), [](char c) { return is_field_char(static_cast<unsigned char>(c)); })) {
       error = bad_framing("the value of header " + std::string(name) + " holds a control character");
       return Progress::refused;
@@ -189,7 +179,7 @@ Progress read_headers(std::string_view input, size_t& at, const FramingLimits& l
                      "more than " + std::to_string(limits.max_header_count) + " header fields");
       return Progress::refused;
     }
-    const std::string key = lower(name);
+    const std::string key = ascii_lower(name);
     Progress p = Progress::complete;
     if (key == "content-length") p = read_content_length(value, head, limits, error);
     else if (key == "transfer-encoding") p = read_transfer_encoding(value, head, error);
@@ -197,7 +187,7 @@ Progress read_headers(std::string_view input, size_t& at, const FramingLimits& l
     else if (key == "accept-encoding")
       head.accept_encoding += (head.accept_encoding.empty() ? "" : ", ") + std::string(value);
     else if (key == "expect") {
-      if (lower(value) != "100-continue") {
+      if (ascii_lower(value) != "100-continue") {
         error = refuse(417, "http-417", "Expectation failed", "only Expect: 100-continue is understood");
         return Progress::refused;
       }
@@ -285,7 +275,7 @@ Progress ChunkedDecoder::feed(std::string_view input, std::string& body, size_t&
         if (line.empty()) state_ = State::done;
         continue;
       }
-      const std::string_view size_text = trim(line.substr(0, line.find(';')));
+      const std::string_view size_text = trim_blanks(line.substr(0, line.find(';')));
       size_t size = 0;
       if (size_text.empty() || size_text.size() > 15 ||
           !std::all_of(size_text.begin(), size_text.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); })) {

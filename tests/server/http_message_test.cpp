@@ -80,6 +80,14 @@ TEST(TextLists, PiecesBetweenSeparators) {
   EXPECT_TRUE(pieces.empty());
 }
 
+TEST(TextLists, AsciiCaseAndBlanks) {
+  EXPECT_EQ(ascii_lower("Content-TYPE: Text/Plain \xC3\x84"), "content-type: text/plain \xC3\x84");  // UTF-8 bytes kept
+  EXPECT_TRUE(equal_without_case("Accept-Encoding", "accept-ENCODING"));
+  EXPECT_FALSE(equal_without_case("Accept", "Accept "));
+  EXPECT_EQ(trim_blanks(" \t a b \t"), "a b");
+  EXPECT_EQ(trim_blanks(" \t "), "");
+}
+
 TEST(TextLists, WeightedItemsOfAnAcceptHeader) {
   using Items = std::vector<std::pair<std::string, double>>;
   EXPECT_EQ(weighted_items("Text/CSV;q=0.5, application/json"), (Items{{"text/csv", 0.5}, {"application/json", 1.0}}));
