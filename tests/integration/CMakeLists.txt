@@ -11,9 +11,7 @@ add_dependencies(milstol_server_process milstol-server)
 
 add_executable(integration_tests http_test.cpp errors_test.cpp shutdown_test.cpp concurrency_test.cpp
   limits_test.cpp bad_input_catalogue_test.cpp analysis_http_test.cpp attacks_test.cpp compression_test.cpp)
-find_package(ZLIB REQUIRED)
-pkg_check_modules(BROTLIDEC REQUIRED IMPORTED_TARGET libbrotlidec)
-target_link_libraries(integration_tests PRIVATE milstol_server_process milstol::api GTest::gtest_main ZLIB::ZLIB
-                                                PkgConfig::BROTLIDEC)
+target_link_libraries(integration_tests PRIVATE milstol_server_process milstol_test_decoders milstol::api
+                                                GTest::gtest_main)
 target_compile_definitions(integration_tests PRIVATE MILSTOL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)

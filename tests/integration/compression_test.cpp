@@ -1,55 +1,21 @@
 // Compressed answers: each decodes to the very bytes of the plain answer,
 // in gzip and in brotli, with Vary: Accept-Encoding, and a small answer is
 // sent as it is.
-#include <brotli/decode.h>
 #include <gtest/gtest.h>
-#include <zlib.h>
 
 #include <fstream>
 #include <iterator>
 
+#include "decoders.hpp"
 #include "raw_connection.hpp"
 #include "shared_server.hpp"
 
+using milstol::testing_support::gunzip;
 using milstol::testing_support::RawConnection;
 using milstol::testing_support::ServerProcess;
+using milstol::testing_support::unbrotli;
 
 namespace {
-
-std::string gunzip(const std::string& in) {
-  z_stream s{};
-  inflateInit2(&s, 15 + 16);
-  std::string out;
-  char buffer[65536];
-  s.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
-  s.avail_in = static_cast<uInt>(in.size());
-  int rc = Z_OK;
-  while (rc == Z_OK) {
-    s.next_out = reinterpret_cast<Bytef*>(buffer);
-    s.avail_out = sizeof buffer;
-    rc = inflate(&s, Z_NO_FLUSH);
-    out.append(buffer, sizeof buffer - s.avail_out);
-  }
-  inflateEnd(&s);
-  return rc == Z_STREAM_END ? out : "<not gzip>";
-}
-
-std::string unbrotli(const std::string& in) {
-  BrotliDecoderState* s = BrotliDecoderCreateInstance(nullptr, nullptr, nullptr);
-  std::string out;
-  size_t available_in = in.size();
-  const uint8_t* next_in = reinterpret_cast<const uint8_t*>(in.data());
-  BrotliDecoderResult rc = BROTLI_DECODER_RESULT_NEEDS_MORE_OUTPUT;
-  while (rc == BROTLI_DECODER_RESULT_NEEDS_MORE_OUTPUT) {
-    uint8_t buffer[65536];
-    size_t available_out = sizeof buffer;
-    uint8_t* next_out = buffer;
-    rc = BrotliDecoderDecompressStream(s, &available_in, &next_in, &available_out, &next_out, nullptr);
-    out.append(reinterpret_cast<char*>(buffer), sizeof buffer - available_out);
-  }
-  BrotliDecoderDestroyInstance(s);
-  return rc == BROTLI_DECODER_RESULT_SUCCESS ? out : "<not brotli>";
-}
 
 class Compression : public ::testing::Test {
  protected:

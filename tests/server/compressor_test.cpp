@@ -4,14 +4,14 @@
 // when several threads share a pool.
 #include "compressor.hpp"
 
-#include <brotli/decode.h>
 #include <gtest/gtest.h>
-#include <zlib.h>
 
 #include <random>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "decoders.hpp"
 
 namespace {
 
@@ -19,42 +19,8 @@ using milstol::server::BrotliArena;
 using milstol::server::Compressor;
 using milstol::server::CompressorPool;
 using milstol::server::ContentCoding;
-
-std::string gunzip(const std::string& in) {
-  z_stream s{};
-  if (inflateInit2(&s, 15 + 16) != Z_OK) return "inflateInit2 failed";
-  std::string out;
-  char buffer[1 << 14];
-  s.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
-  s.avail_in = static_cast<uInt>(in.size());
-  int rc = Z_OK;
-  while (rc == Z_OK) {
-    s.next_out = reinterpret_cast<Bytef*>(buffer);
-    s.avail_out = sizeof buffer;
-    rc = inflate(&s, Z_NO_FLUSH);
-    out.append(buffer, sizeof buffer - s.avail_out);
-  }
-  const bool whole = rc == Z_STREAM_END && s.avail_in == 0;
-  inflateEnd(&s);
-  return whole ? out : "not one whole gzip stream";
-}
-
-std::string unbrotli(const std::string& in) {
-  BrotliDecoderState* s = BrotliDecoderCreateInstance(nullptr, nullptr, nullptr);
-  std::string out;
-  size_t available_in = in.size();
-  const auto* next_in = reinterpret_cast<const uint8_t*>(in.data());
-  BrotliDecoderResult rc = BROTLI_DECODER_RESULT_NEEDS_MORE_OUTPUT;
-  while (rc == BROTLI_DECODER_RESULT_NEEDS_MORE_OUTPUT) {
-    uint8_t buffer[1 << 14];
-    size_t available_out = sizeof buffer;
-    uint8_t* next_out = buffer;
-    rc = BrotliDecoderDecompressStream(s, &available_in, &next_in, &available_out, &next_out, nullptr);
-    out.append(reinterpret_cast<char*>(buffer), sizeof buffer - available_out);
-  }
-  BrotliDecoderDestroyInstance(s);
-  return rc == BROTLI_DECODER_RESULT_SUCCESS && available_in == 0 ? out : "not one whole brotli stream";
-}
+using milstol::testing_support::gunzip;
+using milstol::testing_support::unbrotli;
 
 std::string decoded(const std::string& coded, ContentCoding coding) {
   return coding == ContentCoding::gzip ? gunzip(coded) : unbrotli(coded);
