@@ -83,19 +83,50 @@ void validate_run(const deck::DeckRun& run, const Grid& g, const std::string& wh
   }
 }
 
+// A run solved: its members but the cases, and its cases.
+struct SolvedRun {
+  json head;
+  std::vector<GridCase> cases;
+};
+
 // A run's cases, each object's members in key order (the conditions', then
 // "takeoff" or "landing"), each result spliced in as it is.
-std::string deck_cases_json(const std::vector<GridCase>& cases) {
-  std::string out = "[";
-  for (const GridCase& c : cases) {
-    if (out.size() > 1) out += ',';
+void write_cases(std::string& out, const std::vector<GridCase>& cases) {
+  out += '[';
+  for (size_t i = 0; i < cases.size(); ++i) {
+    if (i > 0) out += ',';
+    const GridCase& c = cases[i];
     KeyOrderedObject item;
     item.add_members_of(c.conditions_json);
     if (c.takeoff) item.add("takeoff", *c.takeoff);
     if (c.landing) item.add("landing", *c.landing);
-    out += item.finish();
+    item.finish_into(out);
   }
-  return out + "]";
+  out += ']';
+}
+
+void write_runs(std::string& out, const std::vector<SolvedRun>& runs) {
+  out += '[';
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (i > 0) out += ',';
+    KeyOrderedObject()
+        .add_members(runs[i].head)
+        .add_written("cases", [&cases = runs[i].cases](std::string& o) { write_cases(o, cases); })
+        .finish_into(out);
+  }
+  out += ']';
+}
+
+// About the answer's size, for room made at once: its cases' text and a
+// little for each run's and each case's own members.
+size_t answer_bytes(const std::vector<SolvedRun>& runs) {
+  size_t bytes = 1024;
+  for (const SolvedRun& run : runs) {
+    bytes += 1024;
+    for (const GridCase& c : run.cases)
+      bytes += c.conditions_json.size() + (c.takeoff ? c.takeoff->size() : 0) + (c.landing ? c.landing->size() : 0) + 32;
+  }
+  return bytes;
 }
 
 }  // namespace
@@ -107,8 +138,10 @@ Response Service::deck(std::string_view body) {
   const deck::Deck d = read_deck_text(body);
   check_deck_size(d, state_->config.max_grid_cases);
   // The answer is one JSON document with every object's members in key
-  // order, the cases' results spliced in without being parsed again.
-  std::string runs = "[";
+  // order, the cases' results spliced in without being parsed again, and
+  // written once, in place.
+  std::vector<SolvedRun> runs;
+  runs.reserve(d.runs.size());
   size_t hits = 0;
   for (size_t i = 0; i < d.runs.size(); ++i) {
     const deck::DeckRun& run = d.runs[i];
@@ -125,17 +158,14 @@ Response Service::deck(std::string_view body) {
     json head{{"kind", is_takeoff ? "takeoff" : "landing"}, {"line", run.line}, {"aircraft_id", stored->id}};
     head[is_takeoff ? "takeoff_rules" : "landing_rules"] =
         is_takeoff ? to_json(run.takeoff_rules) : to_json(run.landing_rules);
-    const std::string cases =
-        deck_cases_json(solve_grid_cases(*state_, *stored, g, AccuracyOptions{}, deadline, 1, &hits));
-    if (i > 0) runs += ',';
-    runs += KeyOrderedObject().add_members(head).add("cases", cases).finish();
+    runs.push_back({std::move(head), solve_grid_cases(*state_, *stored, g, AccuracyOptions{}, deadline, 1, &hits)});
   }
-  runs += ']';
   Response r;
-  r.body = KeyOrderedObject()
-               .add_members(json{{"engine_id", d.engine_id}, {"titles", {d.title1, d.title2}}})
-               .add("runs", runs)
-               .finish();
+  r.body.reserve(answer_bytes(runs));
+  KeyOrderedObject()
+      .add_members(json{{"engine_id", d.engine_id}, {"titles", {d.title1, d.title2}}})
+      .add_written("runs", [&runs](std::string& out) { write_runs(out, runs); })
+      .finish_into(r.body);
   return r;
 }
 

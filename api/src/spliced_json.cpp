@@ -55,8 +55,8 @@ std::string SplicedObject::finish() {
 KeyOrderedObject& KeyOrderedObject::add_members(const nlohmann::json& object) {
   if (!object.is_object()) throw std::logic_error("KeyOrderedObject: the members to add are not a JSON object");
   for (const auto& [key, value] : object.items()) {
-    written_.push_back(std::make_unique<std::string>(dump_text(value)));
-    members_.emplace_back(key, *written_.back());
+    const std::string& owned_key = *owned_.emplace_back(std::make_unique<std::string>(key));
+    members_.push_back({owned_key, *owned_.emplace_back(std::make_unique<std::string>(dump_text(value))), {}});
   }
   return *this;
 }
@@ -101,35 +101,45 @@ KeyOrderedObject& KeyOrderedObject::add_members_of(std::string_view text) {
     if (key_end + 1 >= text.size() || text[key_end + 1] != ':')
       throw std::logic_error("KeyOrderedObject: a key without its colon");
     const std::string_view quoted = text.substr(i, key_end - i + 1);
-    std::string key = quoted.find('\\') == std::string_view::npos
-                          ? std::string(quoted.substr(1, quoted.size() - 2))
-                          : nlohmann::json::parse(quoted).get<std::string>();
+    std::string_view key = quoted.substr(1, quoted.size() - 2);
+    if (key.find('\\') != std::string_view::npos)
+      key = *owned_.emplace_back(std::make_unique<std::string>(nlohmann::json::parse(quoted).get<std::string>()));
     const size_t end = value_end(text, key_end + 2);
-    members_.emplace_back(std::move(key), text.substr(key_end + 2, end - key_end - 2));
+    members_.push_back({key, text.substr(key_end + 2, end - key_end - 2), {}});
     i = end + 1;
   }
   return *this;
 }
 
 KeyOrderedObject& KeyOrderedObject::add(std::string_view key, std::string_view raw_value) {
-  members_.emplace_back(std::string(key), raw_value);
+  members_.push_back({key, raw_value, {}});
   return *this;
 }
 
-std::string KeyOrderedObject::finish() {
-  std::sort(members_.begin(), members_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  size_t size = 2;
-  for (const auto& [key, value] : members_) size += key.size() + value.size() + 4;
-  std::string out;
-  out.reserve(size);
+KeyOrderedObject& KeyOrderedObject::add_written(std::string_view key, std::function<void(std::string&)> write) {
+  members_.push_back({key, {}, std::move(write)});
+  return *this;
+}
+
+void KeyOrderedObject::finish_into(std::string& out) {
+  std::sort(members_.begin(), members_.end(), [](const Member& a, const Member& b) { return a.key < b.key; });
   out += '{';
-  for (const auto& [key, value] : members_) {
-    if (out.size() > 1) out += ',';
-    append_json_string(out, key);
+  for (size_t i = 0; i < members_.size(); ++i) {
+    if (i > 0) out += ',';
+    append_json_string(out, members_[i].key);
     out += ':';
-    out += value;
+    if (members_[i].write) members_[i].write(out);
+    else out += members_[i].text;
   }
   out += '}';
+}
+
+std::string KeyOrderedObject::finish() {
+  size_t size = 2;
+  for (const Member& m : members_) size += m.key.size() + m.text.size() + 4;
+  std::string out;
+  out.reserve(size);
+  finish_into(out);
   return out;
 }
 

@@ -89,6 +89,31 @@ TEST(KeyOrderedObject, TheMembersOfAnObjectsText) {
   EXPECT_THROW(KeyOrderedObject().add_members_of("{\"a\":{}"), std::logic_error);
 }
 
+// A member written in place, at its turn in key order, into text that is
+// already there: the same bytes as the whole document written by dump_text().
+TEST(KeyOrderedObject, AMemberWrittenInPlaceAppendedToText) {
+  using milstol::api::KeyOrderedObject;
+  const json inner{{"b", {1.5, "x"}}, {"a", nullptr}};
+  const std::string inner_text = dump_text(inner);
+  std::string out = "[true,";
+  int calls = 0;
+  KeyOrderedObject()
+      .add("zeta", "2")
+      .add_written("mid", [&](std::string& o) {
+        ++calls;
+        KeyOrderedObject().add_members_of(inner_text).add("c", "[]").finish_into(o);
+      })
+      .add_members(json{{"alpha", "a\"q"}, {"omega", 0.1}})
+      .finish_into(out);
+  out += ']';
+  EXPECT_EQ(calls, 1);
+  json mid = inner;
+  mid["c"] = json::array();
+  const json whole = json::array({true, {{"zeta", 2}, {"mid", mid}, {"alpha", "a\"q"}, {"omega", 0.1}}});
+  EXPECT_EQ(out, dump_text(whole));
+  EXPECT_EQ(out, "[true,{\"alpha\":\"a\\\"q\",\"mid\":{\"a\":null,\"b\":[1.5,\"x\"],\"c\":[]},\"omega\":0.1,\"zeta\":2}]");
+}
+
 TEST(SplicedObject, AHeadGivenAsText) {
   EXPECT_EQ(SplicedObject::of_text("{\"a\":1}").add("b", "2").finish(), "{\"a\":1,\"b\":2}");
   EXPECT_EQ(SplicedObject::of_text("{}").add("b", "2").finish(), "{\"b\":2}");
