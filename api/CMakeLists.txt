@@ -16,6 +16,7 @@ add_library(milstol_api
   src/aircraft_store.cpp
   src/analysis_fields.cpp
   src/case_results.cpp
+  src/conditions_text.cpp
   src/grid_axes.cpp
   src/grid_cases.cpp
   src/parallel_for.cpp

@@ -3,6 +3,7 @@
 #include <atomic>
 
 #include "case_results.hpp"
+#include "conditions_text.hpp"
 #include "milstol/api/text.hpp"
 #include "parallel_for.hpp"
 #include "spliced_json.hpp"
@@ -26,7 +27,7 @@ std::vector<GridCase> solve_grid_cases(ServiceState& state, const StoredAircraft
   const RunContext q{a, no_history, deadline, accuracy};
   parallel_for(cases.size(), threads, [&](size_t i) {
     GridCase& c = cases[i];
-    c.conditions_json = dump_text(to_json(c.conditions));
+    c.conditions_json = conditions_text(c.conditions);
     bool hit = false;
     if (g.takeoff) {
       c.takeoff = case_result(state, q, c.conditions, c.conditions_json, *g.takeoff, takeoff_rules, &hit);

@@ -15,7 +15,7 @@ namespace milstol::api {
 // grid asks for (null for a phase it does not).
 struct GridCase {
   Conditions conditions;
-  std::string conditions_json;  // dump_text(to_json(conditions))
+  std::string conditions_json;  // dump_text(to_json(conditions)), as conditions_text() writes it
   std::shared_ptr<const std::string> takeoff, landing;
 };
 
