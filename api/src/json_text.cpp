@@ -10,11 +10,13 @@
 namespace milstol::api {
 namespace {
 
-// Printable ASCII without a quote or a backslash: written as it is.
+// Printable ASCII without a quote or a backslash: written as it is. Every
+// byte is looked at, without a branch each, so that the loop is vectorized
+// (most keys and messages are plain; a bool flag would keep it scalar).
 bool plain(std::string_view text) {
-  for (unsigned char c : text)
-    if (c < 0x20 || c >= 0x7F || c == '"' || c == '\\') return false;
-  return true;
+  unsigned char special = 0;
+  for (unsigned char c : text) special |= (c < 0x20) | (c >= 0x7F) | (c == '"') | (c == '\\');
+  return !special;
 }
 
 }  // namespace
