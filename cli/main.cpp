@@ -75,8 +75,12 @@ int main(int argc, char** argv) {
     }
     if (raw_json && command == "deck") {
       // The deck's answer has every object's members in key order: indented
-      // as it is, it reads as the parsed document written with dump(2).
-      std::cout << milstol::api::indented_json(response.body) << "\n";
+      // as it is, it reads as the parsed document written with dump(2),
+      // printed a piece at a time.
+      milstol::api::write_indented_json(response.body, [](std::string_view piece) {
+        std::cout.write(piece.data(), static_cast<std::streamsize>(piece.size()));
+      });
+      std::cout << "\n";
       return 0;
     }
     const json out = json::parse(response.body);

@@ -1,10 +1,12 @@
 #include "milstol/api/indented_json.hpp"
 
 namespace milstol::api {
+namespace {
 
-std::string indented_json(std::string_view compact) {
-  std::string out;
-  out.reserve(compact.size() * 2);
+// Appends the indented text to `out`, calling `after_token()` after each
+// token (where a caller may hand `out` on and empty it).
+template <typename AfterToken>
+void indent(std::string_view compact, std::string& out, AfterToken&& after_token) {
   size_t depth = 0;
   const auto new_line = [&] {
     out += '\n';
@@ -54,8 +56,29 @@ std::string indented_json(std::string_view compact) {
         i = end - 1;
       }
     }
+    after_token();
   }
+}
+
+}  // namespace
+
+std::string indented_json(std::string_view compact) {
+  std::string out;
+  out.reserve(compact.size() * 2);
+  indent(compact, out, [] {});
   return out;
+}
+
+void write_indented_json(std::string_view compact, const std::function<void(std::string_view)>& write,
+                         size_t piece_bytes) {
+  std::string piece;
+  piece.reserve(piece_bytes + 256);
+  indent(compact, piece, [&] {
+    if (piece.size() < piece_bytes) return;
+    write(piece);
+    piece.clear();
+  });
+  if (!piece.empty()) write(piece);
 }
 
 }  // namespace milstol::api

@@ -62,4 +62,30 @@ TEST(IndentedJson, TheServiceDeckAnswerAsTheParsedDocumentIndents) {
   EXPECT_EQ(indented_json(body), parsed.dump(2));
 }
 
+// Written in pieces, the same text in the same order, each piece ending at
+// the first token end past the piece size.
+TEST(IndentedJson, WrittenInPiecesIsTheSameText) {
+  const json j{{"runs", {{{"cases", {{{"weight_lb", 135000.0}, {"message", "a long string, with \"[{,:\" in it"}}}}},
+                         {{"line", 56}, {"kind", "landing"}, {"empty", json::object()}}}},
+               {"titles", {"one", "two"}}};
+  const std::string compact = dump_text(j);
+  for (size_t piece_bytes : {size_t{1}, size_t{7}, size_t{64}, size_t{1} << 16}) {
+    std::string joined;
+    size_t pieces = 0;
+    milstol::api::write_indented_json(
+        compact,
+        [&](std::string_view piece) {
+          ++pieces;
+          EXPECT_FALSE(piece.empty());
+          // A token is at most the longest string (quotes and all) or a ": "
+          // with the new line and indent before it.
+          EXPECT_LE(piece.size(), piece_bytes + 40) << piece;
+          joined += piece;
+        },
+        piece_bytes);
+    EXPECT_EQ(joined, j.dump(2)) << piece_bytes;
+    EXPECT_EQ(pieces > 1, piece_bytes < j.dump(2).size()) << piece_bytes;
+  }
+}
+
 }  // namespace
