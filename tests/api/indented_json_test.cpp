@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
@@ -48,6 +49,20 @@ TEST(IndentedJson, StringsAreCopiedAsTheyAreWhateverTheyHold) {
                               {"list", {"]", "[", "", "\\\""}}});
 }
 
+// Strings and numbers of every length around the eight bytes looked at
+// together, with a quote or a backslash (escaped) at every place in them.
+TEST(IndentedJson, EveryLengthAndEveryPlaceOfAnEscape) {
+  for (size_t length = 0; length <= 20; ++length)
+    for (size_t at = 0; at <= length; ++at)
+      for (const char* special : {"\"", "\\", "\\\"", "\n"}) {
+        std::string text(length, 'x');
+        text.insert(at, special);
+        expect_as_dump_indents(json{{"k" + text, text}, {"list", {text, 1.5, text}}});
+      }
+  for (double v : {0.0, -0.0, 1.0, 12345678.0, 0.1, 1.0 / 3.0, -1e-300, 123456789012345678.0})
+    expect_as_dump_indents(json{{"a", v}, {"b", {v, v}}, {"c", {{"d", v}}}});
+}
+
 // The deck's answer: every object's members in key order, so indenting its
 // text is what parsing and writing it was (the CLI did that before).
 TEST(IndentedJson, TheServiceDeckAnswerAsTheParsedDocumentIndents) {
@@ -62,13 +77,14 @@ TEST(IndentedJson, TheServiceDeckAnswerAsTheParsedDocumentIndents) {
   EXPECT_EQ(indented_json(body), parsed.dump(2));
 }
 
-// Written in pieces, the same text in the same order, each piece ending at
-// the first token end past the piece size.
+// Written in pieces, the same text in the same order, each piece at most the
+// piece size unless one token (here the longest string) is longer.
 TEST(IndentedJson, WrittenInPiecesIsTheSameText) {
   const json j{{"runs", {{{"cases", {{{"weight_lb", 135000.0}, {"message", "a long string, with \"[{,:\" in it"}}}}},
                          {{"line", 56}, {"kind", "landing"}, {"empty", json::object()}}}},
                {"titles", {"one", "two"}}};
   const std::string compact = dump_text(j);
+  const size_t longest_token = std::string("\"a long string, with \\\"[{,:\\\" in it\"").size();
   for (size_t piece_bytes : {size_t{1}, size_t{7}, size_t{64}, size_t{1} << 16}) {
     std::string joined;
     size_t pieces = 0;
@@ -77,9 +93,7 @@ TEST(IndentedJson, WrittenInPiecesIsTheSameText) {
         [&](std::string_view piece) {
           ++pieces;
           EXPECT_FALSE(piece.empty());
-          // A token is at most the longest string (quotes and all) or a ": "
-          // with the new line and indent before it.
-          EXPECT_LE(piece.size(), piece_bytes + 40) << piece;
+          EXPECT_LE(piece.size(), std::max(piece_bytes, longest_token)) << piece;
           joined += piece;
         },
         piece_bytes);

@@ -14,9 +14,9 @@ namespace milstol::api {
 // json::parse(compact).dump(2) when every object's members are in key order.
 std::string indented_json(std::string_view compact);
 
-// The same text handed to `write` in pieces of about `piece_bytes` (a piece
-// ends after a token, so a long string can make one longer), in order: a
-// large answer is printed without being held whole a second time.
+// The same text handed to `write` in pieces, in order, each of at most
+// `piece_bytes` (or one token, when a string is longer): a large answer is
+// printed without being held whole a second time.
 void write_indented_json(std::string_view compact, const std::function<void(std::string_view)>& write,
                          size_t piece_bytes = 64 * 1024);
 
