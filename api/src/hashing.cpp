@@ -28,14 +28,13 @@ std::string sha256_hex(std::string_view data) {
   unsigned int length = 0;
   if (EVP_Digest(data.data(), data.size(), digest.data(), &length, sha256(), nullptr) != 1)
     throw std::runtime_error("SHA-256 failed");
-  static const char* hex = "0123456789abcdef";
-  std::string out;
-  out.reserve(2 * length);
+  static constexpr char hex[] = "0123456789abcdef";
+  std::array<char, 2 * EVP_MAX_MD_SIZE> text{};
   for (unsigned int i = 0; i < length; ++i) {
-    out += hex[digest[i] >> 4];
-    out += hex[digest[i] & 15];
+    text[2 * i] = hex[digest[i] >> 4];
+    text[2 * i + 1] = hex[digest[i] & 15];
   }
-  return out;
+  return std::string(text.data(), 2 * length);
 }
 
 std::string canonical_json(const AircraftDefinition& definition) { return dump_text(to_json(definition)); }
