@@ -20,6 +20,8 @@ namespace {
 // order as dump_text() writes that object.
 class FieldMembers {
  public:
+  FieldMembers() { members_.reserve(8); }  // a case's conditions have 4 to 8
+
   template <class Struct>
   void add_numbers(const Struct& s, std::span<const input::NumberField<Struct>> fields) {
     for (const input::NumberField<Struct>& f : fields)
