@@ -17,10 +17,7 @@ namespace {
 using milstol::AtmosphereSpec;
 using milstol::Conditions;
 using milstol::DayType;
-using milstol::api::atmosphere_text;
-using milstol::api::conditions_text;
-using milstol::api::dump_text;
-using milstol::api::to_json;
+using namespace milstol::api;
 
 std::vector<AtmosphereSpec> every_atmosphere() {
   std::vector<AtmosphereSpec> all;
