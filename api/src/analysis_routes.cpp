@@ -75,7 +75,7 @@ constexpr PhaseRoutes<LandingRules, LandingWeightLimit> landing_routes{
 Response analysis_response(const json& head, const std::string& analysis, bool hit) {
   Response r;
   r.body = SplicedObject(head).add_members_of(analysis).finish();
-  r.headers.emplace_back("X-Cache", hit ? "hit" : "miss");
+  r.say_cached(hit);
   return r;
 }
 

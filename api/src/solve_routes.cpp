@@ -45,7 +45,7 @@ Response phase_response(const RunContext& q, const std::string& conditions_json,
                .add("rules", rules_json)
                .add("result", result)
                .finish();
-  r.headers.emplace_back("X-Cache", hit ? "hit" : "miss");
+  r.say_cached(hit);
   return r;
 }
 

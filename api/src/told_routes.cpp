@@ -80,7 +80,7 @@ Response Service::told(std::string_view body, const std::string& path_id, ToldFo
         return std::pair(dump_text(to_json(c)), !cut);
       });
   Response resp;
-  resp.headers.emplace_back("X-Cache", hit ? "hit" : "miss");
+  resp.say_cached(hit);
   if (format == ToldFormat::text) {
     resp.content_type = "text/plain; charset=utf-8";
     resp.body = told_card_text(head, json::parse(*card), aircraft->aircraft->definition().name);
@@ -142,7 +142,7 @@ Response Service::told_weight_limit(std::string_view body, const std::string& pa
   head["accuracy"] = to_json(accuracy);
   Response resp;
   resp.body = SplicedObject(head).add_members_of(*analysis).finish();
-  resp.headers.emplace_back("X-Cache", hit ? "hit" : "miss");
+  resp.say_cached(hit);
   return resp;
 }
 

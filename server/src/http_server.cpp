@@ -314,10 +314,7 @@ void HttpServer::set_body(HttpResponse& res, const api::Response& r, ContentCodi
   const bool text = is_text(r.content_type);
   if (text) res.set_header("Vary", "Accept-Encoding");
   if (text && coding != ContentCoding::identity && r.body.size() >= min_compressed_bytes) {
-    const bool fresh = std::any_of(r.headers.begin(), r.headers.end(), [](const auto& h) {
-      return h.first == "X-Cache" && h.second == "miss";  // solved for this request
-    });
-    auto compressed = compression_.compressed(r.body, coding, fresh);
+    auto compressed = compression_.compressed(r.body, coding, r.solved_now);
     if (!compressed->empty() && compressed->size() < r.body.size()) {
       res.set_header("Content-Encoding", coding_name(coding));
       res.set_header("Content-Type", r.content_type);

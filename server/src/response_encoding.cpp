@@ -31,8 +31,8 @@ const char* coding_name(ContentCoding c) {
 }
 
 std::shared_ptr<const std::string> CompressionCache::compressed(const std::string& body, ContentCoding coding,
-                                                                bool fresh) {
-  if (fresh) return std::make_shared<const std::string>(compressors_.compress(body, coding));
+                                                                bool solved_now) {
+  if (solved_now) return std::make_shared<const std::string>(compressors_.compress(body, coding));
   const std::string key = std::string(coding_name(coding)) + ":" + api::sha256_hex(body);
   if (auto found = cache_.find(key)) return found;
   auto out = std::make_shared<const std::string>(compressors_.compress(body, coding));

@@ -24,10 +24,10 @@ class CompressionCache {
  public:
   explicit CompressionCache(size_t capacity_bytes) : cache_(capacity_bytes) {}
   // `body` compressed in `coding`, from the cache or compressed now and kept.
-  // A `fresh` body (a result the service has just solved) cannot be in the
+  // A body `solved_now` (a result the service has just solved) cannot be in the
   // cache: it is compressed without hashing it and not kept (the next
   // request for it is a result-cache hit, and that one is kept).
-  std::shared_ptr<const std::string> compressed(const std::string& body, ContentCoding coding, bool fresh = false);
+  std::shared_ptr<const std::string> compressed(const std::string& body, ContentCoding coding, bool solved_now = false);
   api::LruCache<std::string>::Stats stats() const { return cache_.stats(); }
 
  private:

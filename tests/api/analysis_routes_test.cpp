@@ -134,6 +134,8 @@ TEST(Accuracy, EchoedAndPartOfTheCacheKey) {
   EXPECT_EQ(header(s.takeoff(request.dump()), "X-Cache"), "miss");
   request["accuracy"] = {{"mode", "faithful"}};
   EXPECT_EQ(header(s.takeoff(request.dump()), "X-Cache"), "hit");  // the explicit default is the default
+  EXPECT_TRUE(faithful.solved_now);
+  EXPECT_FALSE(s.takeoff(request.dump()).solved_now);
 
   const json matrix = {{"aircraft_id", Service::sample_aircraft_id},
                        {"weights_lb", {135000}},
@@ -247,6 +249,8 @@ TEST(WeightLimit, ARepeatedAnalysisIsACacheHitAndTheAccuracyIsItsKey) {
   const Response second = s.takeoff_weight_limit(takeoff_limit_request().dump(), Service::sample_aircraft_id);
   EXPECT_EQ(header(first, "X-Cache"), "miss");
   EXPECT_EQ(header(second, "X-Cache"), "hit");
+  EXPECT_TRUE(first.solved_now);
+  EXPECT_FALSE(second.solved_now);
   EXPECT_EQ(first.body, second.body);
   EXPECT_EQ(s.stats().result_cache.hits, 1u);
   json other = takeoff_limit_request();

@@ -31,6 +31,16 @@ struct Response {
   std::string content_type = "application/json";
   std::string body;
   std::vector<std::pair<std::string, std::string>> headers;
+  // The body holds a result solved for this request, not found in the
+  // result cache: no cache kept of earlier answers (the server's
+  // compressed ones) can hold it.
+  bool solved_now = false;
+
+  // X-Cache: hit or miss, with solved_now to match.
+  void say_cached(bool hit) {
+    headers.emplace_back("X-Cache", hit ? "hit" : "miss");
+    solved_now = !hit;
+  }
 };
 
 // What POST /v1/charts answers: the JSON, or CSV with one row per curve
