@@ -9,6 +9,10 @@ add_executable(milstol_bench solver_bench.cpp service_bench.cpp deck_bench.cpp c
 target_link_libraries(milstol_bench PRIVATE milstol::api milstol::deck milstol_http benchmark::benchmark_main)
 target_compile_definitions(milstol_bench PRIVATE MILSTOL_BENCH_DECKS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/decks")
 
+# The CLI's baseline in compare.sh: a deck's cases solved by a whole process, no JSON.
+add_executable(milstol-deck-solve-only deck_solve_only.cpp)
+target_link_libraries(milstol-deck-solve-only PRIVATE milstol::deck milstol::core)
+
 # The discretization error table of docs/method.md ("Converged accuracy").
 add_executable(milstol_accuracy_report accuracy_report.cpp)
 target_link_libraries(milstol_accuracy_report PRIVATE milstol::core)

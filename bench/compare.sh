@@ -3,7 +3,8 @@
 # baseline measured in the same run, printed as one table:
 #   - the deck path's marginal cost per case (through the service, Google
 #     Benchmark; through the CLI, whole processes) against the solver alone on
-#     the same 100 cases, and against SampleTakeoff;
+#     the same 100 cases (a warm loop; for the CLI also a whole process that
+#     only solves them), and against SampleTakeoff;
 #   - a compressed answer (gzip, br) against the plain one, small and large,
 #     each request a new case so that nothing comes from a cache;
 #   - a cached takeoff against an uncached one (wrk, closed loop), then the
@@ -32,7 +33,10 @@ stop_server() {
 trap 'stop_server; rm -rf "$work"' EXIT
 
 rows=()
-row() { rows+=("$(printf '| %s | %s | %s | **%s** | %s |' "$@")"); }
+row() {  # comparison, figure, baseline, ratio (bold when there is one), target
+  local ratio=${4:+**$4**}
+  rows+=("$(printf '| %s | %s | %s | %s | %s |' "$1" "$2" "$3" "$ratio" "$5")")
+}
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", a / b }'; }
 
 echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg) at the start" >&2
@@ -56,21 +60,30 @@ row "the same, against SampleTakeoff" \
   "$(printf '%.1f us' "$service_case_us")" "$(printf '%.1f us' "$sample_us")" "$(ratio "$service_case_us" "$sample_us")" ""
 
 # 2. The deck path through the CLI (whole processes, wall time, the 1- and
-# 100-case decks in turn): the marginal cost per case.
+# 100-case decks in turn): the marginal cost per case, against the warm
+# loop above and against a whole process that only solves the same cases
+# (milstol-deck-solve-only: the same deck reader and core, no JSON), timed
+# the same way in the same loop.
 wall_us() {
   local start=$EPOCHREALTIME
   "$@" >/dev/null
   awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.0f\n", (b - a) * 1e6 }'
 }
 median() { sort -n | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
-: >"$work/cli1"; : >"$work/cli100"
+: >"$work/cli1"; : >"$work/cli100"; : >"$work/solve1"; : >"$work/solve100"
 for _ in $(seq "$runs"); do
   wall_us "$build/cli/milstol" deck bench/decks/takeoff-1-case.txt --json >>"$work/cli1"
   wall_us "$build/cli/milstol" deck bench/decks/takeoff-100-cases.txt --json >>"$work/cli100"
+  wall_us "$build/bench/milstol-deck-solve-only" bench/decks/takeoff-1-case.txt >>"$work/solve1"
+  wall_us "$build/bench/milstol-deck-solve-only" bench/decks/takeoff-100-cases.txt >>"$work/solve100"
 done
-cli_case_us=$(awk -v a="$(median <"$work/cli100")" -v b="$(median <"$work/cli1")" 'BEGIN { print (a - b) / 99 }')
-row "milstol deck --json, marginal per case / the same cases solved alone" \
-  "$(printf '%.1f us' "$cli_case_us")" "$(printf '%.1f us' "$alone_us")" "$(ratio "$cli_case_us" "$alone_us")" "<= 1.15"
+marginal_us() { awk -v a="$(median <"$1")" -v b="$(median <"$2")" 'BEGIN { print (a - b) / 99 }'; }
+cli_case_us=$(marginal_us "$work/cli100" "$work/cli1")
+solve_case_us=$(marginal_us "$work/solve100" "$work/solve1")
+row "milstol deck --json, marginal per case / the same cases solved by a process alone" \
+  "$(printf '%.1f us' "$cli_case_us")" "$(printf '%.1f us' "$solve_case_us")" "$(ratio "$cli_case_us" "$solve_case_us")" "<= 1.15"
+row "the same, against the cases solved alone in the warm loop" \
+  "$(printf '%.1f us' "$cli_case_us")" "$(printf '%.1f us' "$alone_us")" "$(ratio "$cli_case_us" "$alone_us")" ""
 
 # The server, on loopback, with the request log on at info (the default).
 start_server() {
@@ -125,7 +138,7 @@ stop_server
 # 4. Cached against uncached (wrk, 64 connections, 2 threads, closed loop),
 # then the open-loop latency at 50 % and 80 % of the uncached capacity.
 takeoff_body 135000 65 "" >"$work/takeoff.json"
-wrk_rps() { wrk -t2 -c64 -d"$duration" "$@" | awk '/Requests\/sec/ { print $2 }'; }
+wrk_rps() { wrk -t2 -c64 -d"$duration" "$@" | awk '/Requests\/sec/ { printf "%.0f\n", $2 }'; }
 start_server
 cached=$(BODY="$work/takeoff.json" TARGET=/v1/takeoff wrk_rps -s bench/wrk/post.lua "http://127.0.0.1:$port")
 uncached=$(OFFSET=$RANDOM wrk_rps -s bench/wrk/distinct_takeoffs.lua "http://127.0.0.1:$port")
