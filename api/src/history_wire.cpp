@@ -4,12 +4,10 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "wire_number.hpp"
+#include "milstol/api/text.hpp"
 
 namespace milstol::api {
 namespace {
-
-using nlohmann::json;
 
 enum class Kind { segment, iteration, step, value };
 
@@ -47,22 +45,24 @@ constexpr Column columns[] = {
     {"weight_lb", "lb", &HistoryRow::weight_lb},
 };
 
-// `v` to `digits` significant digits (17 leaves every double as it is).
-json value(double v, int digits) {
-  if (digits >= 17 || !std::isfinite(v)) return detail::number(v);
-  char text[40];
-  std::snprintf(text, sizeof text, "%.*g", digits, v);
-  return json(std::strtod(text, nullptr));
+// `v` to `digits` significant digits (17 leaves every double as it is; a
+// value the solver has none for is null).
+void write_value(JsonText& out, double v, int digits) {
+  if (digits < 17 && std::isfinite(v)) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.*g", digits, v);
+    v = std::strtod(text, nullptr);
+  }
+  out.value(v);
 }
 
-json cell(const HistoryRow& r, const Column& c, int digits) {
+void write_cell(JsonText& out, const HistoryRow& r, const Column& c, int digits) {
   switch (c.kind) {
-    case Kind::segment: return r.segment;
-    case Kind::iteration: return r.iteration;
-    case Kind::step: return r.integration_step;
-    case Kind::value: break;
+    case Kind::segment: out.value(r.segment); return;
+    case Kind::iteration: out.value(r.iteration); return;
+    case Kind::step: out.value(r.integration_step); return;
+    case Kind::value: write_value(out, r.*c.member, digits); return;
   }
-  return value(r.*c.member, digits);
 }
 
 // The rows kept: every printed condition, and with "all" the steps, one per
@@ -88,28 +88,32 @@ std::vector<const HistoryRow*> kept_rows(const std::vector<HistoryRow>& rows, co
 
 }  // namespace
 
-json history_json(const std::vector<HistoryRow>& rows, const HistoryOptions& options, const json& segment_names) {
+void write_history(JsonText& out, const std::vector<HistoryRow>& rows, const HistoryOptions& options,
+                   const nlohmann::json& segment_names) {
   const std::vector<const HistoryRow*> kept = kept_rows(rows, options);
-  json names = json::array();
-  for (const Column& c : columns) names.push_back(c.name);
+  out.begin_object().key("columns").begin_array();
+  for (const Column& c : columns) out.value(c.name);
+  out.end_array();
   if (options.format == HistoryFormat::columns) {
-    json units = json::array(), series = json::array();
+    out.key("segments").raw(dump_text(segment_names));
+    out.key("series").begin_array();
     for (const Column& c : columns) {
-      units.push_back(c.unit);
-      json values = json::array();
-      for (const HistoryRow* r : kept) values.push_back(cell(*r, c, options.digits));
-      series.push_back(std::move(values));
+      out.begin_array();
+      for (const HistoryRow* r : kept) write_cell(out, *r, c, options.digits);
+      out.end_array();
     }
-    return {{"columns", std::move(names)}, {"units", std::move(units)}, {"segments", segment_names},
-            {"series", std::move(series)}};
+    out.end_array().key("units").begin_array();
+    for (const Column& c : columns) out.value(c.unit);
+    out.end_array().end_object();
+    return;
   }
-  json out_rows = json::array();
+  out.key("rows").begin_array();
   for (const HistoryRow* r : kept) {
-    json row = json::array();
-    for (const Column& c : columns) row.push_back(cell(*r, c, options.digits));
-    out_rows.push_back(std::move(row));
+    out.begin_array();
+    for (const Column& c : columns) write_cell(out, *r, c, options.digits);
+    out.end_array();
   }
-  return {{"columns", std::move(names)}, {"segments", segment_names}, {"rows", std::move(out_rows)}};
+  out.end_array().key("segments").raw(dump_text(segment_names)).end_object();
 }
 
 }  // namespace milstol::api

@@ -6,13 +6,15 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "milstol/api/json_text.hpp"
 #include "milstol/api/wire.hpp"
 #include "milstol/results.hpp"
 
 namespace milstol::api {
 
-// `segment_names`: {"1": "liftoff alpha", ...} for the phase.
-nlohmann::json history_json(const std::vector<HistoryRow>& rows, const HistoryOptions& options,
-                            const nlohmann::json& segment_names);
+// The history object written as the next value of `out`, its members in
+// key order. `segment_names`: {"1": "liftoff alpha", ...} for the phase.
+void write_history(JsonText& out, const std::vector<HistoryRow>& rows, const HistoryOptions& options,
+                   const nlohmann::json& segment_names);
 
 }  // namespace milstol::api

@@ -76,11 +76,17 @@ json with_segments_used(const SegmentNames& segments, const std::vector<HistoryR
   return out;
 }
 
+// Room for a result's text: a history of every step takes about 220 bytes
+// a step as rows of 17 digits.
+size_t expected_bytes(const std::vector<HistoryRow>& rows, const HistoryOptions& history) {
+  return 4096 + (history.detail == HistoryDetail::all ? 256 * rows.size() : 0);
+}
+
 // "history", when the request asked for one.
-void write_history(JsonText& out, const std::vector<HistoryRow>& rows, const HistoryOptions& history,
-                   const SegmentNames& segments) {
+void write_history_member(JsonText& out, const std::vector<HistoryRow>& rows, const HistoryOptions& history,
+                          const SegmentNames& segments) {
   if (history.detail == HistoryDetail::none) return;
-  out.key("history").raw(dump_text(history_json(rows, history, with_segments_used(segments, rows))));
+  write_history(out.key("history"), rows, history, with_segments_used(segments, rows));
 }
 
 // What write_runway_results() adds for a run with a runway, a wind or a
@@ -113,7 +119,7 @@ class RunwayMembers {
 std::string result_text(const TakeoffResult& r, const HistoryOptions& history) {
   const bool balanced = r.status == TakeoffStatus::balanced || r.status == TakeoffStatus::balanced_at_vmcg;
   RunwayMembers runway(r);
-  JsonText out;
+  JsonText out(expected_bytes(r.history, history));
   out.begin_object()
       .member("aborted_distance_ft", r.aborted_distance_ft)
       .member("aborted_time_s", r.aborted_time_s);
@@ -125,7 +131,7 @@ std::string result_text(const TakeoffResult& r, const HistoryOptions& history) {
       .member("continued_time_s", r.continued_time_s);
   runway.write(out, "engine_out_path");
   runway.write(out, "far25");
-  write_history(out, r.history, history, takeoff_segment_names());
+  write_history_member(out, r.history, history, takeoff_segment_names());
   out.key("liftoff")
       .begin_object()
       .member("alpha_deg", r.liftoff_alpha_deg)
@@ -162,7 +168,7 @@ std::string result_text(const TakeoffResult& r, const HistoryOptions& history) {
 
 std::string result_text(const LandingResult& r, const HistoryOptions& history) {
   RunwayMembers runway(r);
-  JsonText out;
+  JsonText out(expected_bytes(r.history, history));
   out.begin_object()
       .member("air_distance_ft", r.air_distance_ft)
       .member("air_time_s", r.air_time_s)
@@ -172,7 +178,7 @@ std::string result_text(const LandingResult& r, const HistoryOptions& history) {
   out.member("glide_slope_deg", r.glide_slope_deg)
       .member("ground_distance_ft", r.ground_distance_ft)
       .member("ground_time_s", r.ground_time_s);
-  write_history(out, r.history, history, landing_segment_names());
+  write_history_member(out, r.history, history, landing_segment_names());
   out.key("obstacle")
       .begin_object()
       .member("alpha_deg", r.obstacle_alpha_deg)
