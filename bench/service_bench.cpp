@@ -50,4 +50,21 @@ void CachedTakeoffThroughTheService(benchmark::State& state) {
 }
 BENCHMARK(CachedTakeoffThroughTheService)->Unit(benchmark::kMicrosecond);
 
+// An uncached takeoff (a new weight each time) through the service, with
+// its full history (argument 1) or without (0): solve, write, cache.
+void UncachedTakeoffThroughTheService(benchmark::State& state) {
+  milstol::api::Service service;
+  const char* options = state.range(0) ? R"(,"options":{"history":"all"})" : "";
+  double weight_lb = 120000;
+  for (auto _ : state) {
+    weight_lb += 0.125;
+    const std::string body = R"({"aircraft_id":"milstol-1973-sample","conditions":{"weight_lb":)" +
+                             std::to_string(weight_lb) +
+                             R"(,"runway_altitude_ft":2500,"atmosphere":{"day":"hot"}},"rules":{"vmcg_kt":65,"vmca_kt":85})" +
+                             options + "}";
+    benchmark::DoNotOptimize(service.takeoff(body).body.size());
+  }
+}
+BENCHMARK(UncachedTakeoffThroughTheService)->Arg(0)->Arg(1)->ArgName("history")->Unit(benchmark::kMicrosecond);
+
 }  // namespace
